@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.22)
+project(strider VERSION 0.1.0 LANGUAGES CXX)
+
+# Strider: estimates top running speed from a body plan (see README.md).
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(STRIDER_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(STRIDER_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(STRIDER_TESTS "Build tests" ON)
+option(STRIDER_BENCH "Build benchmarks" ON)
+
+# Bit-identical results across machines matter more than the last few percent
+# of speed: no -ffast-math, no FMA contraction, no -march=native.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# GCC 12 reports false -Wrestrict positives inside std::string (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
+if(STRIDER_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(pugixml REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
+
+include_directories(${PROJECT_SOURCE_DIR})
+
+add_subdirectory(common)
+add_subdirectory(cli)
+add_subdirectory(server)
+add_subdirectory(client)
+
+if(STRIDER_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+if(STRIDER_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

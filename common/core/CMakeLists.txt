@@ -1,0 +1,2 @@
+add_library(strider_core diagnostic.cpp rng.cpp sha256.cpp denormals.cpp)
+target_link_libraries(strider_core PUBLIC OpenSSL::Crypto)

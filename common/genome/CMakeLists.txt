@@ -1,0 +1,1 @@
+# strider_genome: filled in by its owner

@@ -1,0 +1,1 @@
+# strider_model: filled in by its owner

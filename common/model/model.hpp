@@ -1,0 +1,155 @@
+#pragma once
+// The compiled, immutable musculoskeletal model: what the XML loader produces
+// and what the simulator and genome layout read. Plain data, no ODE.
+//
+// Frames and units (SI throughout):
+// - World: x forward, y up, z out of the sagittal plane; rotation is about z,
+//   counter-clockwise positive. The ground is the plane y = 0.
+// - Segment frame: origin at the segment's proximal end, +x along the segment
+//   towards its distal end, which is at (length_m, 0). For the trunk the
+//   proximal end is the rear (tail) end and the distal end the front.
+// - Joint angle = child segment angle - parent segment angle (rad).
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/core/typed_index.hpp"
+
+namespace strider {
+
+using Vec2 = Eigen::Vector2d;
+
+enum class Side { kNone, kLeft, kRight };
+enum class SegmentRole { kTrunk, kThigh, kShank, kFoot };
+
+// One value's provenance as the model file declares it (issue: a user must see
+// which numbers are guesses).
+struct ProvenanceItem {
+  std::string what;    // e.g. "segment thigh_left mass_kg"
+  std::string status;  // SOURCED, DERIVED or PLACEHOLDER
+  std::string note;    // source or rule
+};
+
+struct Segment {
+  std::string name;
+  SegmentRole role = SegmentRole::kTrunk;
+  Side side = Side::kNone;
+  double mass_kg = 0;
+  double inertia_kg_m2 = 0;  // about the centre of mass, pitch (z) axis
+  double length_m = 0;
+  Vec2 com_m = Vec2::Zero();  // centre of mass in the segment frame
+  // Initial state, computed by the compiler from the start pose and Froude
+  // rule (see docs/model-format.md): world centre of mass, angle, velocities.
+  Vec2 initial_com_m = Vec2::Zero();
+  double initial_angle_rad = 0;
+  Vec2 initial_velocity_m_s = Vec2::Zero();
+  double initial_angular_velocity_rad_s = 0;
+};
+
+struct Joint {
+  std::string name;
+  SegmentIndex parent;
+  SegmentIndex child;  // the joint is at the child's proximal end (0, 0)
+  Vec2 anchor_in_parent_m = Vec2::Zero();
+  double lo_rad = 0;
+  double hi_rad = 0;
+  double initial_angle_rad = 0;
+};
+
+struct Attachment {
+  SegmentIndex segment;
+  Vec2 point_m = Vec2::Zero();  // in the segment frame
+};
+
+struct WrapCylinder {
+  SegmentIndex segment;
+  Vec2 centre_m = Vec2::Zero();  // in the segment frame
+  double radius_m = 0;
+  // +1: the path runs counter-clockwise about +z from origin to insertion;
+  // -1: clockwise (the axis flipped). See physics-notes.md section 3.
+  int direction = +1;
+};
+
+struct Muscle {
+  std::string name;
+  std::string group;  // e.g. "knee_extensor"; the mirror has the same group
+  Side side = Side::kNone;
+  Attachment origin;
+  Attachment insertion;
+  std::optional<WrapCylinder> wrap;
+  double fmax_n = 0;            // isometric force F0 = PCSA x stress
+  double fibre_length_m = 0;    // also the parallel element's slack length
+  double tendon_length_m = 0;   // tendon slack length
+  double vmax_fibre_lengths_per_s = 0;
+  double serial_strain_at_fmax = 0;
+  double parallel_strain_at_fmax = 0;
+  double curvature_k = 0;       // Minetti-Alexander K
+  bool activation_kinetics = false;
+  MuscleIndex mirror;           // same group, other side
+};
+
+struct Contact {
+  std::string name;
+  SegmentIndex segment;
+  Vec2 point_m = Vec2::Zero();  // in the segment frame
+};
+
+struct WorldSettings {
+  double dt_s = 1e-4;
+  double erp = 0.2;
+  double cfm = 1e-10;
+  double gravity_m_s2 = 9.81;  // acts along -y
+  double time_limit_s = 3.0;
+  double contact_stiffness_n_m = 1e5;
+  double contact_damping_n_s_m = 1e3;
+  double friction = 1.0;
+};
+
+// Fall bounds: crossing any ends the run as a fall.
+struct FallBounds {
+  double min_trunk_com_height_m = 0;
+  double max_trunk_pitch_rad = 1.5;  // |trunk angle - initial trunk angle|
+};
+
+struct GenomeBounds {
+  double cycle_time_min_s = 0.4;
+  double cycle_time_max_s = 0.8;
+  double activation_min = 0.0;
+  double activation_max = 1.0;
+};
+
+struct StartConditions {
+  double froude = 1.5;             // trunk speed v = sqrt(froude g h)
+  Side support_side = Side::kLeft;  // the leg in stance at t = 0
+  double trunk_angle_rad = 0;
+};
+
+struct CompiledModel {
+  std::string name;
+  std::string source_file;
+  std::string content_hash;  // SHA-256 of the file's bytes, hex
+  std::string text;          // the model text, so a server can ship it
+  WorldSettings world;
+  FallBounds fall;
+  GenomeBounds genome;
+  StartConditions start;
+  std::vector<Segment> segments;
+  std::vector<Joint> joints;
+  std::vector<Muscle> muscles;   // genome order
+  std::vector<Contact> contacts;
+  std::vector<ProvenanceItem> provenance;
+  std::string generated_by;      // how the file was made, if declared
+
+  SegmentIndex trunk;
+  double total_mass_kg = 0;
+  double leg_length_m = 0;       // thigh + shank + foot of one leg (h)
+  double trunk_speed_m_s = 0;    // initial, from the Froude rule
+
+  const Segment& segment(SegmentIndex i) const { return segments[i.value]; }
+  const Muscle& muscle(MuscleIndex i) const { return muscles[i.value]; }
+};
+
+}  // namespace strider

@@ -1,0 +1,1 @@
+# strider_muscle: filled in by its owner

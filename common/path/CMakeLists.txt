@@ -1,0 +1,1 @@
+# strider_path: filled in by its owner

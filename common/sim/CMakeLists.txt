@@ -1,0 +1,1 @@
+# strider_sim: filled in by its owner

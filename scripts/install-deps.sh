@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs every dependency Strider needs on Debian 12 (run as root or with
+# sudo available). Safe to run again: apt-get skips what is installed.
+set -euo pipefail
+packages=(
+  g++ cmake make pkg-config
+  libode-dev libeigen3-dev libpugixml-dev libboost-dev libsqlite3-dev libssl-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev   # libFuzzer targets
+  iproute2                   # network-namespace tests
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -q
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

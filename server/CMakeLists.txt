@@ -1,0 +1,1 @@
+# GA server (issue 4)
