@@ -25,6 +25,23 @@ endif()
 if(STRIDER_WERROR)
   add_compile_options(-Werror)
 endif()
+# Fuzz builds (clang): everything instrumented for coverage and sanitizers;
+# only the fuzz_* executables link libFuzzer's main (see scripts/fuzz.sh).
+if(STRIDER_FUZZ)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# strider_fuzz_target(NAME SOURCES a.cpp ... LIBS lib ...): a libFuzzer
+# target, built only with STRIDER_FUZZ=ON. Seed corpus: tests/fuzz/corpus/NAME/.
+function(strider_fuzz_target name)
+  cmake_parse_arguments(FZ "" "" "SOURCES;LIBS" ${ARGN})
+  if(STRIDER_FUZZ)
+    add_executable(${name} ${FZ_SOURCES})
+    target_link_libraries(${name} PRIVATE ${FZ_LIBS})
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    set_property(GLOBAL APPEND PROPERTY STRIDER_FUZZ_TARGETS ${name})
+  endif()
+endfunction()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
@@ -38,12 +55,11 @@ find_package(Threads REQUIRED)
 include_directories(${PROJECT_SOURCE_DIR})
 
 add_subdirectory(common)
-add_subdirectory(cli)
 add_subdirectory(server)
 add_subdirectory(client)
+add_subdirectory(cli)  # last: links whichever libraries exist
 
-if(STRIDER_BENCH)
-  find_package(benchmark REQUIRED)
+if(STRIDER_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
 

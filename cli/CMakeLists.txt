@@ -1,1 +1,9 @@
-# strider command line
+# The `strider` executable: main + one cmd_*.cpp per subcommand (each
+# registers itself). Libraries a command needs are listed here.
+file(GLOB STRIDER_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(strider main.cpp command_registry.cpp ${STRIDER_CLI_COMMANDS})
+foreach(lib strider_core strider_model strider_genome strider_sim strider_builder strider_store strider_opt)
+  if(TARGET ${lib})
+    target_link_libraries(strider PRIVATE ${lib})
+  endif()
+endforeach()

@@ -1,1 +1,4 @@
-# simulator client (issue 4)
+# Simulator client (issue 4).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/client.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/client.cmake)
+endif()

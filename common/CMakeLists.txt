@@ -1,7 +1,6 @@
 # Libraries in dependency order: each layer links only the ones above it.
-add_subdirectory(core)
-add_subdirectory(muscle)
-add_subdirectory(path)
-add_subdirectory(model)
-add_subdirectory(genome)
-add_subdirectory(sim)
+foreach(dir core muscle path model genome sim builder protocol)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

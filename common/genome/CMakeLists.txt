@@ -1,1 +1,0 @@
-# strider_genome: filled in by its owner

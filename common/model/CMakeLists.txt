@@ -1,1 +1,0 @@
-# strider_model: filled in by its owner

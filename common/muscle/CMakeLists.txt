@@ -1,1 +1,0 @@
-# strider_muscle: filled in by its owner

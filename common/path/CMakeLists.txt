@@ -1,1 +1,0 @@
-# strider_path: filled in by its owner

@@ -1,1 +1,0 @@
-# strider_sim: filled in by its owner
