@@ -68,3 +68,15 @@ if(STRIDER_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+# fuzz_all builds every libFuzzer target; fuzz_targets.txt lists their paths
+# for scripts/fuzz.sh.
+if(STRIDER_FUZZ)
+  get_property(strider_fuzz_targets GLOBAL PROPERTY STRIDER_FUZZ_TARGETS)
+  add_custom_target(fuzz_all DEPENDS ${strider_fuzz_targets})
+  set(strider_fuzz_list "")
+  foreach(t ${strider_fuzz_targets})
+    string(APPEND strider_fuzz_list "${t} $<TARGET_FILE:${t}>\n")
+  endforeach()
+  file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/fuzz_targets.txt CONTENT "${strider_fuzz_list}")
+endif()
