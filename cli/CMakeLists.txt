@@ -7,3 +7,4 @@ foreach(lib strider_core strider_model strider_genome strider_sim strider_builde
     target_link_libraries(strider PRIVATE ${lib})
   endif()
 endforeach()
+install(TARGETS strider RUNTIME DESTINATION bin)

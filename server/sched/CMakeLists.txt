@@ -1,0 +1,2 @@
+add_library(strider_sched lease_table.cpp)
+target_link_libraries(strider_sched PUBLIC strider_core)
