@@ -1,0 +1,2 @@
+strider_test(test_path muscle_path_test.cpp)
+target_link_libraries(test_path PRIVATE strider_path strider_core)
