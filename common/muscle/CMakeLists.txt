@@ -1,0 +1,2 @@
+add_library(strider_muscle muscle_tendon.cpp)
+target_link_libraries(strider_muscle PUBLIC strider_core)

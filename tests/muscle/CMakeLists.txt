@@ -1,0 +1,2 @@
+strider_test(test_muscle muscle_tendon_test.cpp muscle_tendon_brute_force_test.cpp)
+target_link_libraries(test_muscle PRIVATE strider_muscle)
