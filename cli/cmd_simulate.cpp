@@ -1,0 +1,142 @@
+// strider simulate: one evaluation of a genome on a model, with the gait
+// metrics; optionally the stick-figure kinematics as CSV.
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "cli/command_registry.hpp"
+#include "cli/json_writer.hpp"
+#include "common/core/rng.hpp"
+#include "common/genome/genome_file.hpp"
+#include "common/genome/genome_layout.hpp"
+#include "common/model/model_loader.hpp"
+#include "common/sim/evaluation.hpp"
+
+namespace strider::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: strider simulate --model FILE (--genome FILE | --random-genome SEED)\n"
+    "                        [--json] [--kinematics FILE] [--dt SECONDS] [--no-early-stop]\n"
+    "  --genome FILE         whitespace-separated genes, '#' comments\n"
+    "  --random-genome SEED  every gene uniform within the model's bounds (seed: integer)\n"
+    "  --json                one JSON object on stdout\n"
+    "  --kinematics FILE     CSV of joint centres, contacts and trunk points every 10 ms\n"
+    "  --dt SECONDS          override the model's time step (convergence studies)\n"
+    "  --no-early-stop       simulate the whole time limit even after a fall\n";
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "strider simulate: %s\n", message.c_str());
+  return 2;
+}
+
+int run(const std::vector<std::string>& args) {
+  const ParsedArgs a = parse_args(
+      args, {{"--model", "--genome", "--random-genome", "--kinematics", "--dt"},
+             {"--json", "--help", "--no-early-stop"}});
+  if (a.has("--help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
+  if (!a.has("--model")) return fail(std::string("--model is required\n") + kUsage);
+  if (a.has("--genome") == a.has("--random-genome"))
+    return fail(std::string("give exactly one of --genome and --random-genome\n") + kUsage);
+
+  sim::EvaluationOptions options;
+  if (const auto dt = a.value("--dt")) {
+    char* end = nullptr;
+    options.dt_s = std::strtod(dt->c_str(), &end);
+    if (dt->empty() || *end != '\0' || !(options.dt_s > 0) || options.dt_s > 0.1)
+      return fail("--dt '" + *dt + "' is not a time step in (0, 0.1] s");
+  }
+  options.early_termination = !a.has("--no-early-stop");
+
+  const auto model = load_model_file(*a.value("--model"));
+  if (!model.ok()) {
+    std::fprintf(stderr, "%s\n", to_string(model.errors()).c_str());
+    return 1;
+  }
+  const genome::GenomeLayout layout(model.value());
+  genome::Genome genes;
+  std::string source;
+  if (const auto path = a.value("--genome")) {
+    auto g = genome::load_genome_file(*path);
+    if (!g.ok()) {
+      std::fprintf(stderr, "%s\n", to_string(g.errors()).c_str());
+      return 1;
+    }
+    genes = g.value();
+    source = *path;
+  } else {
+    const auto seed = parse_u64(*a.value("--random-genome"));
+    if (!seed) return fail("--random-genome '" + *a.value("--random-genome") +
+                           "' is not a seed (a non-negative integer below 2^64)");
+    Rng rng(*seed);
+    for (const auto& b : layout.all_bounds()) genes.push_back(rng.uniform(b.lo, b.hi));
+    source = "<random genome " + std::to_string(*seed) + ">";
+  }
+  const auto kin_path = a.value("--kinematics");
+  if (kin_path) options.kinematics_interval_s = 0.01;
+
+  const auto result = sim::evaluate(model.value(), genes, options, source);
+  if (!result.ok()) {
+    std::fprintf(stderr, "%s\n", to_string(result.errors()).c_str());
+    return 1;
+  }
+  const sim::EvaluationResult& r = result.value();
+  if (kin_path) {
+    std::ofstream out(*kin_path, std::ios::binary);
+    out << sim::kinematics_csv(r.kinematics);
+    out.close();
+    if (!out) return fail("cannot write kinematics file '" + *kin_path + "'");
+  }
+  if (a.has("--json")) {
+    JsonWriter j;
+    j.number("fitness", r.fitness);
+    j.boolean("fell", r.fell);
+    if (r.fell) j.number("fall_time", r.fall_time_s); else j.null("fall_time");
+    if (r.fell) j.string("fall_reason", r.fall_reason); else j.null("fall_reason");
+    j.number("distance_m", r.distance_m);
+    j.number("speed_m_s", r.speed_m_s);
+    j.number("cycle_time_s", r.cycle_time_s);
+    j.number("stride_length_m", r.stride_length_m);
+    j.number("leg_length_m", r.leg_length_m);
+    j.number("relative_stride", r.relative_stride);
+    j.number("froude", r.froude);
+    j.number("duty_factor", r.duty_factor);
+    j.number("metabolic_energy_j", r.metabolic_energy_j);
+    j.number("mechanical_energy_j", r.mechanical_energy_j);
+    j.integer("whole_cycles", static_cast<long long>(r.whole_cycles));
+    j.integer("steps", static_cast<long long>(r.steps));
+    j.number("simulated_time_s", r.duration_s);
+    j.string("model_hash", model->content_hash);
+    std::printf("%s\n", j.str().c_str());
+    return 0;
+  }
+  std::printf("model           %s (%s)\n", model->name.c_str(), model->content_hash.substr(0, 12).c_str());
+  std::printf("fitness         %.6g m\n", r.fitness);
+  if (r.fell)
+    std::printf("fell            yes, at t = %.4f s: %s\n", r.fall_time_s, r.fall_reason.c_str());
+  else
+    std::printf("fell            no\n");
+  std::printf("distance        %.6g m in %.4g s (%zu steps)\n", r.distance_m, r.duration_s, r.steps);
+  std::printf("speed           %.4g m/s over %zu whole cycles\n", r.speed_m_s, r.whole_cycles);
+  std::printf("cycle time      %.4g s\n", r.cycle_time_s);
+  std::printf("stride length   %.4g m\n", r.stride_length_m);
+  std::printf("leg length h    %.4g m\n", r.leg_length_m);
+  std::printf("l/h             %.4g\n", r.relative_stride);
+  std::printf("Froude u^2/gh   %.4g\n", r.froude);
+  std::printf("duty factor     %.4g\n", r.duty_factor);
+  std::printf("metabolic       %.6g J\n", r.metabolic_energy_j);
+  std::printf("mechanical      %.6g J\n", r.mechanical_energy_j);
+  return 0;
+}
+
+const bool kRegistered = register_command(
+    {"simulate", "simulate one genome on a model and print fitness and gait metrics", &run});
+
+}  // namespace
+}  // namespace strider::cli

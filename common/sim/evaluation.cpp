@@ -1,0 +1,212 @@
+#include "common/sim/evaluation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "common/genome/controller.hpp"
+#include "common/sim/sim_world.hpp"
+
+namespace strider::sim {
+namespace {
+
+std::string fmt(double v, const char* f = "%.4g") {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+struct Probe {
+  SegmentIndex segment;
+  Vec2 point = Vec2::Zero();
+};
+
+void record_frame(const SimWorld& world, const std::vector<Probe>& probes, KinematicsTrace& trace) {
+  KinematicsFrame f;
+  f.time_s = world.time_s();
+  f.values.reserve(2 * probes.size());
+  for (const Probe& p : probes) {
+    const Vec2 w = world.point_m(p.segment, p.point);
+    f.values.push_back(w.x());
+    f.values.push_back(w.y());
+  }
+  trace.frames.push_back(std::move(f));
+}
+
+}  // namespace
+
+Result<EvaluationResult> evaluate(const CompiledModel& model, const genome::Genome& genes,
+                                  const EvaluationOptions& options,
+                                  const std::string& genome_source) {
+  const genome::GenomeLayout layout(model);
+  if (Diagnostics d = layout.check(genes, genome_source); !d.empty()) return d;
+  const genome::Controller controller(model, genes);
+
+  SimWorld world(model, {options.dt_s, options.muscles_enabled});
+  const double dt = world.dt_s();
+  const double limit = options.time_limit_s > 0 ? options.time_limit_s : model.world.time_limit_s;
+  const auto total_steps = static_cast<std::size_t>(std::llround(limit / dt));
+  const SegmentIndex trunk = model.trunk;
+  const double x_start = world.com_m(trunk).x();
+  const double trunk_angle0 = world.angle_rad(trunk);
+
+  // Ends of the segments that must not touch the ground.
+  std::vector<Probe> forbidden;
+  for (std::size_t i = 0; i < model.segments.size(); ++i) {
+    const Segment& s = model.segments[i];
+    if (s.role == SegmentRole::kFoot) continue;
+    forbidden.push_back({SegmentIndex(i), Vec2::Zero()});
+    forbidden.push_back({SegmentIndex(i), Vec2(s.length_m, 0)});
+  }
+  // Feet and their contacts, for the duty factor.
+  std::vector<std::vector<ContactIndex>> feet;
+  for (std::size_t i = 0; i < model.segments.size(); ++i) {
+    if (model.segments[i].role != SegmentRole::kFoot) continue;
+    std::vector<ContactIndex> cs;
+    for (std::size_t c = 0; c < model.contacts.size(); ++c)
+      if (model.contacts[c].segment.value == i) cs.push_back(ContactIndex(c));
+    feet.push_back(std::move(cs));
+  }
+
+  EvaluationResult r;
+  std::vector<Probe> probes;
+  std::size_t frame_every = 0;
+  if (options.kinematics_interval_s > 0) {
+    for (const Joint& j : model.joints) {
+      probes.push_back({j.child, Vec2::Zero()});
+      r.kinematics.columns.push_back(j.name + "_x");
+      r.kinematics.columns.push_back(j.name + "_y");
+    }
+    for (const Contact& c : model.contacts) {
+      probes.push_back({c.segment, c.point_m});
+      r.kinematics.columns.push_back(c.name + "_x");
+      r.kinematics.columns.push_back(c.name + "_y");
+    }
+    const Segment& t = model.segment(trunk);
+    probes.push_back({trunk, t.com_m});
+    probes.push_back({trunk, Vec2(t.length_m, 0)});
+    probes.push_back({trunk, Vec2::Zero()});
+    for (const char* n : {"trunk_com", "trunk_front", "trunk_rear"}) {
+      r.kinematics.columns.push_back(std::string(n) + "_x");
+      r.kinematics.columns.push_back(std::string(n) + "_y");
+    }
+    frame_every = std::max<std::size_t>(1, static_cast<std::size_t>(
+                                               std::llround(options.kinematics_interval_s / dt)));
+    record_frame(world, probes, r.kinematics);
+  }
+
+  const double cycle = controller.cycle_time_s();
+  std::vector<double> excitation(model.muscles.size(), 0.0);
+  std::vector<double> loaded_s(feet.size(), 0.0), loaded_cycle_s(feet.size(), 0.0);
+  double x_prev = x_start, t_prev = 0;
+  double boundary_x = x_start, boundary_t = 0;
+  std::size_t cycles = 0;
+  double last_finite_x = x_start;
+  bool stopped_nan = false;
+
+  for (std::size_t n = 0; n < total_steps; ++n) {
+    const std::size_t period = controller.period(static_cast<double>(n) * dt);
+    for (std::size_t m = 0; m < excitation.size(); ++m) excitation[m] = controller.excitation(m, period);
+    const StepReport step = world.step(excitation);
+    r.metabolic_energy_j += step.metabolic_energy_j;
+    r.mechanical_energy_j += step.mechanical_energy_j;
+    for (std::size_t f = 0; f < feet.size(); ++f) {
+      bool loaded = false;
+      for (ContactIndex c : feet[f]) loaded = loaded || world.contact_active(c);
+      if (loaded) loaded_cycle_s[f] += dt;
+    }
+
+    const double t = world.time_s();
+    std::string reason;
+    const bool finite = world.state_finite();
+    if (!finite) {
+      reason = "non-finite body state";
+    } else {
+      const Vec2 com = world.com_m(trunk);
+      last_finite_x = com.x();
+      const double pitch = std::remainder(world.angle_rad(trunk) - trunk_angle0, 2 * std::numbers::pi);
+      r.max_out_of_plane_m = std::max(r.max_out_of_plane_m, world.out_of_plane_m());
+      r.max_tilt_rad = std::max(r.max_tilt_rad, world.tilt_rad());
+      // Whole cycle boundaries crossed in this step (x interpolated).
+      while (t >= static_cast<double>(cycles + 1) * cycle) {
+        const double tb = static_cast<double>(cycles + 1) * cycle;
+        const double a = (tb - t_prev) / (t - t_prev);
+        boundary_x = x_prev + a * (com.x() - x_prev);
+        boundary_t = tb;
+        ++cycles;
+        for (std::size_t f = 0; f < feet.size(); ++f) {
+          loaded_s[f] += loaded_cycle_s[f];
+          loaded_cycle_s[f] = 0;
+        }
+      }
+      x_prev = com.x();
+      t_prev = t;
+      if (step.solver_trouble) {
+        reason = "solver trouble: " + step.solver_message;
+      } else if (com.y() < model.fall.min_trunk_com_height_m) {
+        reason = "trunk centre of mass at height " + fmt(com.y()) + " m, below the bound " +
+                 fmt(model.fall.min_trunk_com_height_m) + " m";
+      } else if (std::fabs(pitch) > model.fall.max_trunk_pitch_rad) {
+        reason = "trunk pitched " + fmt(pitch, "%.3f") + " rad from its start angle, beyond the bound " +
+                 fmt(model.fall.max_trunk_pitch_rad) + " rad";
+      } else {
+        for (const Probe& p : forbidden) {
+          if (world.point_m(p.segment, p.point).y() < 0) {
+            reason = "segment " + model.segment(p.segment).name + " touched the ground";
+            break;
+          }
+        }
+      }
+    }
+    if (frame_every && (world.steps() % frame_every == 0) && finite)
+      record_frame(world, probes, r.kinematics);
+    if (!reason.empty() && !r.fell) {
+      r.fell = true;
+      r.fall_time_s = t;
+      r.fall_reason = reason;
+    }
+    if (!finite) {
+      stopped_nan = true;
+      break;
+    }
+    if (r.fell && options.early_termination) break;
+  }
+  if (frame_every && !stopped_nan && world.steps() % frame_every != 0)
+    record_frame(world, probes, r.kinematics);
+
+  r.steps = world.steps();
+  r.duration_s = world.time_s();
+  r.distance_m = (stopped_nan ? last_finite_x : world.com_m(trunk).x()) - x_start;
+  r.fitness = r.distance_m;
+  r.whole_cycles = cycles;
+  r.cycle_time_s = cycle;
+  r.leg_length_m = model.leg_length_m;
+  const double span_t = cycles > 0 ? boundary_t : r.duration_s;
+  const double span_x = cycles > 0 ? boundary_x - x_start : r.distance_m;
+  r.speed_m_s = span_t > 0 ? span_x / span_t : 0;
+  r.stride_length_m = r.speed_m_s * cycle;
+  r.relative_stride = r.leg_length_m > 0 ? r.stride_length_m / r.leg_length_m : 0;
+  const double g = model.world.gravity_m_s2;
+  r.froude = (g > 0 && r.leg_length_m > 0) ? r.speed_m_s * r.speed_m_s / (g * r.leg_length_m) : 0;
+  if (!feet.empty() && span_t > 0) {
+    double sum = 0;
+    for (std::size_t f = 0; f < feet.size(); ++f)
+      sum += (cycles > 0 ? loaded_s[f] : loaded_cycle_s[f]) / span_t;
+    r.duty_factor = sum / static_cast<double>(feet.size());
+  }
+  return r;
+}
+
+std::string kinematics_csv(const KinematicsTrace& trace) {
+  std::string out = "time_s";
+  for (const auto& c : trace.columns) out += "," + c;
+  out += '\n';
+  for (const auto& f : trace.frames) {
+    out += genome::format_number(f.time_s);
+    for (double v : f.values) out += "," + genome::format_number(v);
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace strider::sim

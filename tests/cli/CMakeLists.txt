@@ -1,0 +1,4 @@
+strider_test(test_cli cli_simulate_test.cpp)
+add_dependencies(test_cli strider)
+target_compile_definitions(test_cli PRIVATE STRIDER_BIN="$<TARGET_FILE:strider>"
+                           STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

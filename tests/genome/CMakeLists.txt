@@ -1,0 +1,2 @@
+strider_test(test_genome genome_layout_test.cpp controller_test.cpp genome_file_test.cpp)
+target_link_libraries(test_genome PRIVATE strider_genome)
