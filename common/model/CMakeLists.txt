@@ -1,0 +1,16 @@
+# strider_model: XML model file -> immutable CompiledModel (no ODE).
+add_library(strider_model
+  source_lines.cpp
+  element_reader.cpp
+  model_loader.cpp
+  model_structure.cpp
+  start_state.cpp)
+target_link_libraries(strider_model PUBLIC strider_core Eigen3::Eigen PRIVATE pugixml::pugixml)
+
+# The fuzz target is declared here, not in tests/model, because fuzz builds
+# configure with STRIDER_TESTS=OFF (tests/ is then not added).
+if(EXISTS ${PROJECT_SOURCE_DIR}/tests/model/fuzz_model_loader.cpp)
+  strider_fuzz_target(fuzz_model_loader
+    SOURCES ${PROJECT_SOURCE_DIR}/tests/model/fuzz_model_loader.cpp
+    LIBS strider_model)
+endif()

@@ -1,0 +1,2 @@
+<strider_model format_version="1"
+  <world

@@ -1,0 +1,1 @@
+<strider_model format_version="2" name="future"/>
