@@ -1,0 +1,317 @@
+#include "server/opt/genetic_algorithm.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <numeric>
+
+#include "server/opt/byte_codec.hpp"
+#include "server/opt/ga_operators.hpp"
+
+namespace strider::opt {
+namespace {
+
+constexpr std::string_view kMagic = "STROPT1";  // + NUL; then type tag
+constexpr std::uint32_t kGaVersion = 1;
+
+std::string num(double v) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+Diagnostic ga_error(std::string element, std::string message) {
+  return Diagnostic{"ga", 0, std::move(element), "", std::move(message)};
+}
+
+std::string where(int generation, int index) {
+  return "generation " + std::to_string(generation) + " individual " + std::to_string(index);
+}
+
+// (fitness desc, generation asc, index asc): a total order, so "best" never
+// depends on arrival order.
+bool better(double f, int gen, int idx, const BestIndividual& b) {
+  if (f != b.fitness) return f > b.fitness;
+  if (gen != b.generation) return gen < b.generation;
+  return idx < b.index;
+}
+
+Diagnostics check_bounds(const std::vector<GeneBound>& bounds) {
+  Diagnostics d;
+  if (bounds.empty()) d.push_back(ga_error("bounds", "at least one gene is needed"));
+  for (std::size_t i = 0; i < bounds.size(); ++i)
+    if (!(std::isfinite(bounds[i].lo) && std::isfinite(bounds[i].hi) && bounds[i].lo < bounds[i].hi))
+      d.push_back(ga_error("gene " + std::to_string(i),
+                           "bounds must be finite with lo < hi, got [" + num(bounds[i].lo) + ", " + num(bounds[i].hi) + "]"));
+  return d;
+}
+
+bool inside(const std::vector<double>& genes, const std::vector<GeneBound>& bounds) {
+  if (genes.size() != bounds.size()) return false;
+  for (std::size_t i = 0; i < genes.size(); ++i)
+    if (!(genes[i] >= bounds[i].lo && genes[i] <= bounds[i].hi)) return false;  // also rejects NaN
+  return true;
+}
+
+}  // namespace
+
+GeneticAlgorithm::GeneticAlgorithm(GaParams params, std::vector<GeneBound> bounds, std::uint64_t seed)
+    : params_(std::move(params)), bounds_(std::move(bounds)), seed_(seed), rng_(seed) {}
+
+Result<GeneticAlgorithm> GeneticAlgorithm::create(const GaParams& params, std::vector<GeneBound> bounds,
+                                                  std::uint64_t seed,
+                                                  const std::vector<std::vector<double>>& initial) {
+  Diagnostics d = params.validate();
+  Diagnostics b = check_bounds(bounds);
+  d.insert(d.end(), b.begin(), b.end());
+  for (std::size_t i = 0; i < initial.size() && b.empty(); ++i) {
+    if (initial[i].size() != bounds.size())
+      d.push_back(ga_error("initial genome " + std::to_string(i), "has " + std::to_string(initial[i].size()) +
+                                                                      " genes, expected " + std::to_string(bounds.size())));
+    else if (!inside(initial[i], bounds))
+      d.push_back(ga_error("initial genome " + std::to_string(i), "has a gene outside its bounds"));
+  }
+  if (!d.empty()) return d;
+  GeneticAlgorithm ga(params, std::move(bounds), seed);
+  const auto n = static_cast<std::size_t>(params.population_size);
+  ga.population_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Candidate& c = ga.population_[i];
+    c.index = static_cast<int>(i);
+    if (i < initial.size()) {
+      c.genes = initial[i];
+    } else {
+      c.genes.resize(ga.bounds_.size());
+      for (std::size_t g = 0; g < ga.bounds_.size(); ++g) c.genes[g] = ga.rng_.uniform(ga.bounds_[g].lo, ga.bounds_[g].hi);
+    }
+  }
+  return ga;
+}
+
+std::vector<int> GeneticAlgorithm::pending() const {
+  std::vector<int> out;
+  for (const auto& c : population_)
+    if (!c.fitness) out.push_back(c.index);
+  return out;
+}
+
+Result<TellOutcome> GeneticAlgorithm::tell(int index, double fitness) {
+  if (index < 0 || index >= static_cast<int>(population_.size()))
+    return Result<TellOutcome>::failure(ga_error(where(generation_, index), "index out of range (population " +
+                                                                               std::to_string(population_.size()) + ")"));
+  if (!std::isfinite(fitness))
+    return Result<TellOutcome>::failure(
+        ga_error(where(generation_, index),
+                 "fitness " + num(fitness) + " is not finite; score a failed evaluation with a finite penalty"));
+  Candidate& c = population_[static_cast<std::size_t>(index)];
+  if (c.fitness) {
+    if (*c.fitness == fitness) return TellOutcome::duplicate;
+    return Result<TellOutcome>::failure(ga_error(
+        where(generation_, index), "already has fitness " + num(*c.fitness) + "; refusing a different value " + num(fitness)));
+  }
+  c.fitness = fitness;
+  ++evaluations_;
+  on_fitness(index, fitness);
+  return TellOutcome::recorded;
+}
+
+void GeneticAlgorithm::on_fitness(int index, double fitness) {
+  ++told_;
+  if (!best_ || better(fitness, generation_, index, *best_))
+    best_ = BestIndividual{generation_, index, fitness, population_[static_cast<std::size_t>(index)].genes};
+  if (generation_complete()) best_history_.push_back(best_->fitness);
+}
+
+std::optional<GenerationSummary> GeneticAlgorithm::summary() const {
+  if (!generation_complete()) return std::nullopt;
+  GenerationSummary s{generation_, population_[0].fitness.value(), 0.0};
+  double sum = 0.0;  // summed in index order: same bits whatever the tell order
+  for (const auto& c : population_) {
+    s.best_fitness = std::max(s.best_fitness, *c.fitness);
+    sum += *c.fitness;
+  }
+  s.mean_fitness = sum / static_cast<double>(population_.size());
+  return s;
+}
+
+bool GeneticAlgorithm::stalled() const {
+  const auto n = static_cast<std::size_t>(params_.stall_generations);
+  if (n == 0 || best_history_.size() <= n) return false;
+  const double now = best_history_.back();
+  const double then = best_history_[best_history_.size() - 1 - n];
+  return now - then <= params_.stall_fraction * std::abs(then);
+}
+
+bool GeneticAlgorithm::done() const {
+  return generation_complete() && (generation_ + 1 >= params_.max_generations || stalled());
+}
+
+Result<int> GeneticAlgorithm::advance() {
+  if (!generation_complete())
+    return Result<int>::failure(ga_error("generation " + std::to_string(generation_),
+                                         std::to_string(population_.size() - static_cast<std::size_t>(told_)) +
+                                             " individuals still have no fitness"));
+  if (done()) return Result<int>::failure(ga_error("generation " + std::to_string(generation_), "the run is done"));
+  const std::size_t n = population_.size();
+  std::vector<double> fitness(n);
+  for (std::size_t i = 0; i < n; ++i) fitness[i] = *population_[i].fitness;
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return fitness[a] > fitness[b]; });
+
+  std::vector<Candidate> next;
+  next.reserve(n);
+  for (int e = 0; e < params_.elite_count; ++e) {
+    const Candidate& src = population_[order[static_cast<std::size_t>(e)]];
+    next.push_back(Candidate{e, src.genes, src.fitness});
+  }
+  while (next.size() < n) {
+    std::vector<double> a = population_[tournament_select(fitness, params_.tournament_size, rng_)].genes;
+    std::vector<double> b = population_[tournament_select(fitness, params_.tournament_size, rng_)].genes;
+    if (rng_.uniform01() < params_.crossover_probability) {
+      if (params_.crossover == CrossoverKind::uniform) uniform_crossover(a, b, rng_);
+      else blend_crossover(a, b, params_.blend_alpha, bounds_, params_.boundary, rng_);
+    }
+    gaussian_mutate(a, bounds_, params_.mutation_probability, params_.mutation_sigma_fraction, params_.boundary, rng_);
+    gaussian_mutate(b, bounds_, params_.mutation_probability, params_.mutation_sigma_fraction, params_.boundary, rng_);
+    next.push_back(Candidate{static_cast<int>(next.size()), std::move(a), std::nullopt});
+    if (next.size() < n) next.push_back(Candidate{static_cast<int>(next.size()), std::move(b), std::nullopt});
+  }
+  population_ = std::move(next);
+  ++generation_;
+  told_ = 0;
+  for (const auto& c : population_)
+    if (c.fitness) ++told_;  // elites; best_ already covers them
+  if (generation_complete()) best_history_.push_back(best_->fitness);
+  return generation_;
+}
+
+// Layout: "STROPT1\0", str "ga", u32 version, str params text, u64 seed,
+// u32 genes, genes x (f64 lo, f64 hi), 4 x u64 rng, u8 has_spare, f64 spare,
+// u32 generation, u32 population, population x (genes x f64, u8 told,
+// f64 fitness), u8 has_best [u32 gen, u32 index, f64 fitness, genes x f64],
+// u32 history, history x f64, u64 evaluations. Nothing may follow.
+std::vector<std::uint8_t> GeneticAlgorithm::save_state() const {
+  ByteWriter w;
+  w.raw(kMagic);
+  w.u8(0);
+  w.str(kind());
+  w.u32(kGaVersion);
+  w.str(params_.to_text());
+  w.u64(seed_);
+  w.u32(static_cast<std::uint32_t>(bounds_.size()));
+  for (const auto& b : bounds_) {
+    w.f64(b.lo);
+    w.f64(b.hi);
+  }
+  for (std::uint64_t word : rng_.state()) w.u64(word);
+  w.u8(rng_.has_spare_normal() ? 1 : 0);
+  w.f64(rng_.spare_normal());
+  w.u32(static_cast<std::uint32_t>(generation_));
+  w.u32(static_cast<std::uint32_t>(population_.size()));
+  for (const auto& c : population_) {
+    for (double g : c.genes) w.f64(g);
+    w.u8(c.fitness ? 1 : 0);
+    w.f64(c.fitness.value_or(0.0));
+  }
+  w.u8(best_ ? 1 : 0);
+  if (best_) {
+    w.u32(static_cast<std::uint32_t>(best_->generation));
+    w.u32(static_cast<std::uint32_t>(best_->index));
+    w.f64(best_->fitness);
+    for (double g : best_->genes) w.f64(g);
+  }
+  w.u32(static_cast<std::uint32_t>(best_history_.size()));
+  for (double h : best_history_) w.f64(h);
+  w.u64(static_cast<std::uint64_t>(evaluations_));
+  return w.take();
+}
+
+Result<GeneticAlgorithm> GeneticAlgorithm::restore(std::span<const std::uint8_t> bytes) {
+  ByteReader r(bytes);
+  auto fail = [&](const std::string& what) {
+    return Result<GeneticAlgorithm>::failure(
+        Diagnostic{"ga state", 0, "byte " + std::to_string(r.position()), "", what});
+  };
+  std::string magic, tag, params_text;
+  std::uint8_t nul = 1;
+  if (!r.raw(kMagic.size(), magic) || magic != kMagic || !r.u8(nul) || nul != 0)
+    return fail("not a saved optimiser state (bad magic)");
+  if (!r.str(tag, 16) || tag != "ga") return fail("optimiser type is '" + tag + "', expected 'ga'");
+  std::uint32_t version = 0;
+  if (!r.u32(version) || version != kGaVersion) return fail("unsupported GA state version " + std::to_string(version));
+  if (!r.str(params_text, 1 << 16)) return fail("truncated in the parameters");
+  Result<GaParams> params = GaParams::from_text(params_text, "ga state params");
+  if (!params) return params.errors();
+  std::uint64_t seed = 0;
+  std::uint32_t n_genes = 0;
+  if (!r.u64(seed) || !r.u32(n_genes)) return fail("truncated in the header");
+  if (n_genes == 0 || n_genes > 100000) return fail("implausible gene count " + std::to_string(n_genes));
+  std::vector<GeneBound> bounds(n_genes);
+  for (auto& b : bounds)
+    if (!r.f64(b.lo) || !r.f64(b.hi)) return fail("truncated in the bounds");
+  if (Diagnostics d = check_bounds(bounds); !d.empty()) return d;
+
+  GeneticAlgorithm ga(params.value(), std::move(bounds), seed);
+  Rng::State s{};
+  for (auto& word : s)
+    if (!r.u64(word)) return fail("truncated in the random state");
+  std::uint8_t has_spare = 0;
+  double spare = 0.0;
+  if (!r.u8(has_spare) || !r.f64(spare)) return fail("truncated in the random state");
+  ga.rng_ = Rng::from_state(s);
+  ga.rng_.set_spare_normal(has_spare != 0, spare);
+
+  std::uint32_t generation = 0, pop = 0;
+  if (!r.u32(generation) || !r.u32(pop)) return fail("truncated before the population");
+  if (generation >= static_cast<std::uint32_t>(ga.params_.max_generations))
+    return fail("generation " + std::to_string(generation) + " is past max_generations");
+  if (pop != static_cast<std::uint32_t>(ga.params_.population_size))
+    return fail("population has " + std::to_string(pop) + " individuals, parameters say " +
+                std::to_string(ga.params_.population_size));
+  ga.generation_ = static_cast<int>(generation);
+  ga.population_.resize(pop);
+  for (std::uint32_t i = 0; i < pop; ++i) {
+    Candidate& c = ga.population_[i];
+    c.index = static_cast<int>(i);
+    c.genes.resize(n_genes);
+    for (double& g : c.genes)
+      if (!r.f64(g)) return fail("truncated in individual " + std::to_string(i));
+    std::uint8_t told = 0;
+    double f = 0.0;
+    if (!r.u8(told) || !r.f64(f)) return fail("truncated in individual " + std::to_string(i));
+    if (!inside(c.genes, ga.bounds_)) return fail("individual " + std::to_string(i) + " has a gene outside its bounds");
+    if (told) {
+      if (!std::isfinite(f)) return fail("individual " + std::to_string(i) + " has a non-finite fitness");
+      c.fitness = f;
+      ++ga.told_;
+    }
+  }
+  std::uint8_t has_best = 0;
+  if (!r.u8(has_best)) return fail("truncated before the best individual");
+  if (has_best) {
+    BestIndividual b;
+    std::uint32_t bg = 0, bi = 0;
+    if (!r.u32(bg) || !r.u32(bi) || !r.f64(b.fitness)) return fail("truncated in the best individual");
+    b.generation = static_cast<int>(bg);
+    b.index = static_cast<int>(bi);
+    b.genes.resize(n_genes);
+    for (double& g : b.genes)
+      if (!r.f64(g)) return fail("truncated in the best individual");
+    if (!std::isfinite(b.fitness) || !inside(b.genes, ga.bounds_)) return fail("the best individual is invalid");
+    ga.best_ = std::move(b);
+  }
+  std::uint32_t n_hist = 0;
+  if (!r.u32(n_hist) || n_hist > generation + 1) return fail("invalid best-fitness history length");
+  ga.best_history_.resize(n_hist);
+  for (double& h : ga.best_history_)
+    if (!r.f64(h)) return fail("truncated in the best-fitness history");
+  std::uint64_t evals = 0;
+  if (!r.u64(evals)) return fail("truncated at the evaluation count");
+  ga.evaluations_ = static_cast<std::int64_t>(evals);
+  if (r.remaining() != 0) return fail(std::to_string(r.remaining()) + " unexpected bytes after the state");
+  if (ga.told_ > 0 && !ga.best_) return fail("individuals have fitness but there is no best individual");
+  return ga;
+}
+
+}  // namespace strider::opt

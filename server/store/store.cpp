@@ -1,0 +1,422 @@
+#include "server/store/store.hpp"
+
+#include <cmath>
+
+#include "server/store/genome_blob.hpp"
+#include "server/store/migrations.hpp"
+
+namespace strider::store {
+namespace {
+
+Diagnostic store_error(std::string element, std::string message) {
+  return Diagnostic{"store", 0, std::move(element), "", std::move(message)};
+}
+
+std::string individual_name(std::int64_t run, int generation, int index) {
+  return "run " + std::to_string(run) + " generation " + std::to_string(generation) + " individual " +
+         std::to_string(index);
+}
+
+// Runs a cached statement with bindings to completion.
+template <class Bind>
+Status exec_bound(SqliteDb& db, const std::string& sql, Bind&& bind) {
+  auto st = db.cached(sql);
+  if (!st.ok()) return st.errors();
+  bind(*st.value());
+  return st.value()->run();
+}
+
+Status insert_generation(SqliteDb& db, std::int64_t run, const opt::Optimizer& optimizer, std::int64_t now_ms) {
+  if (Status s = exec_bound(db, "INSERT INTO generations (run, idx, started_ms) VALUES (?, ?, ?)",
+                            [&](SqliteStatement& st) { st.bind(1, run).bind(2, optimizer.generation()).bind(3, now_ms); });
+      !s.ok())
+    return s;
+  auto st = db.cached(
+      "INSERT INTO individuals (run, generation, idx, genome, carried, status, fitness) VALUES (?, ?, ?, ?, ?, ?, ?)");
+  if (!st.ok()) return st.errors();
+  for (const opt::Candidate& c : optimizer.ask()) {
+    st.value()->bind(1, run).bind(2, optimizer.generation()).bind(3, c.index).bind_blob(4, encode_genome(c.genes));
+    st.value()->bind(5, c.fitness ? 1 : 0).bind(6, std::string_view(c.fitness ? "done" : "pending")).bind(7, c.fitness);
+    if (Status s = st.value()->run(); !s.ok()) return s;
+  }
+  return Ok{};
+}
+
+Status complete_generation(SqliteDb& db, std::int64_t run, const opt::GenerationSummary& s, std::int64_t now_ms) {
+  return exec_bound(db,
+                    "UPDATE generations SET best_fitness = ?, mean_fitness = ?, completed_ms = ? WHERE run = ? AND idx = ?",
+                    [&](SqliteStatement& st) {
+                      st.bind(1, s.best_fitness).bind(2, s.mean_fitness).bind(3, now_ms).bind(4, run).bind(5, s.generation);
+                    });
+}
+
+// A request refused before it reached the writer.
+std::future<WriteResult> ready(WriteResult r, const Writer::Completion& done) {
+  if (done) done(r);
+  std::promise<WriteResult> p;
+  p.set_value(std::move(r));
+  return p.get_future();
+}
+
+WriteResult changes_or(SqliteDb& db, Status s) {
+  if (!s.ok()) return s.errors();
+  return static_cast<std::int64_t>(db.changes());
+}
+
+}  // namespace
+
+std::string_view to_string(RunState state) {
+  switch (state) {
+    case RunState::pending: return "pending";
+    case RunState::running: return "running";
+    case RunState::paused: return "paused";
+    case RunState::done: return "done";
+    case RunState::cancelled: return "cancelled";
+  }
+  return "pending";
+}
+
+std::optional<RunState> parse_run_state(std::string_view text) {
+  for (RunState s : {RunState::pending, RunState::running, RunState::paused, RunState::done, RunState::cancelled})
+    if (to_string(s) == text) return s;
+  return std::nullopt;
+}
+
+Result<std::unique_ptr<Store>> Store::open(const std::string& path, StoreOptions options) {
+  auto db = SqliteDb::open(path, true, options.durability, false);
+  if (!db.ok()) return db.errors();
+  const std::int64_t now = options.clock_ms();
+  if (auto v = apply_migrations(db.value(), now); !v.ok()) return v.errors();
+
+  // Recovery before anyone can lease: whatever was out when the previous
+  // server died is re-issuable. Its results, if they arrive, are still
+  // accepted (record_result accepts pending individuals).
+  std::unique_ptr<Store> store(new Store());
+  store->path_ = path;
+  store->options_ = std::move(options);
+  SqliteDb& w = db.value();
+  Status s = w.exec("BEGIN IMMEDIATE");
+  if (s.ok()) s = w.exec("UPDATE individuals SET status = 'pending', lease = NULL WHERE status = 'leased'");
+  store->recovery_.individuals_reissued = w.changes();
+  if (s.ok()) s = w.exec("UPDATE leases SET state = 'expired' WHERE state = 'outstanding'");
+  store->recovery_.leases_expired = w.changes();
+  if (s.ok()) s = w.exec("COMMIT");
+  if (!s.ok()) {
+    (void)w.exec("ROLLBACK");
+    return s.errors();
+  }
+  store->writer_ = std::make_unique<Writer>(std::move(db).value(), store->options_.max_batch);
+  auto reader = StoreReader::open(path);
+  if (!reader.ok()) return reader.errors();
+  store->reader_ = std::move(reader).value();
+  return store;
+}
+
+Store::~Store() = default;
+
+std::future<WriteResult> Store::put_model(std::string hash, std::string name, std::string xml, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  return writer_->submit(
+      [hash = std::move(hash), name = std::move(name), xml = std::move(xml), now](SqliteDb& db) {
+        return changes_or(db, exec_bound(db, "INSERT OR IGNORE INTO models (hash, name, xml, created_ms) VALUES (?, ?, ?, ?)",
+                                         [&](SqliteStatement& st) { st.bind(1, hash).bind(2, name).bind(3, xml).bind(4, now); }));
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::create_run(const RunInfo& info, const opt::Optimizer& optimizer, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  // Snapshot on the caller's thread: the optimiser may change once we return.
+  struct Snapshot {
+    RunInfo info;
+    std::string kind;
+    std::vector<std::uint8_t> state;
+    std::unique_ptr<opt::Optimizer> copy;
+  };
+  auto snap = std::make_shared<Snapshot>();
+  snap->info = info;
+  snap->kind = std::string(optimizer.kind());
+  snap->state = optimizer.save_state();
+  auto copy = opt::Optimizer::restore(snap->state);
+  if (!copy.ok() || optimizer.generation() != 0)
+    return ready(copy.ok() ? WriteResult::failure(store_error("run '" + info.name + "'", "optimiser is not at generation 0"))
+                           : WriteResult(copy.errors()),
+                 done);
+  snap->copy = std::move(copy).value();
+  return writer_->submit(
+      [snap, now](SqliteDb& db) -> WriteResult {
+        const RunInfo& r = snap->info;
+        Status s = exec_bound(
+            db,
+            "INSERT INTO runs (name, model_hash, objective, state, seed, ga_params, optimiser_kind, optimiser_state, "
+            "generation, parent_run, created_ms, updated_ms) VALUES (?, ?, ?, ?, ?, ?, ?, ?, 0, ?, ?, ?)",
+            [&](SqliteStatement& st) {
+              st.bind(1, r.name);
+              if (r.model_hash) st.bind(2, *r.model_hash); else st.bind_null(2);
+              if (r.objective) st.bind(3, *r.objective); else st.bind_null(3);
+              st.bind(4, to_string(r.state)).bind(5, static_cast<std::int64_t>(r.seed)).bind(6, r.ga_params);
+              st.bind(7, snap->kind).bind_blob(8, snap->state).bind(9, r.parent_run).bind(10, now).bind(11, now);
+            });
+        if (!s.ok()) return s.errors();
+        const std::int64_t run = db.last_insert_rowid();
+        if (Status g = insert_generation(db, run, *snap->copy, now); !g.ok()) return g.errors();
+        return run;
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::record_result(const EvaluationResult& result, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  return writer_->submit(
+      [r = result, now](SqliteDb& db) -> WriteResult {
+        const std::string who = individual_name(r.run, r.generation, r.index);
+        if (!std::isfinite(r.fitness)) return WriteResult::failure(store_error(who, "fitness is not finite"));
+        const EvaluationMetrics& m = r.metrics;
+        Status s = exec_bound(
+            db,
+            "UPDATE individuals SET status = 'done', lease = NULL, fitness = ?, fell = ?, fall_time_s = ?, "
+            "distance_m = ?, speed_m_s = ?, cycle_time_s = ?, stride_length_m = ?, metabolic_energy_j = ?, "
+            "mechanical_energy_j = ?, evaluated_by = ?, evaluated_ms = ? "
+            "WHERE run = ? AND generation = ? AND idx = ? AND status IN ('pending', 'leased')",
+            [&](SqliteStatement& st) {
+              st.bind(1, r.fitness);
+              if (m.fell) st.bind(2, *m.fell ? 1 : 0); else st.bind_null(2);
+              st.bind(3, m.fall_time_s).bind(4, m.distance_m).bind(5, m.speed_m_s).bind(6, m.cycle_time_s);
+              st.bind(7, m.stride_length_m).bind(8, m.metabolic_energy_j).bind(9, m.mechanical_energy_j);
+              st.bind(10, r.client).bind(11, now).bind(12, r.run).bind(13, r.generation).bind(14, r.index);
+            });
+        if (!s.ok()) return s.errors();
+        if (db.changes() == 0) {
+          auto st = db.cached("SELECT count(*) FROM individuals WHERE run = ? AND generation = ? AND idx = ?");
+          if (!st.ok()) return st.errors();
+          auto row = st.value()->bind(1, r.run).bind(2, r.generation).bind(3, r.index).step();
+          if (!row.ok()) return row.errors();
+          const bool exists = st.value()->column_int64(0) > 0;
+          st.value()->reset();
+          if (!exists) return WriteResult::failure(store_error(who, "no such individual"));
+          return std::int64_t{0};
+        }
+        // Counters kept in the runs row so status never counts 10^7 rows.
+        // Best ties go to the earlier generation, then the lower index.
+        s = exec_bound(db,
+                       "UPDATE runs SET evaluations = evaluations + 1, updated_ms = ?1, "
+                       "best_generation = CASE WHEN best_fitness IS NULL OR ?2 > best_fitness OR (?2 = best_fitness AND "
+                       "(?3 < best_generation OR (?3 = best_generation AND ?4 < best_index))) THEN ?3 ELSE best_generation END, "
+                       "best_index = CASE WHEN best_fitness IS NULL OR ?2 > best_fitness OR (?2 = best_fitness AND "
+                       "(?3 < best_generation OR (?3 = best_generation AND ?4 < best_index))) THEN ?4 ELSE best_index END, "
+                       "best_fitness = CASE WHEN best_fitness IS NULL OR ?2 > best_fitness THEN ?2 ELSE best_fitness END "
+                       "WHERE id = ?5",
+                       [&](SqliteStatement& st) {
+                         st.bind(1, now).bind(2, r.fitness).bind(3, r.generation).bind(4, r.index).bind(5, r.run);
+                       });
+        if (!s.ok()) return s.errors();
+        return std::int64_t{1};
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::advance_generation(std::int64_t run, const opt::GenerationSummary& completed,
+                                                   const opt::Optimizer& optimizer, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  auto state = optimizer.save_state();
+  auto restored = opt::Optimizer::restore(state);
+  if (!restored.ok()) return ready(WriteResult(restored.errors()), done);
+  std::shared_ptr<opt::Optimizer> copy = std::move(restored).value();
+  return writer_->submit(
+      [run, completed, state = std::move(state), copy, now](SqliteDb& db) -> WriteResult {
+        const std::string who = "run " + std::to_string(run);
+        if (copy->generation() != completed.generation + 1)
+          return WriteResult::failure(store_error(who, "optimiser is at generation " + std::to_string(copy->generation()) +
+                                                           ", expected " + std::to_string(completed.generation + 1)));
+        // The guard on generation makes a retried advance a no-op.
+        Status s = exec_bound(db,
+                              "UPDATE runs SET generation = ?, optimiser_state = ?, updated_ms = ? "
+                              "WHERE id = ? AND generation = ?",
+                              [&](SqliteStatement& st) {
+                                st.bind(1, copy->generation()).bind_blob(2, state).bind(3, now).bind(4, run);
+                                st.bind(5, completed.generation);
+                              });
+        if (!s.ok()) return s.errors();
+        if (db.changes() == 0) {
+          auto st = db.cached("SELECT generation FROM runs WHERE id = ?");
+          if (!st.ok()) return st.errors();
+          auto row = st.value()->bind(1, run).step();
+          if (!row.ok()) return row.errors();
+          const bool already = row.value() && st.value()->column_int64(0) == copy->generation();
+          const bool exists = row.value();
+          st.value()->reset();
+          if (already) return std::int64_t{0};
+          return WriteResult::failure(
+              store_error(who, exists ? "is not at generation " + std::to_string(completed.generation) : "no such run"));
+        }
+        if (Status c = complete_generation(db, run, completed, now); !c.ok()) return c.errors();
+        if (Status g = insert_generation(db, run, *copy, now); !g.ok()) return g.errors();
+        return std::int64_t{1};
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::finish_run(std::int64_t run, const opt::GenerationSummary& completed,
+                                           const opt::Optimizer& optimizer, RunState state, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  return writer_->submit(
+      [run, completed, blob = optimizer.save_state(), state, now](SqliteDb& db) -> WriteResult {
+        if (Status c = complete_generation(db, run, completed, now); !c.ok()) return c.errors();
+        return changes_or(db, exec_bound(db, "UPDATE runs SET state = ?, optimiser_state = ?, updated_ms = ? WHERE id = ?",
+                                         [&](SqliteStatement& st) {
+                                           st.bind(1, to_string(state)).bind_blob(2, blob).bind(3, now).bind(4, run);
+                                         }));
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::set_run_state(std::int64_t run, RunState state, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  return writer_->submit(
+      [run, state, now](SqliteDb& db) {
+        return changes_or(db, exec_bound(db, "UPDATE runs SET state = ?, updated_ms = ? WHERE id = ?",
+                                         [&](SqliteStatement& st) { st.bind(1, to_string(state)).bind(2, now).bind(3, run); }));
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::register_client(std::string name, std::string fingerprint, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  return writer_->submit(
+      [name = std::move(name), fingerprint = std::move(fingerprint), now](SqliteDb& db) -> WriteResult {
+        Status s = exec_bound(db,
+                              "INSERT INTO clients (name, build_fingerprint, first_seen_ms, last_seen_ms) VALUES (?, ?, ?, ?) "
+                              "ON CONFLICT (name, build_fingerprint) DO UPDATE SET last_seen_ms = excluded.last_seen_ms",
+                              [&](SqliteStatement& st) { st.bind(1, name).bind(2, fingerprint).bind(3, now).bind(4, now); });
+        if (!s.ok()) return s.errors();
+        auto st = db.cached("SELECT id FROM clients WHERE name = ? AND build_fingerprint = ?");
+        if (!st.ok()) return st.errors();
+        auto row = st.value()->bind(1, name).bind(2, fingerprint).step();
+        if (!row.ok()) return row.errors();
+        const std::int64_t id = st.value()->column_int64(0);
+        st.value()->reset();
+        return id;
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::flag_client(std::int64_t client, std::string reason, Completion done) {
+  return writer_->submit(
+      [client, reason = std::move(reason)](SqliteDb& db) {
+        return changes_or(db, exec_bound(db, "UPDATE clients SET flagged = 1, flag_reason = ? WHERE id = ?",
+                                         [&](SqliteStatement& st) { st.bind(1, reason).bind(2, client); }));
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::issue_lease(std::int64_t run, int generation, std::vector<int> indices,
+                                            std::int64_t client, std::int64_t deadline_ms, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  return writer_->submit(
+      [run, generation, indices = std::move(indices), client, deadline_ms, now](SqliteDb& db) -> WriteResult {
+        Status s = exec_bound(db,
+                              "INSERT INTO leases (run, client, issued_ms, deadline_ms, state) VALUES (?, ?, ?, ?, 'outstanding')",
+                              [&](SqliteStatement& st) { st.bind(1, run).bind(2, client).bind(3, now).bind(4, deadline_ms); });
+        if (!s.ok()) return s.errors();
+        const std::int64_t lease = db.last_insert_rowid();
+        for (int idx : indices) {
+          s = exec_bound(db,
+                         "UPDATE individuals SET status = 'leased', lease = ? "
+                         "WHERE run = ? AND generation = ? AND idx = ? AND status = 'pending'",
+                         [&](SqliteStatement& st) { st.bind(1, lease).bind(2, run).bind(3, generation).bind(4, idx); });
+          if (!s.ok()) return s.errors();
+        }
+        return lease;
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::complete_lease(std::int64_t lease, Completion done) {
+  return writer_->submit(
+      [lease](SqliteDb& db) -> WriteResult {
+        Status s = exec_bound(db, "UPDATE individuals SET status = 'pending', lease = NULL WHERE lease = ? AND status = 'leased'",
+                              [&](SqliteStatement& st) { st.bind(1, lease); });
+        if (!s.ok()) return s.errors();
+        return changes_or(db, exec_bound(db, "UPDATE leases SET state = 'completed' WHERE id = ? AND state = 'outstanding'",
+                                         [&](SqliteStatement& st) { st.bind(1, lease); }));
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::expire_leases(std::int64_t now_ms, Completion done) {
+  return writer_->submit(
+      [now_ms](SqliteDb& db) -> WriteResult {
+        Status s = exec_bound(db,
+                              "UPDATE individuals SET status = 'pending', lease = NULL WHERE status = 'leased' AND lease IN "
+                              "(SELECT id FROM leases WHERE state = 'outstanding' AND deadline_ms < ?)",
+                              [&](SqliteStatement& st) { st.bind(1, now_ms); });
+        if (!s.ok()) return s.errors();
+        const std::int64_t reissued = db.changes();
+        s = exec_bound(db, "UPDATE leases SET state = 'expired' WHERE state = 'outstanding' AND deadline_ms < ?",
+                       [&](SqliteStatement& st) { st.bind(1, now_ms); });
+        if (!s.ok()) return s.errors();
+        return reissued;
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::mark_verified(std::int64_t run, int generation, int index, std::int64_t client,
+                                              Completion done) {
+  return writer_->submit(
+      [=](SqliteDb& db) {
+        return changes_or(db, exec_bound(db,
+                                         "UPDATE individuals SET status = 'verified', verified_by = ? "
+                                         "WHERE run = ? AND generation = ? AND idx = ? AND status = 'done'",
+                                         [&](SqliteStatement& st) {
+                                           st.bind(1, client).bind(2, run).bind(3, generation).bind(4, index);
+                                         }));
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::mark_rejected(std::int64_t run, int generation, int index, std::int64_t client,
+                                              Completion done) {
+  return writer_->submit(
+      [=](SqliteDb& db) {
+        return changes_or(db, exec_bound(db,
+                                         "UPDATE individuals SET status = 'rejected', verified_by = ? "
+                                         "WHERE run = ? AND generation = ? AND idx = ? AND status IN ('done', 'verified')",
+                                         [&](SqliteStatement& st) {
+                                           st.bind(1, client).bind(2, run).bind(3, generation).bind(4, index);
+                                         }));
+      },
+      std::move(done));
+}
+
+Result<RunStatus> Store::run_status(std::int64_t run) {
+  std::lock_guard lock(reader_mutex_);
+  return reader_->run_status(run);
+}
+Result<std::vector<SpeciesBest>> Store::best_verified_per_species() {
+  std::lock_guard lock(reader_mutex_);
+  return reader_->best_verified_per_species();
+}
+Result<std::optional<GenomeRecord>> Store::best_genome(std::int64_t run) {
+  std::lock_guard lock(reader_mutex_);
+  return reader_->best_genome(run);
+}
+Result<ResumePoint> Store::resume_point(std::int64_t run) {
+  std::lock_guard lock(reader_mutex_);
+  return reader_->resume_point(run);
+}
+
+Result<std::unique_ptr<opt::Optimizer>> resume_optimizer(const ResumePoint& point) {
+  auto restored = opt::Optimizer::restore(point.optimiser_state);
+  if (!restored.ok()) return restored.errors();
+  std::unique_ptr<opt::Optimizer> o = std::move(restored).value();
+  if (o->generation() != point.generation)
+    return Result<std::unique_ptr<opt::Optimizer>>::failure(
+        store_error("run " + std::to_string(point.run), "saved optimiser is at generation " +
+                                                            std::to_string(o->generation()) + ", run row says " +
+                                                            std::to_string(point.generation)));
+  for (const auto& [index, fitness] : point.results)
+    if (auto t = o->tell(index, fitness); !t.ok()) return t.errors();
+  return o;
+}
+
+}  // namespace strider::store

@@ -1,0 +1,271 @@
+#include "server/store/store_reader.hpp"
+
+#include <algorithm>
+#include <charconv>
+
+#include "server/store/genome_blob.hpp"
+#include "server/store/migrations.hpp"
+
+namespace strider::store {
+namespace {
+
+// A read transaction for one snapshot; ends when it goes out of scope.
+class ReadTransaction {
+ public:
+  explicit ReadTransaction(SqliteDb& db) : db_(db) { ok_ = db_.exec("BEGIN").ok(); }
+  ~ReadTransaction() {
+    db_.reset_cached();
+    if (ok_) (void)db_.exec("COMMIT");
+  }
+  ReadTransaction(const ReadTransaction&) = delete;
+  ReadTransaction& operator=(const ReadTransaction&) = delete;
+
+ private:
+  SqliteDb& db_;
+  bool ok_ = false;
+};
+
+Diagnostic not_found(std::string what) { return Diagnostic{"database", 0, std::move(what), "", "not found"}; }
+
+std::optional<std::int64_t> optional_int(const SqliteStatement& st, int col) {
+  if (st.is_null(col)) return std::nullopt;
+  return st.column_int64(col);
+}
+
+constexpr const char* kIndividualColumns =
+    "run, generation, idx, fitness, status, genome, fell, fall_time_s, distance_m, speed_m_s, cycle_time_s, "
+    "stride_length_m, metabolic_energy_j, mechanical_energy_j, evaluated_by, verified_by";
+
+Result<GenomeRecord> read_individual(const SqliteStatement& st) {
+  GenomeRecord g;
+  g.run = st.column_int64(0);
+  g.generation = static_cast<int>(st.column_int64(1));
+  g.index = static_cast<int>(st.column_int64(2));
+  g.fitness = st.column_double(3);
+  g.status = st.column_text(4);
+  const std::string where =
+      "run " + std::to_string(g.run) + " generation " + std::to_string(g.generation) + " individual " + std::to_string(g.index);
+  auto genes = decode_genome(st.column_blob(5), where);
+  if (!genes.ok()) return genes.errors();
+  g.genes = std::move(genes).value();
+  if (!st.is_null(6)) g.metrics.fell = st.column_int64(6) != 0;
+  g.metrics.fall_time_s = st.column_optional_double(7);
+  g.metrics.distance_m = st.column_optional_double(8);
+  g.metrics.speed_m_s = st.column_optional_double(9);
+  g.metrics.cycle_time_s = st.column_optional_double(10);
+  g.metrics.stride_length_m = st.column_optional_double(11);
+  g.metrics.metabolic_energy_j = st.column_optional_double(12);
+  g.metrics.mechanical_energy_j = st.column_optional_double(13);
+  g.evaluated_by = optional_int(st, 14);
+  g.verified_by = optional_int(st, 15);
+  return g;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<StoreReader>> StoreReader::open(const std::string& path) {
+  auto db = SqliteDb::open(path, false, Durability::full, true);
+  if (!db.ok()) return db.errors();
+  return std::unique_ptr<StoreReader>(new StoreReader(std::move(db).value()));
+}
+
+Result<int> StoreReader::schema_version() { return store::schema_version(db_); }
+
+Result<RunStatus> StoreReader::run_status(std::int64_t run) {
+  ReadTransaction tx(db_);
+  RunStatus s;
+  s.run = run;
+  {
+    auto st = db_.cached("SELECT name, state, generation, evaluations, best_fitness FROM runs WHERE id = ?");
+    if (!st.ok()) return st.errors();
+    auto row = st.value()->bind(1, run).step();
+    if (!row.ok()) return row.errors();
+    if (!row.value()) return Result<RunStatus>::failure(not_found("run " + std::to_string(run)));
+    SqliteStatement& r = *st.value();
+    s.name = r.column_text(0);
+    s.state = parse_run_state(r.column_text(1)).value_or(RunState::pending);
+    s.generation = static_cast<int>(r.column_int64(2));
+    s.evaluations = r.column_int64(3);
+    s.best_fitness = r.column_optional_double(4);
+    r.reset();
+  }
+  {
+    auto st = db_.cached(
+        "SELECT best_fitness, mean_fitness FROM generations WHERE run = ? AND completed_ms IS NOT NULL "
+        "ORDER BY idx DESC LIMIT 1");
+    if (!st.ok()) return st.errors();
+    auto row = st.value()->bind(1, run).step();
+    if (!row.ok()) return row.errors();
+    if (row.value()) {
+      s.last_best_fitness = st.value()->column_optional_double(0);
+      s.last_mean_fitness = st.value()->column_optional_double(1);
+    }
+    st.value()->reset();
+  }
+  {
+    auto st = db_.cached(
+        "SELECT count(*), count(fitness) FROM individuals WHERE run = ? AND generation = ?");
+    if (!st.ok()) return st.errors();
+    auto row = st.value()->bind(1, run).bind(2, s.generation).step();
+    if (!row.ok()) return row.errors();
+    s.population = static_cast<int>(st.value()->column_int64(0));
+    s.generation_evaluated = static_cast<int>(st.value()->column_int64(1));
+    st.value()->reset();
+  }
+  {
+    auto st = db_.cached("SELECT count(*) FROM leases WHERE run = ? AND state = 'outstanding'");
+    if (!st.ok()) return st.errors();
+    auto row = st.value()->bind(1, run).step();
+    if (!row.ok()) return row.errors();
+    s.leases_outstanding = st.value()->column_int64(0);
+    st.value()->reset();
+  }
+  return s;
+}
+
+Result<std::vector<std::int64_t>> StoreReader::runs_in_state(RunState state) {
+  ReadTransaction tx(db_);
+  auto st = db_.cached("SELECT id FROM runs WHERE state = ? ORDER BY id");
+  if (!st.ok()) return st.errors();
+  st.value()->bind(1, to_string(state));
+  std::vector<std::int64_t> ids;
+  for (;;) {
+    auto row = st.value()->step();
+    if (!row.ok()) return row.errors();
+    if (!row.value()) break;
+    ids.push_back(st.value()->column_int64(0));
+  }
+  st.value()->reset();
+  return ids;
+}
+
+Result<std::vector<SpeciesBest>> StoreReader::best_verified_per_species() {
+  ReadTransaction tx(db_);
+  // Per run, one seek into the partial index of verified rows.
+  auto st = db_.cached(std::string("SELECT coalesce(r.model_hash, 'objective:' || r.objective), "
+                                   "coalesce(m.name, r.objective), b.") +
+                       "run, b.generation, b.idx, b.fitness, b.status, b.genome, b.fell, b.fall_time_s, b.distance_m, "
+                       "b.speed_m_s, b.cycle_time_s, b.stride_length_m, b.metabolic_energy_j, b.mechanical_energy_j, "
+                       "b.evaluated_by, b.verified_by "
+                       "FROM runs r LEFT JOIN models m ON m.hash = r.model_hash "
+                       "JOIN individuals b ON b.id = (SELECT i.id FROM individuals i "
+                       "  WHERE i.run = r.id AND i.status = 'verified' ORDER BY i.fitness DESC LIMIT 1) "
+                       "ORDER BY r.id");
+  if (!st.ok()) return st.errors();
+  std::vector<SpeciesBest> out;
+  for (;;) {
+    auto row = st.value()->step();
+    if (!row.ok()) return row.errors();
+    if (!row.value()) break;
+    SqliteStatement& r = *st.value();
+    // Columns 2.. are the individual in kIndividualColumns order: shift by 2.
+    SpeciesBest b;
+    b.species = r.column_text(0);
+    b.name = r.column_text(1);
+    GenomeRecord g;
+    g.run = r.column_int64(2);
+    g.generation = static_cast<int>(r.column_int64(3));
+    g.index = static_cast<int>(r.column_int64(4));
+    g.fitness = r.column_double(5);
+    g.status = r.column_text(6);
+    auto genes = decode_genome(r.column_blob(7), "run " + std::to_string(g.run) + " best verified");
+    if (!genes.ok()) return genes.errors();
+    g.genes = std::move(genes).value();
+    if (!r.is_null(8)) g.metrics.fell = r.column_int64(8) != 0;
+    g.metrics.fall_time_s = r.column_optional_double(9);
+    g.metrics.distance_m = r.column_optional_double(10);
+    g.metrics.speed_m_s = r.column_optional_double(11);
+    g.metrics.cycle_time_s = r.column_optional_double(12);
+    g.metrics.stride_length_m = r.column_optional_double(13);
+    g.metrics.metabolic_energy_j = r.column_optional_double(14);
+    g.metrics.mechanical_energy_j = r.column_optional_double(15);
+    g.evaluated_by = optional_int(r, 16);
+    g.verified_by = optional_int(r, 17);
+    b.best = std::move(g);
+    // Runs come in id order, so keeping the first of equal fitness keeps the lower run.
+    auto it = std::find_if(out.begin(), out.end(), [&](const SpeciesBest& o) { return o.species == b.species; });
+    if (it == out.end()) out.push_back(std::move(b));
+    else if (b.best.fitness > it->best.fitness) *it = std::move(b);
+  }
+  st.value()->reset();
+  std::sort(out.begin(), out.end(), [](const SpeciesBest& a, const SpeciesBest& b) { return a.species < b.species; });
+  return out;
+}
+
+Result<GenomeRecord> StoreReader::individual(std::int64_t run, int generation, int index) {
+  ReadTransaction tx(db_);  // nested inside another query's: BEGIN fails harmlessly
+  auto st = db_.cached(std::string("SELECT ") + kIndividualColumns +
+                       " FROM individuals WHERE run = ? AND generation = ? AND idx = ?");
+  if (!st.ok()) return st.errors();
+  auto row = st.value()->bind(1, run).bind(2, generation).bind(3, index).step();
+  if (!row.ok()) return row.errors();
+  if (!row.value())
+    return Result<GenomeRecord>::failure(not_found("run " + std::to_string(run) + " generation " +
+                                                   std::to_string(generation) + " individual " + std::to_string(index)));
+  auto g = read_individual(*st.value());
+  st.value()->reset();
+  return g;
+}
+
+Result<std::optional<GenomeRecord>> StoreReader::best_genome(std::int64_t run) {
+  ReadTransaction tx(db_);
+  auto st = db_.cached("SELECT best_generation, best_index FROM runs WHERE id = ?");
+  if (!st.ok()) return st.errors();
+  auto row = st.value()->bind(1, run).step();
+  if (!row.ok()) return row.errors();
+  if (!row.value()) return Result<std::optional<GenomeRecord>>::failure(not_found("run " + std::to_string(run)));
+  if (st.value()->is_null(0)) return std::optional<GenomeRecord>();
+  const int generation = static_cast<int>(st.value()->column_int64(0));
+  const int index = static_cast<int>(st.value()->column_int64(1));
+  st.value()->reset();
+  auto g = individual(run, generation, index);
+  if (!g.ok()) return g.errors();
+  return std::optional<GenomeRecord>(std::move(g).value());
+}
+
+Result<ResumePoint> StoreReader::resume_point(std::int64_t run) {
+  ReadTransaction tx(db_);
+  ResumePoint p;
+  p.run = run;
+  {
+    auto st = db_.cached("SELECT state, generation, optimiser_state FROM runs WHERE id = ?");
+    if (!st.ok()) return st.errors();
+    auto row = st.value()->bind(1, run).step();
+    if (!row.ok()) return row.errors();
+    if (!row.value()) return Result<ResumePoint>::failure(not_found("run " + std::to_string(run)));
+    p.state = parse_run_state(st.value()->column_text(0)).value_or(RunState::pending);
+    p.generation = static_cast<int>(st.value()->column_int64(1));
+    p.optimiser_state = st.value()->column_blob(2);
+    st.value()->reset();
+  }
+  auto st = db_.cached(
+      "SELECT idx, fitness FROM individuals WHERE run = ? AND generation = ? AND carried = 0 "
+      "AND status IN ('done', 'verified') ORDER BY idx");
+  if (!st.ok()) return st.errors();
+  st.value()->bind(1, run).bind(2, p.generation);
+  for (;;) {
+    auto row = st.value()->step();
+    if (!row.ok()) return row.errors();
+    if (!row.value()) break;
+    p.results.emplace_back(static_cast<int>(st.value()->column_int64(0)), st.value()->column_double(1));
+  }
+  st.value()->reset();
+  return p;
+}
+
+std::string export_genome_text(const GenomeRecord& g) {
+  auto num = [](double v) {
+    char buf[64];
+    auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+    return std::string(buf, r.ptr);
+  };
+  std::string t = "# strider genome\n";
+  t += "# run " + std::to_string(g.run) + " generation " + std::to_string(g.generation) + " index " +
+       std::to_string(g.index) + " status " + g.status + "\n";
+  t += "# fitness " + num(g.fitness) + "\n";
+  t += "# genes " + std::to_string(g.genes.size()) + "\n";
+  for (double x : g.genes) t += num(x) + "\n";
+  return t;
+}
+
+}  // namespace strider::store

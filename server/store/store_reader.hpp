@@ -1,0 +1,44 @@
+#pragma once
+// Read-only queries on their own connection (WAL: readers never block the
+// writer and see only committed data). One StoreReader per thread. Each
+// query runs in one read transaction, so it sees a single snapshot.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/core/result.hpp"
+#include "server/store/sqlite_db.hpp"
+#include "server/store/store_types.hpp"
+
+namespace strider::store {
+
+class StoreReader {
+ public:
+  static Result<std::unique_ptr<StoreReader>> open(const std::string& path);
+
+  // O(log n) in the table sizes: runs row, the last completed generations
+  // row, the current generation's rows, the partial index of outstanding leases.
+  Result<RunStatus> run_status(std::int64_t run);
+  Result<std::vector<std::int64_t>> runs_in_state(RunState state);
+  // Best verified genome of each species (model hash or objective) that has
+  // one; uses the partial index of verified rows. Ties: lower run, then
+  // earlier generation, then lower index. Sorted by species.
+  Result<std::vector<SpeciesBest>> best_verified_per_species();
+  // The run's best recorded genome (verified or not), if any result exists.
+  Result<std::optional<GenomeRecord>> best_genome(std::int64_t run);
+  Result<GenomeRecord> individual(std::int64_t run, int generation, int index);
+  Result<ResumePoint> resume_point(std::int64_t run);
+  Result<int> schema_version();
+
+  SqliteDb& db() { return db_; }
+
+ private:
+  explicit StoreReader(SqliteDb db) : db_(std::move(db)) {}
+  SqliteDb db_;
+};
+
+// "# strider genome" header lines then one gene per line ("%.17g", exact).
+std::string export_genome_text(const GenomeRecord& genome);
+
+}  // namespace strider::store

@@ -1,0 +1,96 @@
+#pragma once
+// Records written to and read from the store. Units in the names; optional
+// fields are NULL in the database.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace strider::store {
+
+enum class RunState { pending, running, paused, done, cancelled };
+std::string_view to_string(RunState state);
+std::optional<RunState> parse_run_state(std::string_view text);
+
+struct RunInfo {
+  std::string name;
+  // Exactly one of the two: a species model (models.hash) or a synthetic
+  // objective name (tests, benchmarks).
+  std::optional<std::string> model_hash;
+  std::optional<std::string> objective;
+  RunState state = RunState::running;
+  std::uint64_t seed = 0;
+  std::string ga_params;  // GaParams::to_text()
+  std::optional<std::int64_t> parent_run;
+};
+
+// What a simulator reports beside fitness; all optional.
+struct EvaluationMetrics {
+  std::optional<bool> fell;
+  std::optional<double> fall_time_s;
+  std::optional<double> distance_m;
+  std::optional<double> speed_m_s;
+  std::optional<double> cycle_time_s;
+  std::optional<double> stride_length_m;
+  std::optional<double> metabolic_energy_j;
+  std::optional<double> mechanical_energy_j;
+};
+
+struct EvaluationResult {
+  std::int64_t run = 0;
+  int generation = 0;
+  int index = 0;
+  double fitness = 0.0;  // must be finite
+  EvaluationMetrics metrics;
+  std::optional<std::int64_t> client;  // clients.id
+};
+
+struct RunStatus {
+  std::int64_t run = 0;
+  std::string name;
+  RunState state = RunState::pending;
+  int generation = 0;                 // current generation
+  int population = 0;                 // individuals in the current generation
+  int generation_evaluated = 0;       // of those, with a fitness (elites included)
+  std::int64_t evaluations = 0;       // results recorded over the run
+  std::optional<double> best_fitness;       // best over the run
+  std::optional<double> last_best_fitness;  // of the last completed generation
+  std::optional<double> last_mean_fitness;
+  std::int64_t leases_outstanding = 0;
+};
+
+struct GenomeRecord {
+  std::int64_t run = 0;
+  int generation = 0;
+  int index = 0;
+  double fitness = 0.0;
+  std::string status;  // done / verified / ...
+  std::vector<double> genes;
+  EvaluationMetrics metrics;
+  std::optional<std::int64_t> evaluated_by;
+  std::optional<std::int64_t> verified_by;
+};
+
+struct SpeciesBest {
+  std::string species;  // model hash, or "objective:<name>"
+  std::string name;     // model name, or the objective name
+  GenomeRecord best;
+};
+
+// Where a restarted server picks a run up: the optimiser state saved at the
+// start of `generation` and every fitness recorded in that generation since.
+struct ResumePoint {
+  std::int64_t run = 0;
+  RunState state = RunState::pending;
+  int generation = 0;
+  std::vector<std::uint8_t> optimiser_state;
+  std::vector<std::pair<int, double>> results;  // (index, fitness), index order
+};
+
+struct RecoveryReport {
+  std::int64_t leases_expired = 0;       // outstanding leases found on open
+  std::int64_t individuals_reissued = 0;  // leased individuals made pending again
+};
+
+}  // namespace strider::store

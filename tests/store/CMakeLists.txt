@@ -1,0 +1,7 @@
+strider_test(test_store migrations_test.cpp writer_test.cpp store_test.cpp)
+target_link_libraries(test_store PRIVATE strider_store strider_opt)
+
+# Scale benchmark (not a test): fills a database with N individuals and times
+# the status and best-per-species queries. Run by hand, see docs/optimiser.md.
+add_executable(bench_store_scale bench_store_scale.cpp)
+target_link_libraries(bench_store_scale PRIVATE strider_store strider_opt)
