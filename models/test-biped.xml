@@ -15,11 +15,11 @@
     <item what="segment shank mass_kg inertia_kg_m2 length_m com_x_m" status="SOURCED" note="species-data.md 3.5(b), GaitSym_Wii_Kinect GaitSymODE/xml/human.xml (pitch MOI = Iyy)"/>
     <item what="segment foot mass_kg inertia_kg_m2 length_m com_x_m" status="SOURCED" note="species-data.md 3.5(b), GaitSym_Wii_Kinect GaitSymODE/xml/human.xml (pitch MOI = Iyy)"/>
     <item what="trunk length and com measured from the hip" status="DERIVED" note="Torso length 0.549 and CM 0.34367 from the proximal joint (3.5(b)); hip joints at the trunk frame origin"/>
-    <item what="contact heel_* toe_*" status="DERIVED" note="toe = distal end of the foot (metatarsal head); heel placed 5 cm behind the ankle on the ground line of the start pose, as the GaitSym heel capsule (3.5(b))"/>
-    <item what="joint hip_* lo_rad hi_rad" status="DERIVED" note="hip flexion -0.175..2.094 rad (3.5(b)) shifted by -pi (thigh down, trunk up is -pi here); extension limit clipped to 0 (lo -pi) because a hinge stop must lie in [-pi, pi]"/>
+    <item what="contact toe_*" status="DERIVED" note="one contact per foot at its distal end (metatarsal head), as method.md: the only ground contact is at the distal end of the metatarsus"/>
+    <item what="joint hip_* lo_rad hi_rad" status="DERIVED" note="hip flexion -0.175..2.094 rad (3.5(b)) shifted by -pi (thigh down, trunk up is -pi here); lo = -0.175 - pi = -3.3166, hi = 2.094 - pi = -1.0476"/>
     <item what="joint knee_* lo_rad hi_rad" status="SOURCED" note="knee -1.571..0 rad (3.5(b))"/>
     <item what="joint ankle_* lo_rad hi_rad" status="SOURCED" note="ankle 0.698..1.972 rad (3.5(b), Sellers foot axis; same sense here)"/>
-    <item what="joint *_* initial_angle_rad, start trunk_angle_rad" status="PLACEHOLDER" note="running mid-stance pose (species-data 5.5: hip 10 deg flexion, knee 40 deg flexion; foot on the ground heel and toe), unverified; swing leg knee 86 deg flexion, foot hanging"/>
+    <item what="joint *_* initial_angle_rad, start trunk_angle_rad" status="PLACEHOLDER" note="running mid-stance pose (species-data 5.5: hip 10 deg flexion, knee 40 deg flexion; support toe on the ground), unverified; swing leg knee 86 deg flexion, foot hanging"/>
     <item what="muscle hip_extensor_* pcsa_m2 fibre_length_m tendon_length_m" status="SOURCED" note="species-data.md 3.5(b)"/>
     <item what="muscle hip_extensor_* attachment y offsets and insertion" status="SOURCED" note="species-data.md 3.5(b), converted to Strider frames"/>
     <item what="muscle hip_extensor_* origin_x_m" status="DERIVED" note="slid along the segment so that path length = fibre + tendon in the start pose"/>
@@ -60,10 +60,10 @@
   <segment name="thigh_right" role="thigh" side="right" mass_kg="7.48" inertia_kg_m2="0.1612" length_m="0.455" com_x_m="0.197015" com_y_m="0"/>
   <segment name="shank_right" role="shank" side="right" mass_kg="3.4782" inertia_kg_m2="0.0649" length_m="0.452" com_x_m="0.195716" com_y_m="0"/>
   <segment name="foot_right" role="foot" side="right" mass_kg="1.0846" inertia_kg_m2="0.007" length_m="0.169" com_x_m="0.0845" com_y_m="0"/>
-  <joint name="hip_left" parent="trunk" child="thigh_left" anchor_x_m="0" anchor_y_m="0" lo_rad="-3.14159" hi_rad="-1.047" initial_angle_rad="-2.8668"/>
+  <joint name="hip_left" parent="trunk" child="thigh_left" anchor_x_m="0" anchor_y_m="0" lo_rad="-3.3166" hi_rad="-1.0476" initial_angle_rad="-2.8668"/>
   <joint name="knee_left" parent="thigh_left" child="shank_left" lo_rad="-1.571" hi_rad="0" initial_angle_rad="-0.6981"/>
   <joint name="ankle_left" parent="shank_left" child="foot_left" lo_rad="0.698" hi_rad="1.972" initial_angle_rad="1.605"/>
-  <joint name="hip_right" parent="trunk" child="thigh_right" anchor_x_m="0" anchor_y_m="0" lo_rad="-3.14159" hi_rad="-1.047" initial_angle_rad="-2.8668"/>
+  <joint name="hip_right" parent="trunk" child="thigh_right" anchor_x_m="0" anchor_y_m="0" lo_rad="-3.3166" hi_rad="-1.0476" initial_angle_rad="-2.8668"/>
   <joint name="knee_right" parent="thigh_right" child="shank_right" lo_rad="-1.571" hi_rad="0" initial_angle_rad="-1.5"/>
   <joint name="ankle_right" parent="shank_right" child="foot_right" lo_rad="0.698" hi_rad="1.972" initial_angle_rad="1.2"/>
   <muscle name="hip_extensor_left" group="hip_extensor" side="left" origin_segment="trunk" origin_x_m="-0.0808" origin_y_m="0.076" insertion_segment="thigh_left" insertion_x_m="0.3" insertion_y_m="-0.005" pcsa_m2="0.0137" stress_pa="300000" fibre_length_m="0.13" tendon_length_m="0.129" vmax_fibre_lengths_per_s="8" serial_strain_at_fmax="0.06" parallel_strain_at_fmax="0.6" curvature_k="0.17" activation_kinetics="false"/>
@@ -86,8 +86,6 @@
     <wrap segment="foot_right" centre_x_m="0" centre_y_m="0" radius_m="0.04" direction="ccw"/>
   </muscle>
   <muscle name="ankle_flexor_right" group="ankle_flexor" side="right" origin_segment="shank_right" origin_x_m="0.1341" origin_y_m="0.033" insertion_segment="foot_right" insertion_x_m="0.0285" insertion_y_m="0" pcsa_m2="0.0051" stress_pa="300000" fibre_length_m="0.089" tendon_length_m="0.228" vmax_fibre_lengths_per_s="8" serial_strain_at_fmax="0.06" parallel_strain_at_fmax="0.6" curvature_k="0.17" activation_kinetics="false"/>
-  <contact name="heel_left" segment="foot_left" x_m="-0.0065" y_m="-0.094"/>
   <contact name="toe_left" segment="foot_left" x_m="0.169" y_m="0"/>
-  <contact name="heel_right" segment="foot_right" x_m="-0.0065" y_m="-0.094"/>
   <contact name="toe_right" segment="foot_right" x_m="0.169" y_m="0"/>
 </strider_model>

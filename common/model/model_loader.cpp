@@ -291,11 +291,13 @@ void Loader::read_joint(pugi::xml_node node) {
   refs.anchor_given = has_x && has_y;
   if (has_x) j.anchor_in_parent_m.x() = r.number("anchor_x_m", Need::kRequired).value_or(0);
   if (has_y) j.anchor_in_parent_m.y() = r.number("anchor_y_m", Need::kRequired).value_or(0);
-  // ODE ignores hinge stops outside [-pi, pi]; a limit there would silently vanish.
+  // The simulator measures a joint angle within half a turn of its range's
+  // centre, so a range must be narrower than a full turn; limits beyond
+  // two turns are certainly a units mistake (degrees for radians).
   const auto limit = [&](const char* attribute) -> std::optional<model_detail::NumberText> {
     auto v = r.number_text(attribute, Need::kRequired);
-    if (v && std::abs(v->value) > std::numbers::pi) {
-      r.error(attribute, "must be within [-pi, pi] (a hinge stop), got '" + v->text + "'");
+    if (v && std::abs(v->value) > 2 * std::numbers::pi) {
+      r.error(attribute, "must be within [-2 pi, 2 pi] (radians), got '" + v->text + "'");
       return std::nullopt;
     }
     return v;
@@ -308,6 +310,9 @@ void Loader::read_joint(pugi::xml_node node) {
   if (initial) j.initial_angle_rad = initial->value;
   if (lo && hi && !(lo->value < hi->value)) {
     r.error("lo_rad", "lo_rad (" + lo->text + ") must be less than hi_rad (" + hi->text + ")");
+  } else if (lo && hi && !(hi->value - lo->value < 2 * std::numbers::pi)) {
+    r.error("hi_rad", "the range [lo_rad, hi_rad] = [" + lo->text + ", " + hi->text +
+                          "] must be narrower than a full turn (2 pi)");
   } else if (lo && hi && initial && (initial->value < lo->value || initial->value > hi->value)) {
     r.error("initial_angle_rad", "initial_angle_rad (" + initial->text + ") is outside [lo_rad, hi_rad] = [" +
                                      lo->text + ", " + hi->text + "]");

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "common/muscle/muscle_tendon.hpp"
 #include "common/path/muscle_path.hpp"
@@ -55,6 +54,25 @@ struct SimWorld::Impl {
   double dt = 1e-4;
   std::size_t steps = 0;
   dSurfaceParameters surface{};
+  struct Limit {
+    dJointID motor;
+    std::size_t parent, child;
+    double mid_rad;  // centre of the joint's range
+  };
+  std::vector<Limit> limits;
+
+  // A user-mode angular motor is told its angle each step: child - parent,
+  // unwrapped to within half a turn of the range's centre, so the angle is
+  // continuous through the whole range (which may extend past +-pi) and a
+  // limit overshoot is never mistaken for the opposite limit.
+  void update_limit_angles() {
+    for (const Limit& l : limits) {
+      const Pose& p = poses[l.parent];
+      const Pose& c = poses[l.child];
+      const double raw = std::atan2(c.s * p.c - c.c * p.s, c.c * p.c + c.s * p.s);
+      dJointSetAMotorAngle(l.motor, 0, l.mid_rad + std::remainder(raw - l.mid_rad, 2 * M_PI));
+    }
+  }
 
   Vec2 world_point(std::size_t body, const Vec2& rel) const {
     const Pose& p = poses[body];
@@ -124,32 +142,37 @@ SimWorld::SimWorld(const CompiledModel& model, const WorldOptions& options)
     dBodySetAngularVel(b, 0, 0, s.initial_angular_velocity_rad_s);
     w.bodies[i] = b;
     w.com_local[i] = s.com_m;
-    // Only the trunk gets a plane-2D joint: hinges about z then keep every
-    // other body in the plane, and redundant rows would triple the cost
-    // of dWorldStep's dense solve (drift is measured by tests/sim).
-    if (i == model.trunk.value) {
-      dJointID plane = dJointCreatePlane2D(w.world, nullptr);
-      dJointAttach(plane, b, nullptr);
-    }
   }
   w.read_poses();
 
+  // Each joint is a ball joint plus a one-axis angular motor that carries
+  // the limits. In the plane this is exactly a hinge about z with limits,
+  // at 3 constraint rows instead of the hinge's 5 (plus one row only while
+  // a limit is hit). dWorldStep's dense solve costs about rows^3, so this
+  // halves the step cost. No plane constraint is needed either: every force
+  // and velocity has z = 0 and the inertia tensors are diagonal, so the
+  // out-of-plane rows of the solve are exactly zero and the motion stays in
+  // z = 0 to the bit (tests/sim measures the drift).
   for (const Joint& j : model.joints) {
     const std::size_t p = j.parent.value, c = j.child.value;
-    dJointID h = dJointCreateHinge(w.world, nullptr);
-    dJointAttach(h, w.bodies[p], w.bodies[c]);
+    dJointID ball = dJointCreateBall(w.world, nullptr);
+    dJointAttach(ball, w.bodies[p], w.bodies[c]);
     const Vec2 anchor = w.world_point(c, -w.com_local[c]);  // child's proximal end
-    dJointSetHingeAnchor(h, anchor.x(), anchor.y(), 0);
-    // ODE measures the hinge angle from the pose at set-up, positive for
-    // the child turning clockwise about the axis: axis -z makes it
-    // child - parent (counter-clockwise positive) like the model.
-    dJointSetHingeAxis(h, 0, 0, -1);
-    const double now = model.segments[c].initial_angle_rad - model.segments[p].initial_angle_rad;
-    const double lo = std::max(j.lo_rad - now, -std::numbers::pi), hi = std::min(j.hi_rad - now, std::numbers::pi);
+    dJointSetBallAnchor(ball, anchor.x(), anchor.y(), 0);
+    dJointID motor = dJointCreateAMotor(w.world, nullptr);
+    dJointAttach(motor, w.bodies[p], w.bodies[c]);
+    dJointSetAMotorMode(motor, dAMotorUser);
+    dJointSetAMotorNumAxes(motor, 1);
+    // ODE's angle rate along an axis is (parent - child) angular velocity
+    // . axis; axis -z makes it child - parent, the model's joint angle.
+    dJointSetAMotorAxis(motor, 0, 0, 0, 0, -1);
+    dJointSetAMotorParam(motor, dParamFMax, 0);  // limits only, no motor
     // Set hi first: ODE ignores a lo stop above the current hi stop.
-    dJointSetHingeParam(h, dParamHiStop, hi);
-    dJointSetHingeParam(h, dParamLoStop, lo);
+    dJointSetAMotorParam(motor, dParamHiStop, j.hi_rad);
+    dJointSetAMotorParam(motor, dParamLoStop, j.lo_rad);
+    w.limits.push_back({motor, p, c, 0.5 * (j.lo_rad + j.hi_rad)});
   }
+  w.update_limit_angles();
 
   for (const Contact& c : model.contacts)
     w.contact_points.push_back({c.segment.value, c.point_m - w.com_local[c.segment.value], false});
@@ -198,6 +221,7 @@ StepReport SimWorld::step(const std::vector<double>& excitations) {
   Impl& w = *impl_;
   StepReport report;
   w.read_poses();
+  w.update_limit_angles();
   if (w.muscles_enabled) {
     for (std::size_t i = 0; i < w.muscles.size(); ++i) {
       MuscleRuntime& m = w.muscles[i];

@@ -6,8 +6,10 @@
 //
 // Bodies sit at each segment's centre of mass with the model's mass; the
 // pitch (z) inertia is the model's and the two other principal inertias are
-// set equal to it so the 3-D tensor is valid. Hinges about z carry the
-// model's limits; a plane-2D joint on the trunk keeps the motion in z = 0 (the hinges carry it to the other bodies).
+// set equal to it so the 3-D tensor is valid. Each joint is a ball joint plus
+// a one-axis angular motor carrying the limits: in the plane, a hinge about z
+// with limits at 3 constraint rows instead of 5. Motion stays in z = 0
+// exactly, without a plane constraint (see sim_world.cpp).
 //
 // Step order (timing convention): at time t_n the muscle paths are measured
 // from the bodies' state at t_n (path velocity = backward difference with

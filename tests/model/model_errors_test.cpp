@@ -168,8 +168,10 @@ TEST(ModelErrors, InvertedLimits) {
              "joint 'knee_left' attribute 'lo_rad': lo_rad (0.5) must be less than hi_rad (-2.5)");
   expect_one("lo_rad=\"-2.5\" hi_rad=\"0.5\" initial_angle_rad=\"0\"", "lo_rad=\"0.5\" hi_rad=\"0.5\" initial_angle_rad=\"0\"",
              "joint 'knee_left' attribute 'lo_rad': lo_rad (0.5) must be less than hi_rad (0.5)");
-  expect_one("lo_rad=\"-2.5\" hi_rad=\"0.5\" initial_angle_rad=\"0\"", "lo_rad=\"-4\" hi_rad=\"0.5\" initial_angle_rad=\"0\"",
-             "joint 'knee_left' attribute 'lo_rad': must be within [-pi, pi] (a hinge stop), got '-4'");
+  expect_one("lo_rad=\"-2.5\" hi_rad=\"0.5\" initial_angle_rad=\"0\"", "lo_rad=\"-7\" hi_rad=\"0.5\" initial_angle_rad=\"0\"",
+             "joint 'knee_left' attribute 'lo_rad': must be within [-2 pi, 2 pi] (radians), got '-7'");
+  expect_one("lo_rad=\"-2.5\" hi_rad=\"0.5\" initial_angle_rad=\"0\"", "lo_rad=\"-6\" hi_rad=\"0.5\" initial_angle_rad=\"0\"",
+             "joint 'knee_left' attribute 'hi_rad': the range [lo_rad, hi_rad] = [-6, 0.5] must be narrower than a full turn (2 pi)");
 }
 
 TEST(ModelErrors, InitialAngleOutsideLimits) {
