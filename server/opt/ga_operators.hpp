@@ -8,7 +8,7 @@
 
 #include "common/core/rng.hpp"
 #include "server/opt/ga_params.hpp"
-#include "server/opt/gene_bound.hpp"
+#include "common/objective/gene_bound.hpp"
 
 namespace strider::opt {
 

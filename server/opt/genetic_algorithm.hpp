@@ -18,7 +18,7 @@
 
 #include "common/core/rng.hpp"
 #include "server/opt/ga_params.hpp"
-#include "server/opt/gene_bound.hpp"
+#include "common/objective/gene_bound.hpp"
 #include "server/opt/optimizer.hpp"
 
 namespace strider::opt {

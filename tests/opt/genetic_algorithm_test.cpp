@@ -7,7 +7,7 @@
 #include <limits>
 #include <numeric>
 
-#include "server/opt/synthetic_objective.hpp"
+#include "common/objective/synthetic_objective.hpp"
 
 namespace strider::opt {
 namespace {

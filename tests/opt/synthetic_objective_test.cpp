@@ -1,4 +1,4 @@
-#include "server/opt/synthetic_objective.hpp"
+#include "common/objective/synthetic_objective.hpp"
 
 #include <gtest/gtest.h>
 

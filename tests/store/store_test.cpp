@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "server/opt/genetic_algorithm.hpp"
-#include "server/opt/synthetic_objective.hpp"
+#include "common/objective/synthetic_objective.hpp"
 #include "tests/store/temp_dir.hpp"
 
 namespace strider::store {

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "common/core/result.hpp"
-#include "server/opt/gene_bound.hpp"
+#include "common/objective/gene_bound.hpp"
 
 namespace strider::opt {
 
