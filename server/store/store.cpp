@@ -280,6 +280,37 @@ std::future<WriteResult> Store::set_run_state(std::int64_t run, RunState state, 
       std::move(done));
 }
 
+std::future<WriteResult> Store::update_live_stats(ServerHeartbeat hb, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  return writer_->submit(
+      [hb = std::move(hb), now](SqliteDb& db) -> WriteResult {
+        Status s = exec_bound(db,
+                              "INSERT INTO server_heartbeat (id, pid, listen, started_ms, updated_ms, clients_connected) "
+                              "VALUES (1, ?, ?, ?, ?, ?) ON CONFLICT (id) DO UPDATE SET pid = excluded.pid, "
+                              "listen = excluded.listen, started_ms = excluded.started_ms, "
+                              "updated_ms = excluded.updated_ms, clients_connected = excluded.clients_connected",
+                              [&](SqliteStatement& st) {
+                                st.bind(1, hb.pid).bind(2, hb.listen).bind(3, hb.started_ms).bind(4, now).bind(
+                                    5, hb.clients_connected);
+                              });
+        if (!s.ok()) return s.errors();
+        for (const RunLiveStats& r : hb.runs) {
+          s = exec_bound(db,
+                         "INSERT INTO run_live_stats (run, evaluations_per_s, clients_working, leases_outstanding, "
+                         "updated_ms) VALUES (?, ?, ?, ?, ?) ON CONFLICT (run) DO UPDATE SET "
+                         "evaluations_per_s = excluded.evaluations_per_s, clients_working = excluded.clients_working, "
+                         "leases_outstanding = excluded.leases_outstanding, updated_ms = excluded.updated_ms",
+                         [&](SqliteStatement& st) {
+                           st.bind(1, r.run).bind(2, r.evaluations_per_s).bind(3, r.clients_working).bind(
+                               4, r.leases_outstanding).bind(5, now);
+                         });
+          if (!s.ok()) return s.errors();
+        }
+        return std::int64_t{1};
+      },
+      std::move(done));
+}
+
 std::future<WriteResult> Store::register_client(std::string name, std::string fingerprint, Completion done) {
   const std::int64_t now = options_.clock_ms();
   return writer_->submit(

@@ -92,6 +92,10 @@ class Store {
   std::future<WriteResult> mark_rejected(std::int64_t run, int generation, int index, std::int64_t client,
                                          Completion done = {});
 
+  // Replaces the server heartbeat and the given runs' live statistics
+  // (updated_ms is taken from the store's clock).
+  std::future<WriteResult> update_live_stats(ServerHeartbeat heartbeat, Completion done = {});
+
   // --- reads on the store's own reader (serialised by a mutex) ---
   Result<RunStatus> run_status(std::int64_t run);
   Result<std::vector<SpeciesBest>> best_verified_per_species();

@@ -139,6 +139,37 @@ Result<std::vector<std::int64_t>> StoreReader::runs_in_state(RunState state) {
   return ids;
 }
 
+Result<std::optional<ServerHeartbeat>> StoreReader::server_heartbeat() {
+  ReadTransaction tx(db_);
+  auto st = db_.cached("SELECT pid, listen, started_ms, updated_ms, clients_connected FROM server_heartbeat WHERE id = 1");
+  if (!st.ok()) return st.errors();
+  auto row = st.value()->step();
+  if (!row.ok()) return row.errors();
+  if (!row.value()) {
+    st.value()->reset();
+    return std::optional<ServerHeartbeat>{};
+  }
+  ServerHeartbeat hb;
+  hb.pid = st.value()->column_int64(0);
+  hb.listen = st.value()->column_text(1);
+  hb.started_ms = st.value()->column_int64(2);
+  hb.updated_ms = st.value()->column_int64(3);
+  hb.clients_connected = st.value()->column_int64(4);
+  st.value()->reset();
+  auto runs = db_.cached(
+      "SELECT run, evaluations_per_s, clients_working, leases_outstanding, updated_ms FROM run_live_stats ORDER BY run");
+  if (!runs.ok()) return runs.errors();
+  for (;;) {
+    auto r = runs.value()->step();
+    if (!r.ok()) return r.errors();
+    if (!r.value()) break;
+    SqliteStatement& q = *runs.value();
+    hb.runs.push_back({q.column_int64(0), q.column_double(1), q.column_int64(2), q.column_int64(3), q.column_int64(4)});
+  }
+  runs.value()->reset();
+  return std::optional<ServerHeartbeat>{std::move(hb)};
+}
+
 Result<std::vector<SpeciesBest>> StoreReader::best_verified_per_species() {
   ReadTransaction tx(db_);
   // Per run, one seek into the partial index of verified rows.

@@ -30,6 +30,9 @@ class StoreReader {
   Result<GenomeRecord> individual(std::int64_t run, int generation, int index);
   Result<ResumePoint> resume_point(std::int64_t run);
   Result<int> schema_version();
+  // The running server's last heartbeat with every run's live statistics;
+  // nothing if no server ever ran on this database.
+  Result<std::optional<ServerHeartbeat>> server_heartbeat();
 
   SqliteDb& db() { return db_; }
 

@@ -88,6 +88,24 @@ struct ResumePoint {
   std::vector<std::pair<int, double>> results;  // (index, fitness), index order
 };
 
+// Written by the running server once a second (db/002_live_stats.sql).
+struct RunLiveStats {
+  std::int64_t run = 0;
+  double evaluations_per_s = 0;
+  std::int64_t clients_working = 0;
+  std::int64_t leases_outstanding = 0;
+  std::int64_t updated_ms = 0;
+};
+
+struct ServerHeartbeat {
+  std::int64_t pid = 0;
+  std::string listen;
+  std::int64_t started_ms = 0;
+  std::int64_t updated_ms = 0;
+  std::int64_t clients_connected = 0;
+  std::vector<RunLiveStats> runs;
+};
+
 struct RecoveryReport {
   std::int64_t leases_expired = 0;       // outstanding leases found on open
   std::int64_t individuals_reissued = 0;  // leased individuals made pending again

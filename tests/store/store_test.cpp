@@ -286,3 +286,41 @@ TEST(Store, ResumeReissuesLeasesAndLateResultsAreStillAccepted) {
 
 }  // namespace
 }  // namespace strider::store
+
+namespace strider::store {
+namespace {
+
+TEST(Store, LiveStatsRoundTripAndOverwrite) {
+  testing::TempDir dir;
+  auto store = open_store(dir.file("live.db"));
+  auto ga = new_ga(5);
+  const std::int64_t run = make_run(*store, ga);
+  auto reader = std::move(store->reader()).value();
+  ASSERT_FALSE(reader->server_heartbeat().value().has_value());
+
+  ServerHeartbeat hb;
+  hb.pid = 1234;
+  hb.listen = "127.0.0.1:7878";
+  hb.started_ms = 10;
+  hb.clients_connected = 3;
+  hb.runs.push_back({run, 2500.5, 2, 4, 0});
+  ASSERT_TRUE(store->update_live_stats(hb).get().ok());
+  hb.clients_connected = 1;
+  hb.runs[0].evaluations_per_s = 99;
+  ASSERT_TRUE(store->update_live_stats(hb).get().ok());
+
+  const auto got = reader->server_heartbeat().value();
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->pid, 1234);
+  EXPECT_EQ(got->listen, "127.0.0.1:7878");
+  EXPECT_EQ(got->clients_connected, 1);
+  EXPECT_GT(got->updated_ms, 0);
+  ASSERT_EQ(got->runs.size(), 1u);
+  EXPECT_EQ(got->runs[0].run, run);
+  EXPECT_EQ(got->runs[0].evaluations_per_s, 99);
+  EXPECT_EQ(got->runs[0].clients_working, 2);
+  EXPECT_EQ(got->runs[0].leases_outstanding, 4);
+}
+
+}  // namespace
+}  // namespace strider::store
