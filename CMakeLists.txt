@@ -28,8 +28,8 @@ endif()
 # Fuzz builds (clang): everything instrumented for coverage and sanitizers;
 # only the fuzz_* executables link libFuzzer's main (see scripts/fuzz.sh).
 if(STRIDER_FUZZ)
-  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -g)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -g)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 # strider_fuzz_target(NAME SOURCES a.cpp ... LIBS lib ...): a libFuzzer
 # target, built only with STRIDER_FUZZ=ON. Seed corpus: tests/fuzz/corpus/NAME/.
