@@ -315,13 +315,15 @@ double SimWorld::out_of_plane_m() const {
 }
 
 double SimWorld::tilt_rad() const {
-  double worst = 0;
+  // The body z axis is column 2 of its rotation; its x and y components are
+  // the sine of the tilt. One asin for the worst body keeps this cheap
+  // enough to check every step.
+  double worst_sq = 0;
   for (dBodyID b : impl_->bodies) {
     const dReal* r = dBodyGetRotation(b);
-    // The body z axis is column 2; its x and y components measure the tilt.
-    worst = std::max(worst, std::asin(std::min(1.0, std::hypot(r[2], r[6]))));
+    worst_sq = std::max(worst_sq, r[2] * r[2] + r[6] * r[6]);
   }
-  return worst;
+  return std::asin(std::min(1.0, std::sqrt(worst_sq)));
 }
 
 bool SimWorld::state_finite() const {
