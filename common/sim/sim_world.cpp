@@ -142,6 +142,11 @@ SimWorld::SimWorld(const CompiledModel& model, const WorldOptions& options)
     dBodySetAngularVel(b, 0, 0, s.initial_angular_velocity_rad_s);
     w.bodies[i] = b;
     w.com_local[i] = s.com_m;
+    if (options.hold_trunk && i == model.trunk.value) {
+      dJointID hold = dJointCreateFixed(w.world, nullptr);
+      dJointAttach(hold, b, nullptr);
+      dJointSetFixed(hold);
+    }
   }
   w.read_poses();
 

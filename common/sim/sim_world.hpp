@@ -29,6 +29,7 @@ namespace strider::sim {
 struct WorldOptions {
   double dt_s = 0;              // 0: the model's world.dt_s
   bool muscles_enabled = true;  // false: the bare chain (no muscle forces)
+  bool hold_trunk = false;      // true: the trunk is fixed to the world (model checks)
 };
 
 // What one step produced (energies are this step's increments).

@@ -29,22 +29,19 @@ CompiledModel load(const std::string& name) {
 
 double wrap(double a) { return std::remainder(a, 2 * std::numbers::pi); }
 
-// "Held at the trunk": the trunk 1000 times heavier, no gravity, everything
-// at rest and lifted one leg length so the feet stay off the ground.
+// "Held at the trunk": the trunk fixed to the world, at rest, lifted one leg
+// length so the feet hang clear of the ground, under gravity.
 TEST(ModelSim, HeldAtTheTrunkWithConstantActivationStaysFiniteAndWithinLimits) {
   for (const char* name : kSpecies) {
     CompiledModel m = load(name);
-    m.world.gravity_m_s2 = 0;
     for (Segment& s : m.segments) {
-      if (s.role == SegmentRole::kTrunk) {
-        s.mass_kg *= 1000;
-        s.inertia_kg_m2 *= 1000;
-      }
       s.initial_com_m.y() += m.leg_length_m;
       s.initial_velocity_m_s.setZero();
       s.initial_angular_velocity_rad_s = 0;
     }
-    sim::SimWorld world(m, {});
+    sim::WorldOptions options;
+    options.hold_trunk = true;
+    sim::SimWorld world(m, options);
     const std::vector<double> excitation(m.muscles.size(), 0.3);
     std::vector<double> q(m.joints.size());
     for (std::size_t j = 0; j < m.joints.size(); ++j) q[j] = m.joints[j].initial_angle_rad;
