@@ -141,7 +141,9 @@ Result<EvaluationResult> evaluate(const CompiledModel& model, const genome::Geno
       }
       x_prev = com.x();
       t_prev = t;
-      if (step.solver_trouble) {
+      if (r.fell) {
+        // Already fallen (early termination off): only finiteness matters now.
+      } else if (step.solver_trouble) {
         reason = "solver trouble: " + step.solver_message;
       } else if (com.y() < model.fall.min_trunk_com_height_m) {
         reason = "trunk centre of mass at height " + fmt(com.y()) + " m, below the bound " +
