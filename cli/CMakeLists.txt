@@ -8,3 +8,8 @@ foreach(lib strider_core strider_model strider_genome strider_sim strider_builde
   endif()
 endforeach()
 install(TARGETS strider RUNTIME DESTINATION bin)
+# `strider local` and the tests find the bundled models here when run from
+# the build tree; an installed strider looks in ../share/strider/models.
+target_compile_definitions(strider PRIVATE STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION share/strider/models
+        FILES_MATCHING PATTERN "*.xml" PATTERN "*.genome" PATTERN "*.md")

@@ -1,0 +1,163 @@
+// strider best: the best genome of each species in a server database. A
+// species' best is its best *verified* genome (re-evaluated bit-identically
+// by a second client); a species with no verified genome yet shows its best
+// unverified one, marked verified = false.
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "cli/command_registry.hpp"
+#include "cli/json_writer.hpp"
+#include "cli/service_db.hpp"
+
+namespace strider::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: strider best --db FILE [--species NAME] [--json]\n"
+    "  the best verified genome per species (model name, or objective name for synthetic runs),\n"
+    "  with fitness and the gait metrics its client reported; species without a verified\n"
+    "  genome show their best unverified one (verified: no)\n"
+    "  --species NAME  only this species (case-insensitive; model name, objective name or hash)\n"
+    "  --json          a list of objects: species, run, fitness, speed_m_s, verified, genome, ...\n";
+
+int fail(const std::string& message, int status = 2) {
+  std::fprintf(stderr, "strider best: %s\n", message.c_str());
+  return status;
+}
+
+struct Entry {
+  std::string species;      // display name
+  std::string species_key;  // hash or objective:NAME
+  store::GenomeRecord best;
+  bool verified = false;
+};
+
+int run(const std::vector<std::string>& args) {
+  const ParsedArgs a = parse_args(args, {{"--db", "--species"}, {"--json", "--help"}});
+  if (a.has("--help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
+  if (!a.has("--db")) return fail(std::string("--db is required\n") + kUsage);
+  auto reader = service::open_reader(*a.value("--db"));
+  if (!reader.ok()) {
+    service::print_errors("best", reader.errors());
+    return 1;
+  }
+  auto runs = service::list_runs(*reader.value());
+  auto verified = runs.ok() ? reader.value()->best_verified_per_species()
+                            : Result<std::vector<store::SpeciesBest>>(runs.errors());
+  if (!verified.ok()) {
+    service::print_errors("best", verified.errors());
+    return 1;
+  }
+
+  // Species in order of their first run; which ones --species selects.
+  const std::optional<std::string> wanted = a.value("--species");
+  std::vector<std::string> order;
+  std::map<std::string, std::string> names;
+  std::map<std::string, std::vector<std::int64_t>> runs_of;
+  for (const service::RunRow& r : runs.value()) {
+    if (!names.count(r.species_key)) order.push_back(r.species_key);
+    names[r.species_key] = r.species;
+    runs_of[r.species_key].push_back(r.id);
+  }
+  auto selected = [&](const std::string& key) {
+    if (!wanted) return true;
+    const std::string w = service::lower(*wanted);
+    return service::lower(names[key]) == w || service::lower(key) == w || "objective:" + w == service::lower(key);
+  };
+  std::vector<std::string> keys;
+  for (const auto& k : order)
+    if (selected(k)) keys.push_back(k);
+  if (wanted && keys.empty()) {
+    std::string known;
+    for (const auto& k : order) known += (known.empty() ? "" : ", ") + names[k];
+    return fail("no species '" + *wanted + "' in " + *a.value("--db") +
+                    (known.empty() ? " (it has no runs)" : " (species: " + known + ")"),
+                1);
+  }
+
+  std::vector<Entry> entries;
+  for (const auto& key : keys) {
+    Entry e;
+    e.species = names[key];
+    e.species_key = key;
+    bool found = false;
+    for (const auto& v : verified.value())
+      if (v.species == key) {
+        e.best = v.best;
+        e.verified = true;
+        found = true;
+      }
+    if (!found) {
+      // Best unverified over the species' runs; ties to the lower run.
+      for (std::int64_t id : runs_of[key]) {
+        auto g = reader.value()->best_genome(id);
+        if (!g.ok()) {
+          service::print_errors("best", g.errors());
+          return 1;
+        }
+        if (g.value() && g.value()->status != "rejected" && (!found || g.value()->fitness > e.best.fitness)) {
+          e.best = *g.value();
+          found = true;
+        }
+      }
+    }
+    if (found) entries.push_back(std::move(e));
+  }
+  if (wanted && entries.empty()) return fail("species '" + *wanted + "' has no evaluated genome yet", 1);
+
+  std::string out;
+  if (a.has("--json")) {
+    out = "[";
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const Entry& e = entries[i];
+      const store::EvaluationMetrics& m = e.best.metrics;
+      JsonWriter j;
+      j.string("species", e.species);
+      j.string("species_key", e.species_key);
+      j.integer("run", e.best.run);
+      j.integer("generation", e.best.generation);
+      j.integer("index", e.best.index);
+      j.number("fitness", e.best.fitness);
+      service::json_optional(j, "speed_m_s", m.speed_m_s);
+      service::json_optional(j, "cycle_time_s", m.cycle_time_s);
+      service::json_optional(j, "stride_length_m", m.stride_length_m);
+      service::json_optional(j, "distance_m", m.distance_m);
+      if (m.fell) j.boolean("fell", *m.fell); else j.null("fell");
+      service::json_optional(j, "fall_time_s", m.fall_time_s);
+      service::json_optional(j, "metabolic_energy_j", m.metabolic_energy_j);
+      service::json_optional(j, "mechanical_energy_j", m.mechanical_energy_j);
+      j.boolean("verified", e.verified);
+      j.string("status", e.best.status);
+      j.raw("genome", service::json_number_array(e.best.genes));
+      out += (i ? "," : "") + j.str();
+    }
+    out += "]\n";
+  } else {
+    if (entries.empty()) out = "no evaluated genome yet\n";
+    for (const Entry& e : entries) {
+      const store::EvaluationMetrics& m = e.best.metrics;
+      out += e.species + ": fitness " + service::fmt(e.best.fitness) + " (run " + std::to_string(e.best.run) +
+             ", generation " + std::to_string(e.best.generation) + ", individual " + std::to_string(e.best.index) +
+             ", " + (e.verified ? "verified" : "NOT verified") + ")\n";
+      out += "  speed " + service::fmt(m.speed_m_s, 4) + " m/s, cycle time " + service::fmt(m.cycle_time_s, 4) +
+             " s, stride " + service::fmt(m.stride_length_m, 4) + " m, fell " +
+             (m.fell ? (*m.fell ? "yes at " + service::fmt(m.fall_time_s, 4) + " s" : std::string("no")) : "-") +
+             "\n";
+    }
+  }
+  std::fputs(out.c_str(), stdout);
+  return 0;
+}
+
+const bool kRegistered = register_command(
+    {"best", "best (verified) genome per species in a server database, with gait metrics", &run});
+
+}  // namespace
+}  // namespace strider::cli

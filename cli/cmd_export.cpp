@@ -1,0 +1,65 @@
+// strider export: a run's best genome as a genome file that
+// `strider simulate --genome` reads (genes printed exactly, "#" header).
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "cli/command_registry.hpp"
+#include "cli/service_db.hpp"
+
+namespace strider::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: strider export --db FILE --run RUN -o FILE\n"
+    "  writes the run's best recorded genome (verified or not; the header says which)\n"
+    "  for `strider simulate --model MODEL --genome FILE`\n";
+
+int fail(const std::string& message, int status = 2) {
+  std::fprintf(stderr, "strider export: %s\n", message.c_str());
+  return status;
+}
+
+int run(const std::vector<std::string>& args) {
+  const ParsedArgs a = parse_args(args, {{"--db", "--run", "-o"}, {"--help"}});
+  if (a.has("--help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
+  for (const char* flag : {"--db", "--run", "-o"})
+    if (!a.has(flag)) return fail(std::string(flag) + " is required\n" + kUsage);
+  const auto id = service::parse_run_id(*a.value("--run"));
+  if (!id) return fail("--run '" + *a.value("--run") + "' is not a run id (a positive integer)");
+  auto reader = service::open_reader(*a.value("--db"));
+  if (!reader.ok()) {
+    service::print_errors("export", reader.errors());
+    return 1;
+  }
+  auto best = reader.value()->best_genome(*id);
+  if (!best.ok()) {
+    service::print_errors("export", best.errors());
+    return 1;
+  }
+  if (!best.value()) return fail("run " + std::to_string(*id) + " has no evaluated genome yet", 1);
+  const std::string path = *a.value("-o");
+  {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << store::export_genome_text(*best.value());
+    out.close();
+    if (!out) return fail("cannot write '" + path + "'", 1);
+  }
+  const store::GenomeRecord& g = *best.value();
+  std::printf("run %lld generation %d individual %d: fitness %s (%s), %zu genes -> %s\n", static_cast<long long>(g.run),
+              g.generation, g.index, service::fmt(g.fitness, 17).c_str(), g.status.c_str(), g.genes.size(),
+              path.c_str());
+  return 0;
+}
+
+const bool kRegistered =
+    register_command({"export", "write a run's best genome to a file `strider simulate --genome` loads", &run});
+
+}  // namespace
+}  // namespace strider::cli

@@ -1,0 +1,301 @@
+// strider run create | list | pause | resume | cancel: runs in the GA
+// server's database, through the store API (the server picks changes up).
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "cli/command_registry.hpp"
+#include "cli/json_writer.hpp"
+#include "cli/service_db.hpp"
+#include "common/core/sha256.hpp"
+#include "common/genome/genome_layout.hpp"
+#include "common/model/model_loader.hpp"
+#include "common/objective/synthetic_objective.hpp"
+#include "server/opt/genetic_algorithm.hpp"
+
+namespace strider::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: strider run create --db FILE (--model FILE | --objective NAME) --seed S\n"
+    "                          [--population N] [--generations N] [--name NAME] [--from RUN]\n"
+    "                          [--elite K] [--tournament K] [--crossover uniform|blend]\n"
+    "                          [--mutation-probability P] [--mutation-sigma F] [--stall-generations G]\n"
+    "       strider run list --db FILE [--json]\n"
+    "       strider run pause|resume|cancel --db FILE --run ID\n"
+    "  create  stores the model and a new run (state running); prints its id\n"
+    "          defaults (method.md): population 1000, generations 1000, elite 2, tournament 3,\n"
+    "          uniform crossover, mutation probability 0.05 and sigma 0.1 x gene range,\n"
+    "          stop when the best improved < 0.1 % over 50 generations (0 disables)\n"
+    "  --from RUN  generation 0 starts from RUN's last completed generation, best first\n"
+    "          (all of it, up to the population; genes clamped into this model's bounds)\n"
+    "  list    one line per run: id, name, species, state, generation/max, evaluations, best\n"
+    "  pause   the server stops handing out the run's work (leases out are still accepted)\n"
+    "  resume  a paused run becomes running again\n"
+    "  cancel  the run ends for good (its results stay in the database)\n";
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "strider run: %s\n", message.c_str());
+  return 2;
+}
+
+int fail_diagnostics(const Diagnostics& errors) {
+  service::print_errors("run", errors);
+  return 1;
+}
+
+// Integer flag in [lo, hi]; writes an error and returns false otherwise.
+bool int_flag(const ParsedArgs& a, const std::string& flag, long long lo, long long hi, int* out, std::string* error) {
+  const auto v = a.value(flag);
+  if (!v) return true;
+  const auto n = parse_u64(*v);
+  if (!n || static_cast<long long>(*n) < lo || static_cast<long long>(*n) > hi) {
+    *error = flag + " '" + *v + "' is not an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    return false;
+  }
+  *out = static_cast<int>(*n);
+  return true;
+}
+
+bool double_flag(const ParsedArgs& a, const std::string& flag, double* out, std::string* error) {
+  const auto v = a.value(flag);
+  if (!v) return true;
+  char* end = nullptr;
+  errno = 0;
+  const double d = std::strtod(v->c_str(), &end);
+  if (v->empty() || *end != '\0' || errno == ERANGE || !std::isfinite(d)) {
+    *error = flag + " '" + *v + "' is not a number";
+    return false;
+  }
+  *out = d;
+  return true;
+}
+
+int run_create(const std::vector<std::string>& args) {
+  const ParsedArgs a = parse_args(
+      args, {{"--db", "--model", "--objective", "--population", "--generations", "--seed", "--name", "--from", "--elite",
+              "--tournament", "--crossover", "--mutation-probability", "--mutation-sigma", "--stall-generations"},
+             {"--help"}});
+  if (a.has("--help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
+  if (!a.has("--db")) return fail(std::string("--db is required\n") + kUsage);
+  if (a.has("--model") == a.has("--objective"))
+    return fail(std::string("give exactly one of --model and --objective\n") + kUsage);
+  if (!a.has("--seed")) return fail(std::string("--seed is required\n") + kUsage);
+  const auto seed = parse_u64(*a.value("--seed"));
+  if (!seed) return fail("--seed '" + *a.value("--seed") + "' is not a seed (a non-negative integer below 2^64)");
+
+  opt::GaParams params;
+  std::string error;
+  if (!int_flag(a, "--population", 2, 10000000, &params.population_size, &error) ||
+      !int_flag(a, "--generations", 1, 100000000, &params.max_generations, &error) ||
+      !int_flag(a, "--elite", 0, 10000000, &params.elite_count, &error) ||
+      !int_flag(a, "--tournament", 1, 10000000, &params.tournament_size, &error) ||
+      !int_flag(a, "--stall-generations", 0, 100000000, &params.stall_generations, &error) ||
+      !double_flag(a, "--mutation-probability", &params.mutation_probability, &error) ||
+      !double_flag(a, "--mutation-sigma", &params.mutation_sigma_fraction, &error))
+    return fail(error);
+  if (const auto c = a.value("--crossover")) {
+    if (*c == "uniform") params.crossover = opt::CrossoverKind::uniform;
+    else if (*c == "blend") params.crossover = opt::CrossoverKind::blend;
+    else return fail("--crossover '" + *c + "' is not uniform or blend");
+  }
+  if (Diagnostics d = params.validate("GA parameters"); !d.empty()) return fail_diagnostics(d);
+
+  // The species: a model file (validated) or a synthetic objective.
+  store::RunInfo info;
+  info.seed = *seed;
+  info.ga_params = params.to_text();
+  std::string model_hash, model_name, model_text;
+  std::vector<opt::GeneBound> bounds;
+  if (const auto path = a.value("--model")) {
+    const auto model = load_model_file(*path);
+    if (!model.ok()) return fail_diagnostics(model.errors());
+    const genome::GenomeLayout layout(model.value());
+    for (const auto& b : layout.all_bounds()) bounds.push_back({b.lo, b.hi});
+    model_hash = model->content_hash;
+    model_name = model->name;
+    model_text = model->text;
+    info.model_hash = model_hash;
+  } else {
+    const std::string name = *a.value("--objective");
+    const auto objective = opt::SyntheticObjective::by_name(name);
+    if (!objective.ok()) return fail_diagnostics(objective.errors());
+    bounds = opt::synthetic_genome_bounds();
+    model_text = "objective:" + name;
+    model_hash = sha256_hex(model_text);
+    model_name = name;
+    info.objective = name;
+  }
+  info.name = a.value("--name").value_or(model_name);
+
+  std::vector<std::vector<double>> initial;
+  if (const auto from = a.value("--from")) {
+    const auto parent_id = service::parse_run_id(*from);
+    if (!parent_id) return fail("--from '" + *from + "' is not a run id (a positive integer)");
+    auto reader = service::open_reader(*a.value("--db"));
+    if (!reader.ok()) return fail_diagnostics(reader.errors());
+    auto parent = service::find_run(*reader.value(), *parent_id);
+    if (!parent.ok()) return fail_diagnostics(parent.errors());
+    int generation = 0;
+    auto genomes = service::last_completed_generation(*reader.value(), *parent_id, &generation);
+    if (!genomes.ok()) return fail_diagnostics(genomes.errors());
+    if (genomes.value().empty())
+      return fail("--from run " + *from + " has no completed generation yet");
+    const std::size_t genes = genomes.value().front().second.size();
+    if (genes != bounds.size())
+      return fail("--from run " + *from + " has genomes of " + std::to_string(genes) + " genes; " +
+                  (info.objective ? "objective '" + *info.objective + "'" : "model '" + model_name + "'") +
+                  " needs " + std::to_string(bounds.size()));
+    for (auto& [fitness, g] : genomes.value()) {
+      if (initial.size() == static_cast<std::size_t>(params.population_size)) break;
+      for (std::size_t i = 0; i < g.size(); ++i) g[i] = std::clamp(g[i], bounds[i].lo, bounds[i].hi);
+      initial.push_back(std::move(g));
+    }
+    info.parent_run = *parent_id;
+  }
+
+  auto ga = opt::GeneticAlgorithm::create(params, bounds, *seed, initial);
+  if (!ga.ok()) return fail_diagnostics(ga.errors());
+
+  auto store = service::open_store(*a.value("--db"));
+  if (!store.ok()) return fail_diagnostics(store.errors());
+  if (auto put = service::wait(store.value()->put_model(model_hash, model_name, model_text)); !put.ok())
+    return fail_diagnostics(put.errors());
+  auto id = service::wait(store.value()->create_run(info, ga.value()));
+  if (!id.ok()) return fail_diagnostics(id.errors());
+  std::printf("%lld\n", static_cast<long long>(id.value()));
+  return 0;
+}
+
+int run_list(const std::vector<std::string>& args) {
+  const ParsedArgs a = parse_args(args, {{"--db"}, {"--json", "--help"}});
+  if (a.has("--help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
+  if (!a.has("--db")) return fail(std::string("--db is required\n") + kUsage);
+  auto reader = service::open_reader(*a.value("--db"));
+  if (!reader.ok()) return fail_diagnostics(reader.errors());
+  auto runs = service::list_runs(*reader.value());
+  if (!runs.ok()) return fail_diagnostics(runs.errors());
+  const bool json = a.has("--json");
+  std::string out = json ? "[" : "";
+  if (!json)
+    out += "   id  name                  species           state       generation   evaluations  best\n";
+  bool first = true;
+  for (const service::RunRow& r : runs.value()) {
+    auto s = reader.value()->run_status(r.id);
+    if (!s.ok()) return fail_diagnostics(s.errors());
+    const store::RunStatus& st = s.value();
+    if (json) {
+      JsonWriter j;
+      j.integer("run", r.id);
+      j.string("name", r.name);
+      j.string("species", r.species);
+      j.string("species_key", r.species_key);
+      j.string("state", std::string(store::to_string(st.state)));
+      j.integer("generation", st.generation);
+      j.integer("max_generations", r.params.max_generations);
+      j.integer("population", r.params.population_size);
+      j.integer("evaluations", st.evaluations);
+      service::json_optional(j, "best_fitness", st.best_fitness);
+      j.integer("seed", static_cast<long long>(r.seed));
+      if (r.parent_run) j.integer("parent_run", *r.parent_run); else j.null("parent_run");
+      out += (first ? "" : ",") + j.str();
+    } else {
+      char line[512];
+      const std::string gen = std::to_string(st.generation) + "/" + std::to_string(r.params.max_generations);
+      std::snprintf(line, sizeof line, "%5lld  %-20s  %-16s  %-10s  %11s  %12lld  %s\n", static_cast<long long>(r.id),
+                    r.name.c_str(), r.species.c_str(), std::string(store::to_string(st.state)).c_str(), gen.c_str(),
+                    static_cast<long long>(st.evaluations), service::fmt(st.best_fitness).c_str());
+      out += line;
+    }
+    first = false;
+  }
+  if (json) out += "]\n";
+  std::fputs(out.c_str(), stdout);
+  return 0;
+}
+
+// pause / resume / cancel: the allowed transitions only.
+int run_set_state(const std::vector<std::string>& args, const std::string& verb) {
+  const ParsedArgs a = parse_args(args, {{"--db", "--run"}, {"--help"}});
+  if (a.has("--help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
+  if (!a.has("--db")) return fail(std::string("--db is required\n") + kUsage);
+  if (!a.has("--run")) return fail(std::string("--run is required\n") + kUsage);
+  const auto id = service::parse_run_id(*a.value("--run"));
+  if (!id) return fail("--run '" + *a.value("--run") + "' is not a run id (a positive integer)");
+  store::RunState current;
+  {
+    auto reader = service::open_reader(*a.value("--db"));
+    if (!reader.ok()) return fail_diagnostics(reader.errors());
+    auto run = service::find_run(*reader.value(), *id);
+    if (!run.ok()) return fail_diagnostics(run.errors());
+    current = run.value().state;
+  }
+  using store::RunState;
+  RunState target = RunState::paused;
+  bool allowed = false;
+  std::string need;
+  if (verb == "pause") {
+    target = RunState::paused;
+    allowed = current == RunState::running || current == RunState::pending;
+    need = "only a running or pending run can be paused";
+  } else if (verb == "resume") {
+    target = RunState::running;
+    allowed = current == RunState::paused;
+    need = "only a paused run can be resumed";
+  } else {
+    target = RunState::cancelled;
+    allowed = current != RunState::done && current != RunState::cancelled;
+    need = "a done or cancelled run cannot be cancelled";
+  }
+  const std::string run_name = "run " + std::to_string(*id);
+  if (current == target) {
+    std::printf("%s is already %s\n", run_name.c_str(), std::string(store::to_string(target)).c_str());
+    return 0;
+  }
+  if (!allowed)
+    return fail(run_name + " is " + std::string(store::to_string(current)) + "; " + need);
+  auto store = service::open_store(*a.value("--db"));
+  if (!store.ok()) return fail_diagnostics(store.errors());
+  auto r = service::wait(store.value()->set_run_state(*id, target));
+  if (!r.ok()) return fail_diagnostics(r.errors());
+  std::printf("%s: %s -> %s\n", run_name.c_str(), std::string(store::to_string(current)).c_str(),
+              std::string(store::to_string(target)).c_str());
+  return 0;
+}
+
+int run(const std::vector<std::string>& args) {
+  if (args.size() < 2 || args[1] == "--help" || args[1] == "-h") {
+    std::fputs(kUsage, args.size() < 2 ? stderr : stdout);
+    return args.size() < 2 ? 2 : 0;
+  }
+  // args[1] is the action; drop "run" so the action's flags start at [1].
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  const std::string& action = args[1];
+  if (action == "create") return run_create(rest);
+  if (action == "list") return run_list(rest);
+  if (action == "pause" || action == "resume" || action == "cancel") return run_set_state(rest, action);
+  return fail("unknown action '" + action + "' (create, list, pause, resume, cancel)\n" + kUsage);
+}
+
+const bool kRegistered = register_command(
+    {"run", "create, list, pause, resume or cancel optimisation runs in a server database", &run});
+
+}  // namespace
+}  // namespace strider::cli

@@ -1,0 +1,119 @@
+// strider status: progress of every run in a server database, with the
+// running server's live figures (clients, evaluations/s, leases) from its
+// heartbeat row; a heartbeat older than 5 s means no server is running.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "cli/command_registry.hpp"
+#include "cli/json_writer.hpp"
+#include "cli/service_db.hpp"
+
+namespace strider::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: strider status --db FILE [--json]\n"
+    "  per run: state, generation, evaluations, best fitness (over the run), mean fitness\n"
+    "  (of the last completed generation), evaluations/s, clients, leases outstanding.\n"
+    "  Live figures come from the server's heartbeat; if it is older than 5 s the server\n"
+    "  is shown as not running (0 evaluations/s, 0 clients, 0 leases).\n"
+    "  --json  a list of objects, one per run\n";
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "strider status: %s\n", message.c_str());
+  return 2;
+}
+
+int run(const std::vector<std::string>& args) {
+  const ParsedArgs a = parse_args(args, {{"--db"}, {"--json", "--help"}});
+  if (a.has("--help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
+  if (!a.has("--db")) return fail(std::string("--db is required\n") + kUsage);
+  auto reader = service::open_reader(*a.value("--db"));
+  if (!reader.ok()) {
+    service::print_errors("status", reader.errors());
+    return 1;
+  }
+  auto live = service::live_view(*reader.value(), service::now_ms());
+  auto runs = live.ok() ? service::list_runs(*reader.value()) : Result<std::vector<service::RunRow>>(live.errors());
+  if (!runs.ok()) {
+    service::print_errors("status", runs.errors());
+    return 1;
+  }
+  const service::LiveView& lv = live.value();
+  const bool json = a.has("--json");
+  const long long clients_connected = lv.server_running ? lv.heartbeat->clients_connected : 0;
+  std::string out;
+  if (!json) {
+    if (lv.server_running)
+      out += "server: running, pid " + std::to_string(lv.heartbeat->pid) + ", listening on " + lv.heartbeat->listen +
+             ", " + std::to_string(clients_connected) + " client(s) connected\n";
+    else if (lv.heartbeat)
+      out += "server: not running (last heartbeat " + std::to_string(lv.age_ms / 1000) + " s ago)\n";
+    else
+      out += "server: not running (no server has used this database)\n";
+    out += "   id  name                  state       generation     done/pop   evaluations  best          mean"
+           "          eval/s  clients  leases\n";
+  } else {
+    out += "[";
+  }
+  bool first = true;
+  for (const service::RunRow& r : runs.value()) {
+    auto s = reader.value()->run_status(r.id);
+    if (!s.ok()) {
+      service::print_errors("status", s.errors());
+      return 1;
+    }
+    const store::RunStatus& st = s.value();
+    const store::RunLiveStats* rl = lv.run(r.id);
+    const double rate = rl ? rl->evaluations_per_s : 0.0;
+    const long long working = rl ? rl->clients_working : 0;
+    const long long leases = rl ? rl->leases_outstanding : 0;
+    const std::string state(store::to_string(st.state));
+    if (json) {
+      JsonWriter j;
+      j.integer("run", r.id);
+      j.string("name", r.name);
+      j.string("species", r.species);
+      j.string("state", state);
+      j.integer("generation", st.generation);
+      j.integer("max_generations", r.params.max_generations);
+      j.integer("population", st.population);
+      j.integer("generation_evaluated", st.generation_evaluated);
+      j.integer("evaluations", st.evaluations);
+      service::json_optional(j, "best_fitness", st.best_fitness);
+      service::json_optional(j, "mean_fitness", st.last_mean_fitness);
+      service::json_optional(j, "generation_best_fitness", st.last_best_fitness);
+      j.number("evaluations_per_s", rate);
+      j.integer("clients_connected", clients_connected);
+      j.integer("clients_working", working);
+      j.integer("leases_outstanding", leases);
+      j.boolean("server_running", lv.server_running);
+      out += (first ? "" : ",") + j.str();
+    } else {
+      char line[512];
+      const std::string gen = std::to_string(st.generation) + "/" + std::to_string(r.params.max_generations);
+      const std::string done = std::to_string(st.generation_evaluated) + "/" + std::to_string(st.population);
+      std::snprintf(line, sizeof line, "%5lld  %-20s  %-10s  %11s  %11s  %12lld  %-12s  %-12s  %6.1f  %7lld  %6lld\n",
+                    static_cast<long long>(r.id), r.name.c_str(), state.c_str(), gen.c_str(), done.c_str(),
+                    static_cast<long long>(st.evaluations), service::fmt(st.best_fitness).c_str(),
+                    service::fmt(st.last_mean_fitness).c_str(), rate, working, leases);
+      out += line;
+    }
+    first = false;
+  }
+  if (json) out += "]\n";
+  std::fputs(out.c_str(), stdout);
+  return 0;
+}
+
+const bool kRegistered = register_command(
+    {"status", "progress of every run in a server database (state, generation, rates, clients)", &run});
+
+}  // namespace
+}  // namespace strider::cli

@@ -1,0 +1,145 @@
+// strider local end to end: a real strider-server and strider-client on
+// loopback, a tiny budget, the best genome re-evaluated bit-identically, and
+// no process left behind. Skips when the service executables are not built.
+#include <gtest/gtest.h>
+
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+namespace {
+
+struct CmdRun {
+  int status = -1;
+  std::string out;  // stdout and stderr
+};
+
+CmdRun strider(const std::string& args) {
+  // Bounded: a hang is a failure (status 124), never a stuck test.
+  const std::string cmd = std::string("timeout -k 5 90 ") + STRIDER_BIN + " " + args + " 2>&1";
+  CmdRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+// Processes whose command line contains `needle` (our children would).
+int count_processes(const std::string& needle) {
+  int n = 0;
+  DIR* d = opendir("/proc");
+  if (!d) return 0;
+  while (dirent* e = readdir(d)) {
+    if (e->d_name[0] < '0' || e->d_name[0] > '9') continue;
+    std::ifstream in(std::string("/proc/") + e->d_name + "/cmdline", std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    if (s.str().find(needle) != std::string::npos) ++n;
+  }
+  closedir(d);
+  return n;
+}
+
+std::string line_after(const std::string& text, const std::string& key) {
+  const auto at = text.find(key);
+  if (at == std::string::npos) return "";
+  const auto start = at + key.size();
+  return text.substr(start, text.find('\n', start) - start);
+}
+
+#ifndef STRIDER_SERVICE_BUILT
+#define SKIP_UNLESS_BUILT() GTEST_SKIP() << "strider-server / strider-client are not built yet; nothing to run"
+#else
+#define SKIP_UNLESS_BUILT() (void)0
+#endif
+
+TEST(ServiceLocal, ObjectiveRunEndsWithBitIdenticalBestAndNoProcessesLeft) {
+  SKIP_UNLESS_BUILT();
+  const std::string db = ::testing::TempDir() + "/svc-local-" + std::to_string(::getpid()) + ".db";
+  const std::string genome = ::testing::TempDir() + "/svc-local-" + std::to_string(::getpid()) + ".genome";
+  for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
+  const CmdRun r = strider("local --objective sphere --budget population=16,generations=3 --threads 1 --db " + db +
+                           " -o " + genome);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("stopping       run done"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(bit-identical)"), std::string::npos) << r.out;
+  EXPECT_EQ(line_after(r.out, "genome file    "), genome);
+  EXPECT_TRUE(std::ifstream(genome).good());
+  EXPECT_EQ(count_processes(db), 0) << "a server or client is still running";
+  // The database is kept and says the run is done after 3 generations.
+  const CmdRun list = strider("run list --db " + db + " --json");
+  EXPECT_NE(list.out.find("\"state\":\"done\""), std::string::npos) << list.out;
+  // Nothing left to resume.
+  const CmdRun resume = strider("local --objective sphere --db " + db + " --resume");
+  EXPECT_EQ(resume.status, 1);
+  EXPECT_NE(resume.out.find("no unfinished run of 'sphere' to resume"), std::string::npos) << resume.out;
+  for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
+  std::remove(genome.c_str());
+}
+
+TEST(ServiceLocal, ModelRunPrintsGait) {
+  SKIP_UNLESS_BUILT();
+  const CmdRun r = strider(std::string("local --model ") + STRIDER_MODELS_DIR +
+                           "/test-biped.xml --budget population=6,generations=2 --threads 2");
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* key : {"re-simulated   fitness", "bit-identical to the stored result", "speed          ",
+                          "cycle time     ", "stride length  ", "l/h            ", "Froude u^2/gh  ", "fell           ",
+                          "genome file    "})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
+  const std::string genome = line_after(r.out, "genome file    ");
+  EXPECT_TRUE(std::ifstream(genome).good()) << genome;
+  std::remove(genome.c_str());
+  rmdir(genome.substr(0, genome.rfind('/')).c_str());
+}
+
+TEST(ServiceLocal, SigtermStopsEverythingAndLeavesRunPaused) {
+  SKIP_UNLESS_BUILT();
+  const std::string db = ::testing::TempDir() + "/svc-local-term-" + std::to_string(::getpid()) + ".db";
+  for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    execl(STRIDER_BIN, STRIDER_BIN, "local", "--objective", "rastrigin", "--budget", "population=50,generations=100000",
+          "--threads", "1", "--db", db.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait (bounded) until the server has written its first heartbeat.
+  bool started = false;
+  for (int i = 0; i < 200 && !started; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    started = strider("status --db " + db).out.find("server: running") != std::string::npos;
+  }
+  kill(pid, SIGTERM);
+  int st = 0;
+  for (int i = 0; i < 300 && waitpid(pid, &st, WNOHANG) == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (waitpid(pid, &st, WNOHANG) == 0) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &st, 0);
+    FAIL() << "strider local did not stop within 15 s of SIGTERM";
+  }
+  ASSERT_TRUE(started) << "the server never reported a heartbeat";
+  EXPECT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 128 + SIGTERM);
+  EXPECT_EQ(count_processes(db), 0) << "a server or client is still running";
+  const CmdRun list = strider("run list --db " + db + " --json");
+  EXPECT_NE(list.out.find("\"state\":\"paused\""), std::string::npos) << list.out;
+  for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
+}
+
+}  // namespace
