@@ -1,0 +1,142 @@
+// The strider-client executable as a process: exit statuses, the refused
+// token message, SIGTERM, an unreachable server. Every wait is bounded; a
+// child still running at the end is killed.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "tests/client/fake_server.hpp"
+
+extern char** environ;
+
+namespace strider::client {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::FakeServer;
+
+class ClientProcess {
+ public:
+  explicit ClientProcess(std::vector<std::string> args) {
+    static int counter = 0;
+    stderr_path_ = ::testing::TempDir() + "/client-stderr-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
+    std::vector<char*> argv;
+    args.insert(args.begin(), STRIDER_CLIENT_EXE);
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 2, stderr_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  ~ClientProcess() {
+    if (pid_ > 0 && !exited_) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  bool started() const { return pid_ > 0; }
+  void signal(int sig) { kill(pid_, sig); }
+  // The exit status, or -1 if it has not exited within the timeout.
+  int wait(std::chrono::milliseconds timeout = 10s) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      int status = 0;
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        exited_ = true;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      }
+      std::this_thread::sleep_for(10ms);
+    }
+    return -1;
+  }
+  std::string stderr_text() const {
+    std::ifstream in(stderr_path_);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+
+ private:
+  pid_t pid_ = -1;
+  bool exited_ = false;
+  std::string stderr_path_;
+};
+
+std::string token_file(const std::string& token) {
+  const std::string path = ::testing::TempDir() + "/client-token-" + std::to_string(getpid());
+  std::ofstream(path) << token << "\n";
+  return path;
+}
+
+TEST(ClientProcess, RefusedTokenExitsWithStatus3AndSaysSo) {
+  FakeServer server;
+  ClientProcess p({"--connect", "127.0.0.1:" + std::to_string(server.port()), "--token-file",
+                   token_file("0123456789abcdef-wrong"), "--threads", "1", "--client-id", "proc-test"});
+  ASSERT_TRUE(p.started());
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  auto hs = peer->handshake("0123456789abcdef-right", "token does not match");
+  ASSERT_TRUE(hs) << peer->error();
+  EXPECT_FALSE(hs->mac_ok);
+  EXPECT_EQ(hs->hello.client_id, "proc-test");
+  EXPECT_EQ(p.wait(), 3);
+  EXPECT_NE(p.stderr_text().find("strider-client: the server refused the token: token does not match\n"),
+            std::string::npos)
+      << p.stderr_text();
+}
+
+TEST(ClientProcess, SigtermSendsGoodbyeAndExits0) {
+  FakeServer server;
+  ClientProcess p({"--connect", "127.0.0.1:" + std::to_string(server.port()), "--threads", "1"});
+  ASSERT_TRUE(p.started());
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  ASSERT_TRUE(peer->expect<protocol::WorkRequest>()) << peer->error();
+  peer->send(protocol::NoWork{60000});
+  p.signal(SIGTERM);
+  EXPECT_TRUE(peer->expect<protocol::Goodbye>()) << peer->error();
+  peer->close();
+  EXPECT_EQ(p.wait(), 0);
+}
+
+TEST(ClientProcess, UnreachableServerIsRetriedWithBackOffAndLogged) {
+  std::uint16_t port = 0;
+  {
+    FakeServer closed;  // a port nobody listens on once this is gone
+    port = closed.port();
+  }
+  ClientProcess p({"--connect", "127.0.0.1:" + std::to_string(port), "--threads", "1", "--backoff-initial-ms",
+                   "50", "--backoff-max-ms", "200", "--exit-when-idle", "1"});
+  ASSERT_TRUE(p.started());
+  EXPECT_EQ(p.wait(), 0);
+  const std::string err = p.stderr_text();
+  EXPECT_NE(err.find("strider-client: cannot reach 127.0.0.1:" + std::to_string(port) +
+                     " (attempt 1): Connection refused; retrying in 0."),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("(attempt 2)"), std::string::npos) << err;
+}
+
+TEST(ClientProcess, BadCommandLineExits2) {
+  ClientProcess p({"--threads", "zero"});
+  ASSERT_TRUE(p.started());
+  EXPECT_EQ(p.wait(), 2);
+  EXPECT_NE(p.stderr_text().find("strider-client: option '--threads': expects a whole number from 1 to 4096, got 'zero'"),
+            std::string::npos)
+      << p.stderr_text();
+}
+
+}  // namespace
+}  // namespace strider::client

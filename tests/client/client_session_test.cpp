@@ -1,0 +1,453 @@
+// The client against a scripted fake server on 127.0.0.1: handshake,
+// leases, model fetch, heartbeats, acknowledgements, resends, rejects.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <functional>
+#include <map>
+
+#include "client/build_fingerprint.hpp"
+#include "client/client.hpp"
+#include "common/protocol/auth.hpp"
+#include "common/sim/evaluation.hpp"
+#include "tests/client/fake_server.hpp"
+#include "tests/client/running_client.hpp"
+#include "tests/client/test_models.hpp"
+
+namespace strider::client {
+namespace {
+
+using namespace std::chrono_literals;
+using namespace testing;  // strider::client::testing
+using protocol::EvaluationStatus;
+
+std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+
+const std::string kSimText = short_biped_text();
+const std::string kSimHash = sha256_hex(kSimText);
+const std::string kSphereText = "objective:sphere";
+const std::string kSphereHash = sha256_hex(kSphereText);
+
+ClientOptions options_for(const FakeServer& server) {
+  ClientOptions o;
+  o.server = Endpoint{"127.0.0.1", std::to_string(server.port())};
+  o.threads = 2;
+  o.batch = 1;
+  o.client_id = "test-client";
+  o.backoff_initial = 20ms;
+  o.backoff_max = 100ms;
+  o.connect_timeout = 5s;
+  o.handshake_timeout = 5s;
+  return o;
+}
+
+// What the fake server has seen, and how it answers on its own.
+struct Observed {
+  std::vector<protocol::WorkRequest> work_requests;
+  std::vector<protocol::ModelRequest> model_requests;
+  std::vector<protocol::ResultBatch> batches;
+  std::map<std::uint64_t, protocol::ResultItem> results;  // by individual id
+  std::vector<protocol::Heartbeat> heartbeats;
+  bool goodbye = false;
+  // Results received when each WorkRequest arrived.
+  std::vector<std::size_t> results_at_request;
+};
+
+struct Answers {
+  bool ack = true;                       // ResultAck every batch
+  std::string reject;                    // non-empty: ResultReject every batch instead
+  std::map<std::string, std::string> models;  // hash -> text for ModelRequest
+};
+
+// Handles the client's messages until `done` holds; false on timeout or close.
+bool pump(FakePeer& peer, Observed& seen, const Answers& answers, const std::function<bool()>& done,
+          std::chrono::milliseconds timeout = 20s) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return false;
+    auto m = peer.read(left);
+    if (!m) return false;
+    if (auto* w = std::get_if<protocol::WorkRequest>(&*m)) {
+      seen.work_requests.push_back(*w);
+      seen.results_at_request.push_back(seen.results.size());
+    } else if (auto* r = std::get_if<protocol::ModelRequest>(&*m)) {
+      seen.model_requests.push_back(*r);
+      const auto it = answers.models.find(r->model_hash);
+      if (it != answers.models.end()) peer.send(protocol::ModelData{it->first, it->second});
+    } else if (auto* b = std::get_if<protocol::ResultBatch>(&*m)) {
+      seen.batches.push_back(*b);
+      std::vector<std::uint64_t> ids;
+      for (const auto& item : b->items) {
+        seen.results[item.individual_id] = item;
+        ids.push_back(item.individual_id);
+      }
+      if (!answers.reject.empty())
+        peer.send(protocol::ResultReject{b->lease_id, answers.reject});
+      else if (answers.ack)
+        peer.send(protocol::ResultAck{b->lease_id, ids});
+    } else if (auto* h = std::get_if<protocol::Heartbeat>(&*m)) {
+      seen.heartbeats.push_back(*h);
+    } else if (std::holds_alternative<protocol::Goodbye>(*m)) {
+      seen.goodbye = true;
+      peer.close();  // as a server does: the client drains until this close
+    } else {
+      ADD_FAILURE() << "unexpected " << protocol::message_type_name(protocol::message_type(*m));
+    }
+  }
+  return true;
+}
+
+protocol::WorkLease lease(std::uint64_t id, const std::string& hash, std::vector<protocol::LeaseItem> items,
+                          std::uint32_t deadline_ms = 60000) {
+  return protocol::WorkLease{id, deadline_ms, hash, std::move(items)};
+}
+
+std::vector<protocol::LeaseItem> sphere_items(std::uint64_t first_id, std::size_t n) {
+  std::vector<protocol::LeaseItem> items;
+  for (std::size_t i = 0; i < n; ++i) items.push_back({first_id + i, random_synthetic_genome(first_id + i)});
+  return items;
+}
+
+double sphere(const std::vector<double>& genome) {
+  return opt::SyntheticObjective::by_name("sphere").value().fitness(genome);
+}
+
+TEST(ClientSession, HandshakeWithTokenSendsHelloAndAValidMac) {
+  FakeServer server;
+  ClientOptions o = options_for(server);
+  o.token = "0123456789abcdef-shared";
+  RunningClient client(o);
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  auto hs = peer->handshake(o.token);
+  ASSERT_TRUE(hs) << peer->error();
+  EXPECT_TRUE(hs->mac_ok);
+  EXPECT_EQ(hs->hello.supported_versions, (std::vector<std::uint16_t>{1}));
+  EXPECT_EQ(hs->hello.client_id, "test-client");
+  EXPECT_EQ(hs->hello.thread_count, 2u);
+  EXPECT_EQ(hs->hello.build_fingerprint, build_fingerprint());
+  auto request = peer->expect<protocol::WorkRequest>();
+  ASSERT_TRUE(request) << peer->error();
+  EXPECT_EQ(request->max_genomes, 2u);  // threads x batch
+  peer->send(protocol::NoWork{60000});
+  client.client().request_stop();
+  EXPECT_TRUE(peer->expect<protocol::Goodbye>()) << peer->error();
+  peer->close();
+  ASSERT_TRUE(client.wait());
+  EXPECT_EQ(client.exit_code(), kExitOk);
+  EXPECT_EQ(client.client().stats().sessions, 1u);
+}
+
+TEST(ClientSession, HandshakeWithoutTokenUsesTheEmptyKey) {
+  FakeServer server;
+  RunningClient client(options_for(server));
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  auto hs = peer->handshake("");
+  ASSERT_TRUE(hs) << peer->error();
+  EXPECT_EQ(hs->response.mac,
+            protocol::compute_auth_mac("", hs->server_nonce, hs->response.client_nonce, "test-client"));
+  EXPECT_TRUE(peer->expect<protocol::WorkRequest>()) << peer->error();
+}
+
+TEST(ClientSession, RefusedTokenIsFinal) {
+  FakeServer server;
+  ClientOptions o = options_for(server);
+  o.token = "0123456789abcdef-wrong";
+  RunningClient client(o);
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  auto hs = peer->handshake("0123456789abcdef-right");
+  ASSERT_TRUE(hs) << peer->error();
+  EXPECT_FALSE(hs->accepted);
+  ASSERT_TRUE(client.wait());
+  EXPECT_EQ(client.exit_code(), kExitRefused);
+  EXPECT_EQ(client.client().failure(), "the server refused the token: wrong token");
+  EXPECT_TRUE(client.logged("the server refused the token: wrong token"));
+  EXPECT_EQ(client.client().stats().connect_attempts, 1u);
+}
+
+TEST(ClientSession, EvaluatesBitForBitAndFetchesEachModelOnce) {
+  FakeServer server;
+  ClientOptions o = options_for(server);
+  o.batch = 2;
+  RunningClient client(o);
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  Observed seen;
+  Answers answers;
+  answers.models = {{kSimHash, kSimText}, {kSphereHash, kSphereText}};
+  ASSERT_TRUE(pump(*peer, seen, answers, [&] { return seen.work_requests.size() == 1; })) << peer->error();
+  EXPECT_EQ(seen.work_requests[0].max_genomes, 4u);
+
+  std::map<std::uint64_t, std::vector<double>> genomes;
+  std::vector<protocol::LeaseItem> items;
+  for (std::uint64_t id = 1; id <= 3; ++id) {
+    genomes[id] = random_biped_genome(id);
+    items.push_back({id, genomes[id]});
+  }
+  peer->send(lease(11, kSimHash, items));
+  ASSERT_TRUE(pump(*peer, seen, answers, [&] { return seen.results.size() == 3; })) << peer->error();
+  for (std::uint64_t id = 4; id <= 5; ++id) genomes[id] = random_biped_genome(id);
+  peer->send(lease(12, kSimHash, {{4, genomes[4]}, {5, genomes[5]}}));
+  ASSERT_TRUE(pump(*peer, seen, answers, [&] { return seen.results.size() == 5; })) << peer->error();
+  ASSERT_EQ(seen.model_requests.size(), 1u);
+  EXPECT_EQ(seen.model_requests[0].model_hash, kSimHash);
+  for (const auto& [id, genome] : genomes) {
+    const auto expected = sim::evaluate(short_biped(), genome).value();
+    const protocol::ResultItem& r = seen.results.at(id);
+    EXPECT_EQ(r.status, EvaluationStatus::kOk) << r.error_text;
+    EXPECT_EQ(bits(r.fitness), bits(expected.fitness)) << "individual " << id;
+    EXPECT_EQ(bits(r.speed_m_per_s), bits(expected.speed_m_s)) << "individual " << id;
+    EXPECT_EQ(bits(r.metabolic_energy_j), bits(expected.metabolic_energy_j)) << "individual " << id;
+    EXPECT_EQ(r.fell, expected.fell);
+  }
+  for (const auto& b : seen.batches) EXPECT_EQ(b.model_hash, kSimHash);
+
+  // A synthetic objective travels like a model.
+  peer->send(lease(13, kSphereHash, sphere_items(20, 3)));
+  ASSERT_TRUE(pump(*peer, seen, answers, [&] { return seen.results.size() == 8; })) << peer->error();
+  ASSERT_EQ(seen.model_requests.size(), 2u);
+  for (std::uint64_t id = 20; id < 23; ++id)
+    EXPECT_EQ(bits(seen.results.at(id).fitness), bits(sphere(random_synthetic_genome(id))));
+
+  // The cache outlives the connection.
+  peer->close();
+  peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  Observed again;
+  ASSERT_TRUE(pump(*peer, again, answers, [&] { return !again.work_requests.empty(); })) << peer->error();
+  peer->send(lease(14, kSimHash, {{30, random_biped_genome(30)}}));
+  ASSERT_TRUE(pump(*peer, again, answers, [&] { return again.results.count(30) == 1; })) << peer->error();
+  EXPECT_TRUE(again.model_requests.empty());
+  EXPECT_EQ(again.results.at(30).status, EvaluationStatus::kOk);
+  client.client().request_stop();
+  ASSERT_TRUE(pump(*peer, again, answers, [&] { return again.goodbye; })) << peer->error();
+  ASSERT_TRUE(client.wait());
+  EXPECT_EQ(client.client().stats().model_compilations, 2u);
+}
+
+TEST(ClientSession, WrongLengthGenomeIsAnErrorItemAndTheRestIsFine) {
+  FakeServer server;
+  ClientOptions o = options_for(server);
+  o.max_evaluations = 3;
+  o.batch = 2;
+  RunningClient client(o);
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  Observed seen;
+  Answers answers;
+  answers.models = {{kSphereHash, kSphereText}};
+  ASSERT_TRUE(pump(*peer, seen, answers, [&] { return !seen.work_requests.empty(); })) << peer->error();
+  EXPECT_EQ(seen.work_requests[0].max_genomes, 3u);  // the --max-evaluations budget
+  auto items = sphere_items(1, 3);
+  items[1].genome.pop_back();
+  peer->send(lease(5, kSphereHash, items));
+  ASSERT_TRUE(pump(*peer, seen, answers, [&] { return seen.goodbye; })) << peer->error();
+  ASSERT_EQ(seen.results.size(), 3u);
+  EXPECT_EQ(seen.results.at(2).status, EvaluationStatus::kError);
+  EXPECT_EQ(seen.results.at(2).error_text, "genome of individual 2 has 60 genes; objective 'sphere' needs 61");
+  EXPECT_EQ(seen.results.at(2).fitness, 0.0);
+  for (std::uint64_t id : {1u, 3u}) {
+    EXPECT_EQ(seen.results.at(id).status, EvaluationStatus::kOk);
+    EXPECT_EQ(bits(seen.results.at(id).fitness), bits(sphere(random_synthetic_genome(id))));
+  }
+  ASSERT_TRUE(client.wait());
+  EXPECT_EQ(client.exit_code(), kExitOk);
+}
+
+TEST(ClientSession, UnacknowledgedResultsAreResentAfterAReconnect) {
+  FakeServer server;
+  ClientOptions o = options_for(server);
+  o.max_evaluations = 2;
+  RunningClient client(o);
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  Observed first;
+  Answers silent;
+  silent.ack = false;
+  silent.models = {{kSphereHash, kSphereText}};
+  ASSERT_TRUE(pump(*peer, first, silent, [&] { return !first.work_requests.empty(); })) << peer->error();
+  peer->send(lease(8, kSphereHash, sphere_items(1, 2)));
+  ASSERT_TRUE(pump(*peer, first, silent, [&] { return first.results.size() == 2; })) << peer->error();
+  peer->close();  // the server goes away before the results are durable
+
+  peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  Observed second;
+  Answers acking;
+  // Acknowledged now: the client has nothing left and says goodbye.
+  ASSERT_TRUE(pump(*peer, second, acking, [&] { return second.goodbye; })) << peer->error();
+  ASSERT_EQ(second.results.size(), 2u);
+  for (const auto& [id, r] : first.results) EXPECT_EQ(second.results.at(id), r);
+  EXPECT_EQ(second.batches.front().lease_id, 8u);
+  EXPECT_TRUE(second.work_requests.empty());  // the budget was spent
+  ASSERT_TRUE(client.wait());
+  EXPECT_EQ(client.exit_code(), kExitOk);
+  EXPECT_EQ(client.client().stats().results_acknowledged, 2u);
+  EXPECT_EQ(client.client().stats().sessions, 2u);
+}
+
+TEST(ClientSession, UnacknowledgedResultsAreResentOnTheSameConnectionAfterTheTimeout) {
+  FakeServer server;
+  ClientOptions o = options_for(server);
+  o.max_evaluations = 1;
+  o.resend_after = 100ms;
+  RunningClient client(o);
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  Observed seen;
+  Answers silent;
+  silent.ack = false;
+  silent.models = {{kSphereHash, kSphereText}};
+  ASSERT_TRUE(pump(*peer, seen, silent, [&] { return !seen.work_requests.empty(); })) << peer->error();
+  peer->send(lease(9, kSphereHash, sphere_items(1, 1)));
+  ASSERT_TRUE(pump(*peer, seen, silent, [&] { return seen.batches.size() == 2; })) << peer->error();
+  EXPECT_EQ(seen.batches[0], seen.batches[1]);
+  Answers acking;
+  ASSERT_TRUE(pump(*peer, seen, acking, [&] { return seen.goodbye; })) << peer->error();
+  ASSERT_TRUE(client.wait());
+}
+
+TEST(ClientSession, ResultRejectDropsTheResults) {
+  FakeServer server;
+  ClientOptions o = options_for(server);
+  o.max_evaluations = 2;
+  o.resend_after = 100ms;  // a result kept by mistake would come back quickly
+  RunningClient client(o);
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  Observed seen;
+  Answers rejecting;
+  rejecting.reject = "lease 5 is unknown";
+  rejecting.models = {{kSphereHash, kSphereText}};
+  ASSERT_TRUE(pump(*peer, seen, rejecting, [&] { return !seen.work_requests.empty(); })) << peer->error();
+  peer->send(lease(5, kSphereHash, sphere_items(1, 2)));
+  // Nothing is left to acknowledge, so the client finishes without resending.
+  ASSERT_TRUE(pump(*peer, seen, rejecting, [&] { return seen.goodbye; })) << peer->error();
+  std::size_t items = 0;
+  for (const auto& b : seen.batches) items += b.items.size();
+  EXPECT_EQ(items, 2u);
+  ASSERT_TRUE(client.wait());
+  EXPECT_EQ(client.exit_code(), kExitOk);
+  EXPECT_EQ(client.client().stats().results_rejected, 2u);
+  EXPECT_EQ(client.client().stats().results_acknowledged, 0u);
+  const auto log = client.log();
+  bool found = false;
+  for (const auto& l : log) found = found || l.find("the server rejected results of lease 5 (") == 0;
+  EXPECT_TRUE(found);
+  EXPECT_TRUE(client.logged("the server rejected results of lease 5 (2 dropped): lease 5 is unknown") ||
+              client.logged("the server rejected results of lease 5 (1 dropped): lease 5 is unknown"));
+}
+
+TEST(ClientSession, HeartbeatsArriveWhileEvaluationsAreSlow) {
+  FakeServer server;
+  ClientOptions o = options_for(server);
+  o.threads = 1;
+  o.max_evaluations = 1;
+  o.eval_delay = 400ms;  // test-only: a slow evaluation
+  RunningClient client(o);
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  Observed seen;
+  Answers answers;
+  answers.models = {{kSphereHash, kSphereText}};
+  ASSERT_TRUE(pump(*peer, seen, answers, [&] { return !seen.work_requests.empty(); })) << peer->error();
+  peer->send(lease(77, kSphereHash, sphere_items(1, 1), /*deadline_ms=*/200));  // heartbeat every 50 ms
+  ASSERT_TRUE(pump(*peer, seen, answers, [&] { return !seen.batches.empty(); })) << peer->error();
+  ASSERT_GE(seen.heartbeats.size(), 1u);
+  for (const auto& h : seen.heartbeats) EXPECT_EQ(h.lease_ids, (std::vector<std::uint64_t>{77}));
+  ASSERT_TRUE(pump(*peer, seen, answers, [&] { return seen.goodbye; })) << peer->error();
+  ASSERT_TRUE(client.wait());
+}
+
+TEST(ClientSession, AsksForTheNextLeaseBeforeTheFirstRunsDryButHoldsAtMostTwo) {
+  FakeServer server;
+  ClientOptions o = options_for(server);
+  o.threads = 2;
+  o.batch = 2;
+  o.eval_delay = 150ms;
+  o.max_evaluations = 12;
+  RunningClient client(o);
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  Observed seen;
+  Answers answers;
+  answers.models = {{kSphereHash, kSphereText}};
+  ASSERT_TRUE(pump(*peer, seen, answers, [&] { return seen.work_requests.size() == 1; })) << peer->error();
+  EXPECT_EQ(seen.work_requests[0].max_genomes, 4u);
+  peer->send(lease(1, kSphereHash, sphere_items(100, 4)));
+  // Asked again at once: one batch per thread is all that is queued.
+  ASSERT_TRUE(pump(*peer, seen, answers, [&] { return seen.work_requests.size() == 2; })) << peer->error();
+  EXPECT_EQ(seen.results_at_request[1], 0u);
+  EXPECT_EQ(seen.work_requests[1].max_genomes, 4u);
+  peer->send(lease(2, kSphereHash, sphere_items(200, 4)));
+  // Now 8 = 2 x threads x batch are held: the next request waits until
+  // the first lease is done.
+  ASSERT_TRUE(pump(*peer, seen, answers, [&] { return seen.work_requests.size() == 3; })) << peer->error();
+  EXPECT_EQ(seen.results_at_request[2], 4u);
+  EXPECT_EQ(seen.work_requests[2].max_genomes, 4u);
+  peer->send(protocol::NoWork{10});
+  client.client().request_stop();
+  ASSERT_TRUE(pump(*peer, seen, answers, [&] { return seen.goodbye; })) << peer->error();
+  ASSERT_TRUE(client.wait());
+}
+
+TEST(ClientSession, ReconnectsWithBackOffWhileTheServerIsAway) {
+  FakeServer server;
+  RunningClient client(options_for(server));
+  for (int i = 0; i < 3; ++i) {
+    auto peer = server.accept();
+    ASSERT_TRUE(peer);
+    peer->close();  // accepted, then gone before the handshake
+  }
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  EXPECT_TRUE(peer->expect<protocol::WorkRequest>()) << peer->error();
+  EXPECT_EQ(client.client().stats().connect_attempts, 4u);
+  bool logged = false;
+  for (const auto& l : client.log())
+    logged = logged || l.find("cannot reach 127.0.0.1:" + std::to_string(server.port()) + " (attempt 3): ") == 0;
+  EXPECT_TRUE(logged);
+}
+
+TEST(ClientSession, UnknownModelTurnsTheLeaseIntoErrorItems) {
+  FakeServer server;
+  ClientOptions o = options_for(server);
+  o.max_evaluations = 1;
+  RunningClient client(o);
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  ASSERT_TRUE(peer->expect<protocol::WorkRequest>()) << peer->error();
+  const std::string hash(64, 'c');
+  peer->send(lease(3, hash, sphere_items(1, 1)));
+  auto request = peer->expect<protocol::ModelRequest>();
+  ASSERT_TRUE(request) << peer->error();
+  EXPECT_EQ(request->model_hash, hash);
+  peer->send(protocol::Error{protocol::ErrorCode::kUnknownModel, "no model " + hash});
+  peer->close();
+  peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  Observed seen;
+  ASSERT_TRUE(pump(*peer, seen, Answers{}, [&] { return seen.goodbye; })) << peer->error();
+  ASSERT_EQ(seen.results.size(), 1u);
+  EXPECT_EQ(seen.results.at(1).status, EvaluationStatus::kError);
+  EXPECT_EQ(seen.results.at(1).error_text, "the server has no model " + hash + ": no model " + hash);
+  ASSERT_TRUE(client.wait());
+}
+
+}  // namespace
+}  // namespace strider::client
