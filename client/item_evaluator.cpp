@@ -9,9 +9,6 @@
 namespace strider::client {
 namespace {
 
-// The reason evaluate() gives a run whose state went NaN/inf.
-constexpr std::string_view kNonFiniteReason = "non-finite body state";
-
 std::string individual(std::uint64_t id) { return "individual " + std::to_string(id); }
 
 // The name of the first non-finite number of the item, or empty.
@@ -63,10 +60,10 @@ protocol::ResultItem evaluate_simulation(const CachedModel& model, const protoco
   r.stride_length_m = e.stride_length_m;
   r.metabolic_energy_j = e.metabolic_energy_j;
   r.mechanical_energy_j = e.mechanical_energy_j;
-  if (e.fell && e.fall_reason == kNonFiniteReason) {
+  if (e.diverged) {
     r.status = protocol::EvaluationStatus::kDiverged;
-    r.error_text = "the simulation diverged at t = " + genome::format_number(e.fall_time_s) +
-                   " s (" + std::string(kNonFiniteReason) + ")";
+    r.error_text = "the simulation diverged (non-finite body state) at t = " +
+                   genome::format_number(e.duration_s) + " s";
   }
   return r;
 }

@@ -176,6 +176,7 @@ Result<EvaluationResult> evaluate(const CompiledModel& model, const genome::Geno
   if (frame_every && !stopped_nan && world.steps() % frame_every != 0)
     record_frame(world, probes, r.kinematics);
 
+  r.diverged = stopped_nan;
   r.steps = world.steps();
   r.duration_s = world.time_s();
   r.distance_m = (stopped_nan ? last_finite_x : world.com_m(trunk).x()) - x_start;

@@ -45,6 +45,7 @@ struct EvaluationResult {
   bool fell = false;
   double fall_time_s = 0;    // time of the first fall (valid if fell)
   std::string fall_reason;   // empty unless fell
+  bool diverged = false;     // the state went NaN/inf; fitness is the last finite distance
   double distance_m = 0;     // trunk com x_end - x_start (= fitness)
   double duration_s = 0;     // simulated time
   double speed_m_s = 0;      // mean forward speed over whole cycles
