@@ -1,9 +1,18 @@
-# GA server: optimisers, SQLite store, lease scheduler, executable.
+# GA server: optimisers, SQLite store, lease scheduler, coordinator, network
+# layer and the strider-server executable.
 foreach(dir opt store sched)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/server_main.cpp)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/server.cmake OPTIONAL)
-endif()
+
+# Coordinator (runs, leases, verification) and network layer (Asio
+# acceptor, sessions): everything of the server but main().
+add_library(strider_server
+  coordinator/run_coordinator.cpp coordinator/coordinator.cpp
+  net/listen_address.cpp net/token_file.cpp net/session.cpp net/server.cpp)
+target_link_libraries(strider_server PUBLIC strider_core strider_protocol strider_opt strider_sched strider_store
+                      Boost::boost Threads::Threads)
+
+add_executable(strider-server server_main.cpp)
+target_link_libraries(strider-server PRIVATE strider_server)

@@ -1,5 +1,6 @@
 #include "server/store/store.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "server/store/genome_blob.hpp"
@@ -58,6 +59,26 @@ std::future<WriteResult> ready(WriteResult r, const Writer::Completion& done) {
   return p.get_future();
 }
 
+std::vector<std::uint8_t> encode_indices(const std::vector<int>& indices) {
+  std::vector<std::uint8_t> out;
+  out.reserve(indices.size() * 4);
+  for (int i : indices) {
+    const auto u = static_cast<std::uint32_t>(i);
+    for (int b = 0; b < 4; ++b) out.push_back(static_cast<std::uint8_t>(u >> (8 * b)));
+  }
+  return out;
+}
+
+std::vector<int> decode_indices(const std::vector<std::uint8_t>& blob) {
+  std::vector<int> out;
+  for (std::size_t k = 0; k + 4 <= blob.size(); k += 4) {
+    std::uint32_t u = 0;
+    for (int b = 0; b < 4; ++b) u |= static_cast<std::uint32_t>(blob[k + static_cast<std::size_t>(b)]) << (8 * b);
+    out.push_back(static_cast<int>(u));
+  }
+  return out;
+}
+
 WriteResult changes_or(SqliteDb& db, Status s) {
   if (!s.ok()) return s.errors();
   return static_cast<std::int64_t>(db.changes());
@@ -96,6 +117,27 @@ Result<std::unique_ptr<Store>> Store::open(const std::string& path, StoreOptions
   store->options_ = std::move(options);
   SqliteDb& w = db.value();
   Status s = w.exec("BEGIN IMMEDIATE");
+  if (s.ok()) {
+    auto st = w.prepare(
+        "SELECT l.id, l.run, l.client, li.generation, li.indices, l.deadline_ms FROM leases l "
+        "JOIN lease_items li ON li.lease = l.id WHERE l.state = 'outstanding' ORDER BY l.id");
+    if (!st.ok()) {
+      s = st.errors();
+    } else {
+      for (;;) {
+        auto row = st.value().step();
+        if (!row.ok()) {
+          s = row.errors();
+          break;
+        }
+        if (!row.value()) break;
+        SqliteStatement& q = st.value();
+        store->recovery_.leases.push_back(LeaseRecord{q.column_int64(0), q.column_int64(1), q.column_int64(2),
+                                                      static_cast<int>(q.column_int64(3)),
+                                                      decode_indices(q.column_blob(4)), q.column_int64(5)});
+      }
+    }
+  }
   if (s.ok()) s = w.exec("UPDATE individuals SET status = 'pending', lease = NULL WHERE status = 'leased'");
   store->recovery_.individuals_reissued = w.changes();
   if (s.ok()) s = w.exec("UPDATE leases SET state = 'expired' WHERE state = 'outstanding'");
@@ -276,6 +318,159 @@ std::future<WriteResult> Store::set_run_state(std::int64_t run, RunState state, 
       [run, state, now](SqliteDb& db) {
         return changes_or(db, exec_bound(db, "UPDATE runs SET state = ?, updated_ms = ? WHERE id = ?",
                                          [&](SqliteStatement& st) { st.bind(1, to_string(state)).bind(2, now).bind(3, run); }));
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::record_results(std::vector<EvaluationResult> results, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  return writer_->submit(
+      [results = std::move(results), now](SqliteDb& db) -> WriteResult {
+        struct RunDelta {
+          std::int64_t run;
+          std::int64_t recorded = 0;
+          const EvaluationResult* best = nullptr;  // best recorded in this batch
+        };
+        std::vector<RunDelta> deltas;
+        auto update = db.cached(
+            "UPDATE individuals SET status = 'done', lease = NULL, fitness = ?, fell = ?, fall_time_s = ?, "
+            "distance_m = ?, speed_m_s = ?, cycle_time_s = ?, stride_length_m = ?, metabolic_energy_j = ?, "
+            "mechanical_energy_j = ?, evaluated_by = ?, evaluated_ms = ? "
+            "WHERE run = ? AND generation = ? AND idx = ? AND status IN ('pending', 'leased')");
+        if (!update.ok()) return update.errors();
+        for (const EvaluationResult& r : results) {
+          const std::string who = individual_name(r.run, r.generation, r.index);
+          if (!std::isfinite(r.fitness)) return WriteResult::failure(store_error(who, "fitness is not finite"));
+          const EvaluationMetrics& m = r.metrics;
+          SqliteStatement& st = *update.value();
+          st.bind(1, r.fitness);
+          if (m.fell) st.bind(2, *m.fell ? 1 : 0); else st.bind_null(2);
+          st.bind(3, m.fall_time_s).bind(4, m.distance_m).bind(5, m.speed_m_s).bind(6, m.cycle_time_s);
+          st.bind(7, m.stride_length_m).bind(8, m.metabolic_energy_j).bind(9, m.mechanical_energy_j);
+          st.bind(10, r.client).bind(11, now).bind(12, r.run).bind(13, r.generation).bind(14, r.index);
+          if (Status s = st.run(); !s.ok()) return s.errors();
+          if (db.changes() == 0) {
+            auto q = db.cached("SELECT count(*) FROM individuals WHERE run = ? AND generation = ? AND idx = ?");
+            if (!q.ok()) return q.errors();
+            auto row = q.value()->bind(1, r.run).bind(2, r.generation).bind(3, r.index).step();
+            if (!row.ok()) return row.errors();
+            const bool exists = q.value()->column_int64(0) > 0;
+            q.value()->reset();
+            if (!exists) return WriteResult::failure(store_error(who, "no such individual"));
+            continue;
+          }
+          auto d = std::find_if(deltas.begin(), deltas.end(), [&](const RunDelta& x) { return x.run == r.run; });
+          if (d == deltas.end()) d = deltas.insert(deltas.end(), RunDelta{r.run});
+          ++d->recorded;
+          const EvaluationResult* b = d->best;
+          if (!b || r.fitness > b->fitness ||
+              (r.fitness == b->fitness && (r.generation < b->generation ||
+                                           (r.generation == b->generation && r.index < b->index))))
+            d->best = &r;
+        }
+        std::int64_t recorded = 0;
+        for (const RunDelta& d : deltas) {
+          recorded += d.recorded;
+          const EvaluationResult& b = *d.best;
+          Status s = exec_bound(
+              db,
+              "UPDATE runs SET evaluations = evaluations + ?6, updated_ms = ?1, "
+              "best_generation = CASE WHEN best_fitness IS NULL OR ?2 > best_fitness OR (?2 = best_fitness AND "
+              "(?3 < best_generation OR (?3 = best_generation AND ?4 < best_index))) THEN ?3 ELSE best_generation END, "
+              "best_index = CASE WHEN best_fitness IS NULL OR ?2 > best_fitness OR (?2 = best_fitness AND "
+              "(?3 < best_generation OR (?3 = best_generation AND ?4 < best_index))) THEN ?4 ELSE best_index END, "
+              "best_fitness = CASE WHEN best_fitness IS NULL OR ?2 > best_fitness THEN ?2 ELSE best_fitness END "
+              "WHERE id = ?5",
+              [&](SqliteStatement& st) {
+                st.bind(1, now).bind(2, b.fitness).bind(3, b.generation).bind(4, b.index).bind(5, d.run);
+                st.bind(6, d.recorded);
+              });
+          if (!s.ok()) return s.errors();
+        }
+        return recorded;
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::record_lease(LeaseRecord lease, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  return writer_->submit(
+      [lease = std::move(lease), now](SqliteDb& db) -> WriteResult {
+        Status s = exec_bound(db,
+                              "INSERT INTO leases (id, run, client, issued_ms, deadline_ms, state) "
+                              "VALUES (?, ?, ?, ?, ?, 'outstanding')",
+                              [&](SqliteStatement& st) {
+                                st.bind(1, lease.id).bind(2, lease.run).bind(3, lease.client).bind(4, now);
+                                st.bind(5, lease.deadline_ms);
+                              });
+        if (!s.ok()) return s.errors();
+        s = exec_bound(db, "INSERT INTO lease_items (lease, generation, indices) VALUES (?, ?, ?)",
+                       [&](SqliteStatement& st) {
+                         st.bind(1, lease.id).bind(2, lease.generation).bind_blob(3, encode_indices(lease.indices));
+                       });
+        if (!s.ok()) return s.errors();
+        return lease.id;
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::close_leases(std::vector<std::int64_t> leases, std::string state, Completion done) {
+  if (state != "completed" && state != "expired")
+    return ready(WriteResult::failure(store_error("leases", "cannot close a lease as '" + state + "'")), done);
+  return writer_->submit(
+      [leases = std::move(leases), state = std::move(state)](SqliteDb& db) -> WriteResult {
+        std::int64_t changed = 0;
+        for (std::int64_t id : leases) {
+          Status s = exec_bound(db, "UPDATE leases SET state = ? WHERE id = ? AND state = 'outstanding'",
+                                [&](SqliteStatement& st) { st.bind(1, std::string_view(state)).bind(2, id); });
+          if (!s.ok()) return s.errors();
+          changed += db.changes();
+        }
+        return changed;
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::discard_results(std::int64_t run, int generation, std::int64_t client, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  return writer_->submit(
+      [run, generation, client, now](SqliteDb& db) -> WriteResult {
+        Status s = exec_bound(db,
+                              "UPDATE individuals SET status = 'pending', lease = NULL, fitness = NULL, fell = NULL, "
+                              "fall_time_s = NULL, distance_m = NULL, speed_m_s = NULL, cycle_time_s = NULL, "
+                              "stride_length_m = NULL, metabolic_energy_j = NULL, mechanical_energy_j = NULL, "
+                              "evaluated_by = NULL, verified_by = NULL, evaluated_ms = NULL "
+                              "WHERE run = ? AND generation = ? AND evaluated_by = ? AND carried = 0 "
+                              "AND status IN ('done', 'verified', 'rejected')",
+                              [&](SqliteStatement& st) { st.bind(1, run).bind(2, generation).bind(3, client); });
+        if (!s.ok()) return s.errors();
+        const std::int64_t discarded = db.changes();
+        if (discarded == 0) return std::int64_t{0};
+        // The run's best may have been one of them: recompute it (rare: only
+        // when a client is caught lying), same tie order as record_result.
+        auto q = db.cached(
+            "SELECT fitness, generation, idx FROM individuals WHERE run = ? AND fitness IS NOT NULL "
+            "ORDER BY fitness DESC, generation ASC, idx ASC LIMIT 1");
+        if (!q.ok()) return q.errors();
+        auto row = q.value()->bind(1, run).step();
+        if (!row.ok()) return row.errors();
+        std::optional<double> best;
+        std::optional<std::int64_t> best_generation, best_index;
+        if (row.value()) {
+          best = q.value()->column_double(0);
+          best_generation = q.value()->column_int64(1);
+          best_index = q.value()->column_int64(2);
+        }
+        q.value()->reset();
+        s = exec_bound(db,
+                       "UPDATE runs SET evaluations = evaluations - ?, best_fitness = ?, best_generation = ?, "
+                       "best_index = ?, updated_ms = ? WHERE id = ?",
+                       [&](SqliteStatement& st) {
+                         st.bind(1, discarded).bind(2, best).bind(3, best_generation).bind(4, best_index);
+                         st.bind(5, now).bind(6, run);
+                       });
+        if (!s.ok()) return s.errors();
+        return discarded;
       },
       std::move(done));
 }

@@ -92,6 +92,24 @@ class Store {
   std::future<WriteResult> mark_rejected(std::int64_t run, int generation, int index, std::int64_t client,
                                          Completion done = {});
 
+  // --- batched writes for the server (one request, one statement per row) ---
+
+  // Records many results in one request; returns how many were recorded
+  // (the rest already had a result). The runs' counters and best are
+  // updated once per run. Unknown individual or non-finite fitness: error,
+  // and nothing of the batch is recorded.
+  std::future<WriteResult> record_results(std::vector<EvaluationResult> results, Completion done = {});
+  // Persists a lease with the server's id (leases + lease_items rows);
+  // individuals stay 'pending' (the lease, not the individual, is the record).
+  std::future<WriteResult> record_lease(LeaseRecord lease, Completion done = {});
+  // Marks outstanding leases 'completed' or 'expired'; returns rows changed.
+  std::future<WriteResult> close_leases(std::vector<std::int64_t> leases, std::string state, Completion done = {});
+  // A client was found lying: its results in (run, generation) become pending
+  // again (fitness cleared, carried elites untouched), the run's evaluation
+  // count and best are corrected. Returns the number of results discarded.
+  std::future<WriteResult> discard_results(std::int64_t run, int generation, std::int64_t client,
+                                           Completion done = {});
+
   // Replaces the server heartbeat and the given runs' live statistics
   // (updated_ms is taken from the store's clock).
   std::future<WriteResult> update_live_stats(ServerHeartbeat heartbeat, Completion done = {});

@@ -71,6 +71,77 @@ Result<std::unique_ptr<StoreReader>> StoreReader::open(const std::string& path) 
 
 Result<int> StoreReader::schema_version() { return store::schema_version(db_); }
 
+Result<RunInfo> StoreReader::run_info(std::int64_t run) {
+  ReadTransaction tx(db_);
+  auto st = db_.cached("SELECT name, model_hash, objective, state, seed, ga_params, parent_run FROM runs WHERE id = ?");
+  if (!st.ok()) return st.errors();
+  auto row = st.value()->bind(1, run).step();
+  if (!row.ok()) return row.errors();
+  if (!row.value()) return Result<RunInfo>::failure(not_found("run " + std::to_string(run)));
+  SqliteStatement& r = *st.value();
+  RunInfo info;
+  info.name = r.column_text(0);
+  if (!r.is_null(1)) info.model_hash = r.column_text(1);
+  if (!r.is_null(2)) info.objective = r.column_text(2);
+  info.state = parse_run_state(r.column_text(3)).value_or(RunState::pending);
+  info.seed = static_cast<std::uint64_t>(r.column_int64(4));
+  info.ga_params = r.column_text(5);
+  info.parent_run = optional_int(r, 6);
+  r.reset();
+  return info;
+}
+
+Result<std::optional<std::string>> StoreReader::model_xml(const std::string& hash) {
+  ReadTransaction tx(db_);
+  auto st = db_.cached("SELECT xml FROM models WHERE hash = ?");
+  if (!st.ok()) return st.errors();
+  auto row = st.value()->bind(1, hash).step();
+  if (!row.ok()) return row.errors();
+  std::optional<std::string> xml;
+  if (row.value()) xml = st.value()->column_text(0);
+  st.value()->reset();
+  return xml;
+}
+
+Result<std::vector<FlaggedClient>> StoreReader::flagged_clients() {
+  ReadTransaction tx(db_);
+  auto st = db_.cached("SELECT id, name, coalesce(flag_reason, '') FROM clients WHERE flagged = 1 ORDER BY id");
+  if (!st.ok()) return st.errors();
+  std::vector<FlaggedClient> out;
+  for (;;) {
+    auto row = st.value()->step();
+    if (!row.ok()) return row.errors();
+    if (!row.value()) break;
+    out.push_back({st.value()->column_int64(0), st.value()->column_text(1), st.value()->column_text(2)});
+  }
+  st.value()->reset();
+  return out;
+}
+
+Result<std::optional<std::int64_t>> StoreReader::max_lease_id(std::int64_t lo, std::int64_t hi) {
+  ReadTransaction tx(db_);
+  auto st = db_.cached("SELECT max(id) FROM leases WHERE id BETWEEN ? AND ?");
+  if (!st.ok()) return st.errors();
+  auto row = st.value()->bind(1, lo).bind(2, hi).step();
+  if (!row.ok()) return row.errors();
+  std::optional<std::int64_t> id = optional_int(*st.value(), 0);
+  st.value()->reset();
+  return id;
+}
+
+Result<std::optional<double>> StoreReader::best_verified_fitness(std::int64_t run) {
+  ReadTransaction tx(db_);
+  auto st = db_.cached(
+      "SELECT fitness FROM individuals WHERE run = ? AND status = 'verified' ORDER BY fitness DESC LIMIT 1");
+  if (!st.ok()) return st.errors();
+  auto row = st.value()->bind(1, run).step();
+  if (!row.ok()) return row.errors();
+  std::optional<double> f;
+  if (row.value()) f = st.value()->column_optional_double(0);
+  st.value()->reset();
+  return f;
+}
+
 Result<RunStatus> StoreReader::run_status(std::int64_t run) {
   ReadTransaction tx(db_);
   RunStatus s;
@@ -270,7 +341,7 @@ Result<ResumePoint> StoreReader::resume_point(std::int64_t run) {
     st.value()->reset();
   }
   auto st = db_.cached(
-      "SELECT idx, fitness FROM individuals WHERE run = ? AND generation = ? AND carried = 0 "
+      "SELECT idx, fitness, evaluated_by, status FROM individuals WHERE run = ? AND generation = ? AND carried = 0 "
       "AND status IN ('done', 'verified') ORDER BY idx");
   if (!st.ok()) return st.errors();
   st.value()->bind(1, run).bind(2, p.generation);
@@ -279,6 +350,8 @@ Result<ResumePoint> StoreReader::resume_point(std::int64_t run) {
     if (!row.ok()) return row.errors();
     if (!row.value()) break;
     p.results.emplace_back(static_cast<int>(st.value()->column_int64(0)), st.value()->column_double(1));
+    p.evaluated_by.push_back(optional_int(*st.value(), 2));
+    p.verified.push_back(st.value()->column_text(3) == "verified");
   }
   st.value()->reset();
   return p;

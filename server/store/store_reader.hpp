@@ -30,6 +30,16 @@ class StoreReader {
   Result<GenomeRecord> individual(std::int64_t run, int generation, int index);
   Result<ResumePoint> resume_point(std::int64_t run);
   Result<int> schema_version();
+  // The run's definition (name, model hash or objective, state, seed, params).
+  Result<RunInfo> run_info(std::int64_t run);
+  // The model text stored under a hash, or nothing.
+  Result<std::optional<std::string>> model_xml(const std::string& hash);
+  // Every client flagged as untrustworthy, in id order.
+  Result<std::vector<FlaggedClient>> flagged_clients();
+  // The highest lease id in [lo, hi], or nothing (rowid range: O(log n)).
+  Result<std::optional<std::int64_t>> max_lease_id(std::int64_t lo, std::int64_t hi);
+  // The best fitness among the run's verified individuals, if any.
+  Result<std::optional<double>> best_verified_fitness(std::int64_t run);
   // The running server's last heartbeat with every run's live statistics;
   // nothing if no server ever ran on this database.
   Result<std::optional<ServerHeartbeat>> server_heartbeat();

@@ -86,6 +86,10 @@ struct ResumePoint {
   int generation = 0;
   std::vector<std::uint8_t> optimiser_state;
   std::vector<std::pair<int, double>> results;  // (index, fitness), index order
+  // Parallel to results: who evaluated each (clients.id) and whether a
+  // second client has verified it.
+  std::vector<std::optional<std::int64_t>> evaluated_by;
+  std::vector<bool> verified;
 };
 
 // Written by the running server once a second (db/002_live_stats.sql).
@@ -106,9 +110,29 @@ struct ServerHeartbeat {
   std::vector<RunLiveStats> runs;
 };
 
+// A lease as the server persists it (leases + lease_items rows): the lease
+// id is chosen by the server; all individuals belong to one generation.
+struct LeaseRecord {
+  std::int64_t id = 0;
+  std::int64_t run = 0;
+  std::int64_t client = 0;  // clients.id
+  int generation = 0;
+  std::vector<int> indices;
+  std::int64_t deadline_ms = 0;  // wall clock, informative (heartbeats extend it in memory only)
+};
+
 struct RecoveryReport {
   std::int64_t leases_expired = 0;       // outstanding leases found on open
   std::int64_t individuals_reissued = 0;  // leased individuals made pending again
+  // The outstanding leases found on open that have lease_items rows, so the
+  // server can re-create them (expired) and still accept their late results.
+  std::vector<LeaseRecord> leases;
+};
+
+struct FlaggedClient {
+  std::int64_t id = 0;
+  std::string name;
+  std::string reason;
 };
 
 }  // namespace strider::store

@@ -1,0 +1,659 @@
+#include "server/coordinator/run_coordinator.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+
+#include "common/core/sha256.hpp"
+#include "server/coordinator/wire_ids.hpp"
+
+namespace strider::server {
+namespace {
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+Diagnostic run_error(std::int64_t run, std::string message) {
+  return Diagnostic{"server", 0, "run " + std::to_string(run), "", std::move(message)};
+}
+
+std::int64_t wall_ms() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+RunCoordinator::RunCoordinator(store::Store& store, RunOptions options, RunHooks hooks)
+    : store_(store), options_(options), hooks_(std::move(hooks)), table_(options.lease_duration) {}
+
+Result<std::unique_ptr<RunCoordinator>> RunCoordinator::load(store::Store& store, store::StoreReader& reader,
+                                                             std::int64_t run, RunOptions options, RunHooks hooks,
+                                                             Clock::time_point now) {
+  using R = Result<std::unique_ptr<RunCoordinator>>;
+  if (run <= 0 || static_cast<std::uint64_t>(run) > kMaxRun)
+    return R::failure(run_error(run, "run id does not fit the 23 bits of a wire id"));
+  auto info = reader.run_info(run);
+  if (!info.ok()) return info.errors();
+  std::unique_ptr<RunCoordinator> rc(new RunCoordinator(store, options, std::move(hooks)));
+  rc->run_ = run;
+  if (info->objective) {
+    rc->model_text_ = "objective:" + *info->objective;
+    rc->model_hash_ = sha256_hex(rc->model_text_);
+  } else if (info->model_hash) {
+    auto xml = reader.model_xml(*info->model_hash);
+    if (!xml.ok()) return xml.errors();
+    if (!xml.value()) return R::failure(run_error(run, "model " + *info->model_hash + " is not in the database"));
+    rc->model_hash_ = *info->model_hash;
+    rc->model_text_ = std::move(*xml.value());
+  } else {
+    return R::failure(run_error(run, "has neither a model nor an objective"));
+  }
+  auto point = reader.resume_point(run);
+  if (!point.ok()) return point.errors();
+  auto restored = opt::Optimizer::restore(point->optimiser_state);
+  if (!restored.ok()) return restored.errors();
+  rc->optimizer_ = std::move(restored).value();
+  opt::Optimizer& o = *rc->optimizer_;
+  if (o.generation() != point->generation)
+    return R::failure(run_error(run, "saved optimiser is at generation " + std::to_string(o.generation()) +
+                                         ", run row says " + std::to_string(point->generation)));
+  if (static_cast<std::uint64_t>(o.generation()) > kMaxGeneration || o.ask().size() > kMaxIndex + 1)
+    return R::failure(run_error(run, "generation or population does not fit a wire id"));
+  rc->generation_start_state_ = point->optimiser_state;
+  if (auto b = o.best()) rc->best_before_generation_ = b->fitness;
+  rc->fitness_.assign(o.ask().size(), std::nullopt);
+  rc->evaluator_.assign(o.ask().size(), 0);
+  rc->item_lease_.assign(o.ask().size(), 0);
+  for (std::size_t k = 0; k < point->results.size(); ++k) {
+    const auto [index, fitness] = point->results[k];
+    if (auto t = o.tell(index, fitness); !t.ok()) return t.errors();
+    rc->fitness_[static_cast<std::size_t>(index)] = fitness;
+    rc->evaluator_[static_cast<std::size_t>(index)] = point->evaluated_by[k].value_or(0);
+    if (!rc->running_best_ || fitness > rc->running_best_->first) rc->running_best_ = {fitness, index};
+  }
+  // Lease ids continue after the highest one stored for this run.
+  const auto lo = static_cast<std::int64_t>(first_lease_id(run));
+  auto max_id = reader.max_lease_id(lo, lo + static_cast<std::int64_t>(kLeaseCounterMask) - 1);
+  if (!max_id.ok()) return max_id.errors();
+  rc->table_ = sched::LeaseTable(options.lease_duration,
+                                 max_id.value() ? static_cast<std::uint64_t>(*max_id.value()) + 1 : first_lease_id(run));
+  rc->next_side_id_ = kSideBit | (static_cast<std::uint64_t>(run) << kRunShift) |
+                      (static_cast<std::uint64_t>(wall_ms()) & (kLeaseCounterMask >> 1));
+  // Leases outstanding when the previous server died: re-created (expired,
+  // so their genomes are queued first) so that their clients' late results
+  // are still accepted.
+  for (const store::LeaseRecord& l : store.recovery().leases) {
+    if (l.run != run || l.generation != o.generation()) continue;
+    LeaseMeta meta{l.client, l.generation, {}, now, 0, true};
+    std::vector<sched::WorkItem> items;
+    for (int index : l.indices) {
+      if (index < 0 || static_cast<std::size_t>(index) >= o.ask().size()) continue;
+      const std::uint64_t id = encode_individual({run, o.generation(), index, false});
+      meta.items.push_back(id);
+      rc->item_lease_[static_cast<std::size_t>(index)] = static_cast<std::uint64_t>(l.id);
+      if (!o.ask()[static_cast<std::size_t>(index)].fitness)
+        items.push_back({id, static_cast<std::uint64_t>(run), rc->model_hash_, o.ask()[static_cast<std::size_t>(index)].genes, 0});
+    }
+    std::sort(meta.items.begin(), meta.items.end());
+    rc->table_.restore_expired_lease(static_cast<std::uint64_t>(l.id), static_cast<sched::ClientId>(l.client),
+                                     std::move(items));
+    rc->leases_.emplace(static_cast<std::uint64_t>(l.id), std::move(meta));
+  }
+  rc->enqueue_pending();
+  // A candidate best found before the restart and not verified yet.
+  if (rc->running_best_ && (!rc->best_before_generation_ || rc->running_best_->first > *rc->best_before_generation_)) {
+    const int index = rc->running_best_->second;
+    const auto k = std::find_if(point->results.begin(), point->results.end(),
+                                [&](const auto& r) { return r.first == index; }) - point->results.begin();
+    Verification v;
+    v.generation = o.generation();
+    v.index = index;
+    v.genes = o.ask()[static_cast<std::size_t>(index)].genes;
+    v.claimed = rc->running_best_->first;
+    v.evaluator = rc->evaluator_[static_cast<std::size_t>(index)];
+    v.settled = v.verified = point->verified[static_cast<std::size_t>(k)];
+    rc->verifications_.push_back(std::move(v));
+  }
+  if (info->state == store::RunState::pending) store.set_run_state(run, store::RunState::running);
+  return rc;
+}
+
+void RunCoordinator::enqueue_pending() {
+  const auto& pop = optimizer_->ask();
+  for (const opt::Candidate& c : pop) {
+    if (c.fitness) continue;
+    table_.enqueue({encode_individual({run_, optimizer_->generation(), c.index, false}), static_cast<std::uint64_t>(run_),
+                    model_hash_, c.genes, 0});
+  }
+}
+
+protocol::WorkLease RunCoordinator::make_lease(std::uint64_t id, std::vector<protocol::LeaseItem> items) const {
+  protocol::WorkLease w;
+  w.lease_id = id;
+  w.deadline_ms = static_cast<std::uint32_t>(std::max<std::int64_t>(1, options_.lease_duration.count()));
+  w.model_hash = model_hash_;
+  w.items = std::move(items);
+  return w;
+}
+
+std::optional<protocol::WorkLease> RunCoordinator::issue(std::int64_t client, std::size_t max_items,
+                                                         Clock::time_point now) {
+  if (finishing_ || advancing_) return std::nullopt;
+  auto lease = table_.issue(static_cast<sched::ClientId>(client), max_items, now);
+  if (!lease) return std::nullopt;
+  LeaseMeta meta{client, optimizer_->generation(), {}, now, lease->items.size(), false};
+  store::LeaseRecord record{static_cast<std::int64_t>(lease->id), run_, client, optimizer_->generation(), {},
+                            wall_ms() + options_.lease_duration.count()};
+  std::vector<protocol::LeaseItem> items;
+  items.reserve(lease->items.size());
+  for (sched::WorkItem& item : lease->items) {
+    const int index = decode_individual(item.id).index;
+    meta.items.push_back(item.id);
+    record.indices.push_back(index);
+    item_lease_[static_cast<std::size_t>(index)] = lease->id;
+    issue_order_.emplace_back(index, now);
+    items.push_back({item.id, std::move(item.genome)});
+  }
+  std::sort(meta.items.begin(), meta.items.end());
+  leases_.emplace(lease->id, std::move(meta));
+  store_.record_lease(std::move(record));
+  return make_lease(lease->id, std::move(items));
+}
+
+std::optional<protocol::WorkLease> RunCoordinator::issue_duplicates(std::int64_t client, std::size_t max_items,
+                                                                    Clock::time_point now) {
+  // Called only when issue() found the queue empty.
+  if (!options_.duplicate_stragglers || finishing_ || advancing_) return std::nullopt;
+  const auto age = std::max<Clock::duration>(
+      options_.min_straggler_age,
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(4 * mean_turnaround_s_)));
+  std::vector<protocol::LeaseItem> items;
+  std::vector<std::uint64_t> ids;
+  std::size_t k = 0;
+  while (k < issue_order_.size() && items.size() < max_items) {
+    const auto [index, issued] = issue_order_[k];
+    const std::uint64_t id = encode_individual({run_, optimizer_->generation(), index, false});
+    if (fitness_[static_cast<std::size_t>(index)] || table_.is_finished(id)) {
+      if (k == 0) issue_order_.pop_front(); else ++k;
+      continue;
+    }
+    auto holder = leases_.find(item_lease_[static_cast<std::size_t>(index)]);
+    const std::int64_t holder_client = holder == leases_.end() ? 0 : holder->second.client;
+    const bool gone = holder_client != 0 && !hooks_.is_connected(holder_client);
+    if (!gone && now - issued < age) break;  // entries behind it are younger
+    if (holder_client == client || duplicated_.count(index)) {
+      ++k;
+      continue;
+    }
+    duplicated_.insert(index);
+    ids.push_back(id);
+    items.push_back({id, optimizer_->ask()[static_cast<std::size_t>(index)].genes});
+    ++k;
+  }
+  if (items.empty()) return std::nullopt;
+  const std::uint64_t lease = next_side_id_++;
+  std::sort(ids.begin(), ids.end());
+  side_leases_[lease] = SideLease{client, SideKind::duplicate, now + options_.lease_duration, std::move(ids)};
+  log(name() + ": duplicate lease " + std::to_string(lease) + " of " + std::to_string(items.size()) +
+      " straggling genome(s) to client " + std::to_string(client));
+  return make_lease(lease, std::move(items));
+}
+
+std::optional<protocol::WorkLease> RunCoordinator::issue_verification(std::int64_t client, Clock::time_point now) {
+  if (finishing_) return std::nullopt;
+  for (Verification& v : verifications_) {
+    if (v.settled || v.side_lease != 0 || v.evaluator == client) continue;
+    if (std::any_of(v.votes.begin(), v.votes.end(), [&](const auto& p) { return p.first == client; })) continue;
+    const std::uint64_t lease = next_side_id_++;
+    const std::uint64_t id = encode_individual({run_, v.generation, v.index, true});
+    v.side_lease = lease;
+    side_leases_[lease] = SideLease{client, SideKind::verification, now + options_.lease_duration, {id}};
+    return make_lease(lease, {protocol::LeaseItem{id, v.genes}});
+  }
+  return std::nullopt;
+}
+
+bool RunCoordinator::heartbeat(std::uint64_t lease, std::int64_t client, Clock::time_point now) {
+  if (is_side_lease(lease)) {
+    auto it = side_leases_.find(lease);
+    if (it == side_leases_.end() || it->second.client != client) return false;
+    it->second.deadline = now + options_.lease_duration;
+    return true;
+  }
+  return table_.heartbeat(lease, static_cast<sched::ClientId>(client), now);
+}
+
+BatchOutcome RunCoordinator::accept(std::int64_t client, const protocol::ResultBatch& batch, Clock::time_point now) {
+  BatchOutcome out;
+  const std::uint64_t L = batch.lease_id;
+  const std::string lease_name = "lease " + std::to_string(L);
+  const std::vector<std::uint64_t>* lease_items = nullptr;
+  std::int64_t owner = 0;
+  SideLease* side = nullptr;
+  LeaseMeta* meta = nullptr;
+  if (is_side_lease(L)) {
+    auto it = side_leases_.find(L);
+    if (it != side_leases_.end()) {
+      side = &it->second;
+      lease_items = &side->items;
+      owner = side->client;
+    }
+  } else {
+    auto it = leases_.find(L);
+    if (it != leases_.end()) {
+      meta = &it->second;
+      lease_items = &meta->items;
+      owner = meta->client;
+    }
+  }
+  if (!lease_items) {
+    // A lease of a generation already completed (its results were durable
+    // before the generation could advance): a resend, acknowledged again.
+    const bool past = !is_side_lease(L) && (L & kLeaseCounterMask) < (table_.next_lease_id() & kLeaseCounterMask) &&
+                      std::all_of(batch.items.begin(), batch.items.end(), [&](const protocol::ResultItem& r) {
+                        const IndividualKey k = decode_individual(r.individual_id);
+                        return !k.verification && k.run == run_ && k.generation < optimizer_->generation();
+                      });
+    if (past) {
+      for (const auto& r : batch.items) out.ack_ids.push_back(r.individual_id);
+      return out;
+    }
+    out.reject = "unknown lease " + std::to_string(L);
+    return out;
+  }
+  if (owner != client) {
+    out.reject = lease_name + " belongs to another client";
+    return out;
+  }
+  if (batch.model_hash != model_hash_) {
+    out.reject = "model hash " + batch.model_hash + " does not match the model of " + lease_name + " (" + model_hash_ + ")";
+    return out;
+  }
+  if (batch.items.size() > lease_items->size()) {
+    out.reject = "ResultBatch has " + std::to_string(batch.items.size()) + " results but " + lease_name + " holds " +
+                 std::to_string(lease_items->size()) + " genome(s)";
+    return out;
+  }
+  const bool verification_lease = side && side->kind == SideKind::verification;
+  std::vector<std::uint64_t> seen;
+  seen.reserve(batch.items.size());
+  for (const auto& r : batch.items) {
+    if (!std::binary_search(lease_items->begin(), lease_items->end(), r.individual_id)) {
+      out.reject = "individual " + std::to_string(r.individual_id) + " is not part of " + lease_name;
+      return out;
+    }
+    seen.push_back(r.individual_id);
+  }
+  std::sort(seen.begin(), seen.end());
+  if (auto d = std::adjacent_find(seen.begin(), seen.end()); d != seen.end()) {
+    out.reject = "individual " + std::to_string(*d) + " appears twice in the ResultBatch for " + lease_name;
+    return out;
+  }
+
+  for (const auto& r : batch.items) {
+    out.ack_ids.push_back(r.individual_id);
+    const IndividualKey key = decode_individual(r.individual_id);
+    if (verification_lease) {
+      Verification* v = find_verification(key.generation, key.index);
+      if (v && !v->settled && v->side_lease == L) vote(*v, client, r.fitness);
+      continue;
+    }
+    const auto index = static_cast<std::size_t>(key.index);
+    if (fitness_[index]) continue;  // told already: a resend or the loser of a duplicate
+    if (r.status == protocol::EvaluationStatus::kError) {
+      // Not recorded; the genome goes out again when the lease expires.
+      log(name() + ": client " + std::to_string(client) + " could not evaluate individual " +
+          std::to_string(r.individual_id) + ": " + r.error_text);
+      continue;
+    }
+    // A duplicate completes the genome in the regular lease that holds it.
+    std::uint64_t via = L;
+    std::int64_t via_client = client;
+    LeaseMeta* via_meta = meta;
+    if (side) {
+      via = item_lease_[index];
+      auto h = leases_.find(via);
+      if (h == leases_.end()) continue;
+      via_meta = &h->second;
+      via_client = h->second.client;
+    }
+    const auto verdict = table_.complete(via, static_cast<sched::ClientId>(via_client), r.individual_id);
+    if (verdict != sched::ResultVerdict::kAccepted) continue;  // a duplicate in flight
+    store::EvaluationResult e;
+    e.run = run_;
+    e.generation = key.generation;
+    e.index = key.index;
+    e.fitness = r.fitness;
+    e.metrics.fell = r.fell;
+    e.metrics.fall_time_s = r.fall_time_s;
+    e.metrics.speed_m_s = r.speed_m_per_s;
+    e.metrics.cycle_time_s = r.cycle_time_s;
+    e.metrics.stride_length_m = r.stride_length_m;
+    e.metrics.metabolic_energy_j = r.metabolic_energy_j;
+    e.metrics.mechanical_energy_j = r.mechanical_energy_j;
+    e.client = client;
+    out.record.push_back(std::move(e));
+    if (via_meta) {
+      const double age_s = std::chrono::duration<double>(now - via_meta->issued).count();
+      mean_turnaround_s_ = mean_turnaround_s_ == 0 ? age_s : 0.95 * mean_turnaround_s_ + 0.05 * age_s;
+      if (via_meta->remaining > 0 && --via_meta->remaining == 0) close_leases({via}, "completed");
+    }
+  }
+  if (side) {
+    // Once every genome of a side lease has an answer it is forgotten.
+    bool all = true;
+    for (std::uint64_t id : side->items) {
+      const IndividualKey k = decode_individual(id);
+      if (k.verification) {
+        const Verification* v = find_verification(k.generation, k.index);
+        if (v && !v->settled && v->side_lease == L) all = false;
+      } else if (!table_.is_finished(id)) {
+        all = false;
+      }
+    }
+    if (all) side_leases_.erase(L);
+  }
+  if (liar_) {
+    // Synchronously, before anything can advance: the flag discards the
+    // liar's results of the current generation in every run.
+    auto [liar, reason] = *std::exchange(liar_, std::nullopt);
+    if (hooks_.flag) hooks_.flag(liar, reason);
+  }
+  if (verification_lease) try_advance();
+  return out;
+}
+
+void RunCoordinator::on_recorded(const std::vector<store::EvaluationResult>& results) {
+  for (const store::EvaluationResult& r : results) {
+    if (r.generation != optimizer_->generation()) continue;
+    const std::int64_t client = r.client.value_or(0);
+    if (hooks_.is_flagged && hooks_.is_flagged(client)) {
+      // Written before the flag; the store's discard resets it. Evaluate again.
+      on_record_failed({r});
+      continue;
+    }
+    tell(r.index, r.fitness, client);
+  }
+  try_advance();
+}
+
+void RunCoordinator::on_record_failed(const std::vector<store::EvaluationResult>& results) {
+  for (const store::EvaluationResult& r : results) {
+    if (r.generation != optimizer_->generation()) continue;
+    const std::uint64_t id = encode_individual({run_, r.generation, r.index, false});
+    table_.forget({id});
+    table_.enqueue({id, static_cast<std::uint64_t>(run_), model_hash_,
+                    optimizer_->ask()[static_cast<std::size_t>(r.index)].genes, 0});
+  }
+  if (hooks_.work_available) hooks_.work_available();
+}
+
+void RunCoordinator::tell(int index, double fitness, std::int64_t client) {
+  const auto i = static_cast<std::size_t>(index);
+  if (fitness_[i]) return;
+  if (auto t = optimizer_->tell(index, fitness); !t.ok()) {
+    log(name() + ": " + to_string(t.errors()));
+    return;
+  }
+  fitness_[i] = fitness;
+  evaluator_[i] = client;
+  ++results_since_stats_;
+  consider_candidate(index, fitness, client);
+}
+
+void RunCoordinator::consider_candidate(int index, double fitness, std::int64_t client) {
+  if (running_best_ && !(fitness > running_best_->first || (fitness == running_best_->first && index < running_best_->second)))
+    return;
+  running_best_ = {fitness, index};
+  if (best_before_generation_ && !(fitness > *best_before_generation_)) return;
+  // A new best of the run: re-evaluate it elsewhere. Superseded candidates
+  // not yet out are dropped (the generation's best is what must be checked).
+  const int g = optimizer_->generation();
+  std::erase_if(verifications_, [&](const Verification& v) { return v.generation == g && !v.settled && v.side_lease == 0; });
+  Verification v;
+  v.generation = g;
+  v.index = index;
+  v.genes = optimizer_->ask()[static_cast<std::size_t>(index)].genes;
+  v.claimed = fitness;
+  v.evaluator = client;
+  verifications_.push_back(std::move(v));
+  if (hooks_.work_available) hooks_.work_available();
+}
+
+RunCoordinator::Verification* RunCoordinator::find_verification(int generation, int index) {
+  for (Verification& v : verifications_)
+    if (v.generation == generation && v.index == index) return &v;
+  return nullptr;
+}
+
+void RunCoordinator::vote(Verification& v, std::int64_t client, double fitness) {
+  v.votes.emplace_back(client, fitness);
+  v.side_lease = 0;
+  const std::string who = name() + " generation " + std::to_string(v.generation) + " individual " + std::to_string(v.index);
+  if (v.votes.size() == 1) {
+    if (same_bits(fitness, v.claimed)) {
+      v.settled = v.verified = true;
+      store_.mark_verified(run_, v.generation, v.index, client);
+    } else {
+      log(who + ": client " + std::to_string(v.evaluator) + " reported fitness " + num(v.claimed) + ", client " +
+          std::to_string(client) + " reported " + num(fitness) + "; asking a third client");
+      if (hooks_.work_available) hooks_.work_available();
+    }
+  } else {
+    const auto [first, first_fitness] = v.votes[0];
+    v.settled = true;
+    std::int64_t liar = 0;
+    std::string reason;
+    if (same_bits(fitness, v.claimed)) {
+      liar = first;
+      reason = "fitness of " + who + " not reproduced: client " + std::to_string(first) + " reported " +
+               num(first_fitness) + ", clients " + std::to_string(v.evaluator) + " and " + std::to_string(client) +
+               " reported " + num(v.claimed);
+      v.verified = true;
+      store_.mark_verified(run_, v.generation, v.index, client);
+    } else if (same_bits(fitness, first_fitness)) {
+      liar = v.evaluator;
+      reason = "fitness of " + who + " not reproduced: client " + std::to_string(v.evaluator) + " reported " +
+               num(v.claimed) + ", clients " + std::to_string(first) + " and " + std::to_string(client) + " reported " +
+               num(fitness);
+    } else {
+      log(who + ": three clients reported three different fitness values (" + num(v.claimed) + ", " +
+          num(first_fitness) + ", " + num(fitness) + "); left unverified");
+    }
+    if (liar != 0) liar_ = {liar, reason};  // flagged at the end of accept(), not while v is referenced
+  }
+}
+
+void RunCoordinator::try_advance() {
+  if (advancing_ || finishing_ || !optimizer_->generation_complete()) return;
+  const int g = optimizer_->generation();
+  if (running_best_ && (!best_before_generation_ || running_best_->first > *best_before_generation_)) {
+    const int index = running_best_->second;
+    Verification* v = find_verification(g, index);
+    if (!v) {
+      Verification nv;
+      nv.generation = g;
+      nv.index = index;
+      nv.genes = optimizer_->ask()[static_cast<std::size_t>(index)].genes;
+      nv.claimed = running_best_->first;
+      nv.evaluator = evaluator_[static_cast<std::size_t>(index)];
+      verifications_.push_back(std::move(nv));
+      v = &verifications_.back();
+      if (hooks_.work_available) hooks_.work_available();
+    }
+    if (!v->settled) {
+      std::set<std::int64_t> excluded{v->evaluator};
+      for (const auto& p : v->votes) excluded.insert(p.first);
+      if (v->side_lease != 0 || (hooks_.verifier_available && hooks_.verifier_available(excluded))) return;  // wait
+      v->settled = true;
+      log(name() + " generation " + std::to_string(g) + ": best individual " + std::to_string(index) + " (fitness " +
+          num(v->claimed) + ") left unverified: no other client connected");
+    }
+  }
+  const opt::GenerationSummary summary = *optimizer_->summary();
+  if (optimizer_->done()) {
+    finishing_ = true;
+    std::vector<std::uint64_t> open;
+    for (const auto& [id, m] : leases_) if (!m.closed) open.push_back(id);
+    close_leases(std::move(open), "completed");
+    const auto best = optimizer_->best();
+    log(name() + ": done after generation " + std::to_string(g) + ", best fitness " + (best ? num(best->fitness) : "-"));
+    auto post = hooks_.post;
+    auto finished = hooks_.finished;
+    auto log_sink = hooks_.log;
+    const std::int64_t run = run_;
+    store_.finish_run(run_, summary, *optimizer_, store::RunState::done,
+                      [post, finished, log_sink, run](const store::WriteResult& w) {
+                        if (!w.ok() && log_sink) log_sink("run " + std::to_string(run) + ": finish failed: " + to_string(w.errors()));
+                        post([finished, run] { if (finished) finished(run); });
+                      });
+    return;
+  }
+  const std::size_t old_population = optimizer_->ask().size();
+  if (auto a = optimizer_->advance(); !a.ok()) {
+    log(name() + ": " + to_string(a.errors()));
+    return;
+  }
+  auto log_sink = hooks_.log;
+  const std::int64_t run = run_;
+  store_.advance_generation(run_, summary, *optimizer_, [log_sink, run](const store::WriteResult& w) {
+    if (!w.ok() && log_sink) log_sink("run " + std::to_string(run) + ": advance failed: " + to_string(w.errors()));
+  });
+  // Forget the completed generation.
+  std::vector<std::uint64_t> open;
+  for (const auto& [id, m] : leases_) if (!m.closed) open.push_back(id);
+  close_leases(std::move(open), "completed");
+  std::vector<sched::ItemId> old;
+  old.reserve(old_population);
+  for (std::size_t i = 0; i < old_population; ++i) old.push_back(encode_individual({run_, g, static_cast<int>(i), false}));
+  table_.forget(old);
+  leases_.clear();
+  issue_order_.clear();
+  duplicated_.clear();
+  std::erase_if(side_leases_, [](const auto& kv) { return kv.second.kind == SideKind::duplicate; });
+  std::erase_if(verifications_, [](const Verification& v) { return v.settled || v.side_lease == 0; });
+  start_generation();
+  if (hooks_.work_available) hooks_.work_available();
+}
+
+void RunCoordinator::start_generation() {
+  generation_start_state_ = optimizer_->save_state();
+  best_before_generation_.reset();
+  if (auto b = optimizer_->best()) best_before_generation_ = b->fitness;
+  const std::size_t n = optimizer_->ask().size();
+  fitness_.assign(n, std::nullopt);
+  evaluator_.assign(n, 0);
+  item_lease_.assign(n, 0);
+  running_best_.reset();
+  enqueue_pending();
+}
+
+void RunCoordinator::close_leases(std::vector<std::uint64_t> ids, const char* state) {
+  std::vector<std::int64_t> to_close;
+  for (std::uint64_t id : ids) {
+    auto it = leases_.find(id);
+    if (it != leases_.end()) {
+      if (it->second.closed) continue;
+      it->second.closed = true;
+    }
+    to_close.push_back(static_cast<std::int64_t>(id));
+  }
+  if (!to_close.empty()) store_.close_leases(std::move(to_close), state);
+}
+
+void RunCoordinator::expire(Clock::time_point now) {
+  auto reclaimed = table_.expire(now);
+  if (!reclaimed.empty()) {
+    log(name() + ": " + std::to_string(reclaimed.size()) + " lease(s) expired; their genomes are queued again");
+    close_leases(reclaimed, "expired");
+    if (hooks_.work_available) hooks_.work_available();
+  }
+  for (auto it = side_leases_.begin(); it != side_leases_.end();) {
+    if (it->second.deadline > now) {
+      ++it;
+      continue;
+    }
+    for (std::uint64_t id : it->second.items) {
+      const IndividualKey k = decode_individual(id);
+      if (k.verification) {
+        if (Verification* v = find_verification(k.generation, k.index); v && v->side_lease == it->first) v->side_lease = 0;
+      } else {
+        duplicated_.erase(k.index);
+      }
+    }
+    it = side_leases_.erase(it);
+    if (hooks_.work_available) hooks_.work_available();
+  }
+  try_advance();
+}
+
+void RunCoordinator::discard_client(std::int64_t client) {
+  if (finishing_) return;
+  const int g = optimizer_->generation();
+  store_.discard_results(run_, g, client);
+  std::erase_if(verifications_, [&](const Verification& v) { return v.generation == g && v.evaluator == client; });
+  for (Verification& v : verifications_) {
+    if (v.settled) continue;
+    std::erase_if(v.votes, [&](const auto& p) { return p.first == client; });
+  }
+  std::vector<sched::ItemId> ids;
+  for (std::size_t i = 0; i < fitness_.size(); ++i) {
+    if (fitness_[i] && evaluator_[i] == client) {
+      fitness_[i].reset();
+      evaluator_[i] = 0;
+      ids.push_back(encode_individual({run_, g, static_cast<int>(i), false}));
+    }
+  }
+  if (ids.empty()) return;
+  auto restored = opt::Optimizer::restore(generation_start_state_);
+  if (!restored.ok()) {
+    log(name() + ": " + to_string(restored.errors()));
+    return;
+  }
+  optimizer_ = std::move(restored).value();
+  running_best_.reset();
+  for (std::size_t i = 0; i < fitness_.size(); ++i) {
+    if (!fitness_[i]) continue;
+    (void)optimizer_->tell(static_cast<int>(i), *fitness_[i]);
+    const double f = *fitness_[i];
+    if (!running_best_ || f > running_best_->first) running_best_ = {f, static_cast<int>(i)};
+  }
+  log(name() + ": discarded " + std::to_string(ids.size()) + " result(s) of flagged client " + std::to_string(client) +
+      " in generation " + std::to_string(g));
+  table_.forget(ids);
+  for (sched::ItemId id : ids) {
+    const int index = decode_individual(id).index;
+    table_.enqueue({id, static_cast<std::uint64_t>(run_), model_hash_, optimizer_->ask()[static_cast<std::size_t>(index)].genes, 0});
+  }
+  if (hooks_.work_available) hooks_.work_available();
+}
+
+void RunCoordinator::shutdown() {
+  std::vector<std::uint64_t> open;
+  for (const auto& [id, m] : leases_) if (!m.closed) open.push_back(id);
+  close_leases(std::move(open), "expired");
+}
+
+std::int64_t RunCoordinator::take_result_count() { return std::exchange(results_since_stats_, 0); }
+
+std::size_t RunCoordinator::leases_outstanding() const {
+  std::size_t n = side_leases_.size();
+  for (const auto& [id, m] : leases_) n += m.closed ? 0 : 1;
+  return n;
+}
+
+std::size_t RunCoordinator::clients_working() const {
+  std::set<std::int64_t> clients;
+  for (const auto& [id, m] : leases_) if (!m.closed) clients.insert(m.client);
+  for (const auto& [id, s] : side_leases_) clients.insert(s.client);
+  return clients.size();
+}
+
+}  // namespace strider::server

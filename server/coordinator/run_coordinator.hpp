@@ -1,0 +1,187 @@
+#pragma once
+// One active run on the server: its optimiser, its lease table, the results
+// of its current generation, the verification of candidate bests, and the
+// generation advance. Used on the io thread only; writes go to the store and
+// their effects (telling the optimiser, acknowledging) happen only in the
+// commit completion, which the owner posts back to the io thread.
+//
+// Policies (docs/server.md):
+// - leases: up to max_lease_items genomes of the run's model per WorkRequest,
+//   due within lease_duration; Heartbeat extends; an expired lease's
+//   unfinished genomes go back to the front of the queue, and the expired
+//   lease stays known so its late results are still accepted (first wins).
+// - stragglers: once the queue is empty, an idle client may get a duplicate
+//   ("side") lease of a genome whose holder is disconnected or has had it for
+//   longer than max(4 x the mean lease turnaround, min_straggler_age).
+// - verification: a result that would become the run's best is re-evaluated
+//   by a different client; the generation advances only once its best is
+//   verified (or no other eligible client is connected). A mismatch is
+//   decided by a third client; the client in the minority is flagged and its
+//   results in the current generation are discarded and evaluated again.
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "common/core/result.hpp"
+#include "common/protocol/messages.hpp"
+#include "server/coordinator/client_link.hpp"
+#include "server/opt/optimizer.hpp"
+#include "server/sched/lease_table.hpp"
+#include "server/store/store.hpp"
+
+namespace strider::server {
+
+using Clock = sched::Clock;
+
+struct RunOptions {
+  std::chrono::milliseconds lease_duration{60000};
+  std::size_t max_lease_items = 256;  // cap on WorkRequest.max_genomes
+  bool duplicate_stragglers = true;
+  std::chrono::milliseconds min_straggler_age{1000};
+};
+
+// What a run needs from the coordinator that owns it.
+struct RunHooks {
+  LogSink log;
+  // Runs fn on the io thread (store completions arrive on the writer thread).
+  std::function<void(std::function<void()>)> post;
+  std::function<bool(std::int64_t client)> is_flagged;
+  std::function<bool(std::int64_t client)> is_connected;
+  // Is some connected, unflagged client outside `excluded`?
+  std::function<bool(const std::set<std::int64_t>& excluded)> verifier_available;
+  // Work was queued (wake parked WorkRequests).
+  std::function<void()> work_available;
+  // The run reached done() and finish_run committed.
+  std::function<void(std::int64_t run)> finished;
+  // Two verifications established that `client` returned a wrong fitness.
+  std::function<void(std::int64_t client, const std::string& reason)> flag;
+};
+
+// The outcome of a ResultBatch before it is written.
+struct BatchOutcome {
+  std::optional<std::string> reject;             // ResultReject reason; nothing else happens
+  std::vector<store::EvaluationResult> record;   // first results: write, then tell, then ack
+  std::vector<std::uint64_t> ack_ids;            // everything to acknowledge after the commit
+};
+
+class RunCoordinator {
+ public:
+  // Loads run `run` from the store (resume point, model, recovered leases)
+  // and marks a pending run running.
+  static Result<std::unique_ptr<RunCoordinator>> load(store::Store& store, store::StoreReader& reader,
+                                                      std::int64_t run, RunOptions options, RunHooks hooks,
+                                                      Clock::time_point now);
+
+  std::int64_t id() const { return run_; }
+  const std::string& model_hash() const { return model_hash_; }
+  const std::string& model_text() const { return model_text_; }
+  int generation() const { return optimizer_->generation(); }
+  const opt::Optimizer& optimizer() const { return *optimizer_; }
+  bool finishing() const { return finishing_; }
+
+  // A verification lease for `client`, if one of this run's candidates may
+  // go to it.
+  std::optional<protocol::WorkLease> issue_verification(std::int64_t client, Clock::time_point now);
+  // A regular lease of up to max_items queued genomes.
+  std::optional<protocol::WorkLease> issue(std::int64_t client, std::size_t max_items, Clock::time_point now);
+  // A duplicate lease of stragglers (only once the queue is empty).
+  std::optional<protocol::WorkLease> issue_duplicates(std::int64_t client, std::size_t max_items,
+                                                      Clock::time_point now);
+  bool heartbeat(std::uint64_t lease, std::int64_t client, Clock::time_point now);
+  // Validates a batch against its lease and marks first results finished.
+  BatchOutcome accept(std::int64_t client, const protocol::ResultBatch& batch, Clock::time_point now);
+  // After the write of accept().record committed: tells the optimiser,
+  // schedules verifications, advances the generation when it is complete.
+  void on_recorded(const std::vector<store::EvaluationResult>& results);
+  // After a record write failed: the genomes become issuable again.
+  void on_record_failed(const std::vector<store::EvaluationResult>& results);
+  // Reclaims expired leases (regular and side).
+  void expire(Clock::time_point now);
+  // A client was flagged: its results of the current generation are
+  // discarded (store and optimiser) and its genomes queued again.
+  void discard_client(std::int64_t client);
+  // Paused or cancelled: closes outstanding leases in the store.
+  void shutdown();
+
+  // Live statistics.
+  std::int64_t take_result_count();
+  std::size_t leases_outstanding() const;
+  std::size_t clients_working() const;
+
+ private:
+  struct LeaseMeta {
+    std::int64_t client = 0;
+    int generation = 0;
+    std::vector<std::uint64_t> items;  // sorted
+    Clock::time_point issued;
+    std::size_t remaining = 0;
+    bool closed = false;  // completed or expired in the store
+  };
+  enum class SideKind { verification, duplicate };
+  struct SideLease {
+    std::int64_t client = 0;
+    SideKind kind = SideKind::duplicate;
+    Clock::time_point deadline;
+    std::vector<std::uint64_t> items;  // sorted
+  };
+  struct Verification {
+    int generation = 0;
+    int index = 0;
+    std::vector<double> genes;
+    double claimed = 0;
+    std::int64_t evaluator = 0;
+    std::vector<std::pair<std::int64_t, double>> votes;  // (verifier, fitness)
+    std::uint64_t side_lease = 0;  // while out
+    bool settled = false;
+    bool verified = false;
+  };
+
+  RunCoordinator(store::Store& store, RunOptions options, RunHooks hooks);
+  void start_generation();
+  void enqueue_pending();
+  void tell(int index, double fitness, std::int64_t client);
+  void consider_candidate(int index, double fitness, std::int64_t client);
+  void try_advance();
+  void vote(Verification& v, std::int64_t client, double fitness);
+  Verification* find_verification(int generation, int index);
+  void close_leases(std::vector<std::uint64_t> ids, const char* state);
+  protocol::WorkLease make_lease(std::uint64_t id, std::vector<protocol::LeaseItem> items) const;
+  std::string name() const { return "run " + std::to_string(run_); }
+  void log(const std::string& line) const { if (hooks_.log) hooks_.log(line); }
+
+  store::Store& store_;
+  RunOptions options_;
+  RunHooks hooks_;
+  std::int64_t run_ = 0;
+  std::string model_hash_;
+  std::string model_text_;
+  std::unique_ptr<opt::Optimizer> optimizer_;
+  std::vector<std::uint8_t> generation_start_state_;  // optimiser at the start of the generation
+  std::optional<double> best_before_generation_;
+  std::vector<std::optional<double>> fitness_;  // told results of the current generation
+  std::vector<std::int64_t> evaluator_;         // who returned each (0 unknown)
+  std::optional<std::pair<double, int>> running_best_;  // (fitness, index) in this generation
+  sched::LeaseTable table_;
+  std::unordered_map<std::uint64_t, LeaseMeta> leases_;  // regular leases of this generation
+  std::vector<std::uint64_t> item_lease_;                // index -> last regular lease holding it
+  std::map<std::uint64_t, SideLease> side_leases_;
+  std::uint64_t next_side_id_ = 0;
+  std::deque<std::pair<int, Clock::time_point>> issue_order_;  // (index, issued), for stragglers
+  std::set<int> duplicated_;
+  double mean_turnaround_s_ = 0;  // exponential moving average
+  std::vector<Verification> verifications_;
+  std::optional<std::pair<std::int64_t, std::string>> liar_;  // found by a vote, flagged after it
+  bool advancing_ = false;
+  bool finishing_ = false;
+  std::int64_t results_since_stats_ = 0;
+};
+
+}  // namespace strider::server

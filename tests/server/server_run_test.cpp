@@ -1,0 +1,365 @@
+// Whole runs through the server with scripted clients: the result equals the
+// GeneticAlgorithm run directly; lease expiry, restarts (in-process and a
+// child process killed with SIGKILL), verification of a lying client, and
+// pause/resume/cancel from the database.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <set>
+
+#include "server/coordinator/wire_ids.hpp"
+#include "server/store/sqlite_db.hpp"
+#include "tests/server/server_harness.hpp"
+#include "tests/store/temp_dir.hpp"
+
+namespace strider::server {
+namespace {
+
+using namespace testing;
+using store::testing::TempDir;
+
+// The finished run in the database equals the direct run.
+void expect_same_as_reference(const std::string& path, std::int64_t run, const opt::GaParams& params,
+                              std::uint64_t seed) {
+  const auto reference = reference_run(params, seed);
+  auto reader = std::move(store::StoreReader::open(path)).value();
+  auto status = reader->run_status(run).value();
+  EXPECT_EQ(status.state, store::RunState::done);
+  EXPECT_EQ(status.generation, reference.generation());
+  auto point = reader->resume_point(run).value();
+  EXPECT_TRUE(point.optimiser_state == reference.save_state()) << "final optimiser state differs";
+  auto best = reader->best_genome(run).value();
+  ASSERT_TRUE(best.has_value());
+  EXPECT_EQ(best->fitness, reference.best()->fitness);
+  EXPECT_EQ(best->genes, reference.best()->genes);
+  EXPECT_EQ(best->generation, reference.best()->generation);
+  EXPECT_EQ(best->index, reference.best()->index);
+  EXPECT_EQ(status.evaluations, reference.evaluations());
+}
+
+std::int64_t sql_int(const std::string& path, const std::string& sql) {
+  auto db = std::move(store::SqliteDb::open(path, false, store::Durability::full, true)).value();
+  auto st = std::move(db.prepare(sql)).value();
+  EXPECT_TRUE(st.step().value());
+  return st.column_int64(0);
+}
+
+void sql_exec(const std::string& path, const std::string& sql) {
+  auto db = std::move(store::SqliteDb::open(path, false, store::Durability::full, false)).value();
+  ASSERT_TRUE(db.exec(sql).ok());
+}
+
+TEST(ServerRun, OneClientMatchesTheDirectRun) {
+  TempDir dir;
+  const std::string path = dir.file("run.db");
+  const auto params = small_params(20, 5);
+  const auto run = create_run(path, params, 21);
+  InProcessServer server(path);
+  ASSERT_TRUE(server.error.empty()) << server.error;
+  std::atomic<bool> stop{false};
+  FakeClient c(server.port);
+  ASSERT_TRUE(c.handshake("", "solo")->ok);
+  std::thread worker([&] { c.work([&] { return stop.load(); }); });
+  EXPECT_TRUE(eventually([&] { return run_state(path, run) == store::RunState::done; }));
+  stop = true;
+  worker.join();
+  expect_same_as_reference(path, run, params, 21);
+  // Alone, nobody could verify the best: it stays unverified.
+  EXPECT_EQ(sql_int(path, "SELECT count(*) FROM individuals WHERE status = 'verified'"), 0);
+  EXPECT_TRUE(server.log.contains("left unverified: no other client connected")) << server.log.all();
+  // Live statistics were written.
+  auto reader = std::move(store::StoreReader::open(path)).value();
+  EXPECT_TRUE(eventually([&] { return reader->server_heartbeat().value().has_value(); }));
+  EXPECT_EQ(reader->server_heartbeat().value()->listen, "127.0.0.1:" + std::to_string(server.port));
+  EXPECT_EQ(sql_int(path, "SELECT count(*) FROM leases WHERE state = 'outstanding'"), 0);
+}
+
+TEST(ServerRun, TwoClientsVerifyTheBestAndMatchTheDirectRun) {
+  TempDir dir;
+  const std::string path = dir.file("run2.db");
+  const auto params = small_params(20, 5);
+  const auto run = create_run(path, params, 22);
+  InProcessServer server(path);
+  std::atomic<bool> stop{false};
+  FakeClient a(server.port), b(server.port);
+  ASSERT_TRUE(a.handshake("", "a")->ok);
+  ASSERT_TRUE(b.handshake("", "b")->ok);
+  std::thread ta([&] { a.work([&] { return stop.load(); }, 0.0, 3); });
+  std::thread tb([&] { b.work([&] { return stop.load(); }, 0.0, 2); });
+  EXPECT_TRUE(eventually([&] { return run_state(path, run) == store::RunState::done; }));
+  stop = true;
+  ta.join();
+  tb.join();
+  expect_same_as_reference(path, run, params, 22);
+  auto reader = std::move(store::StoreReader::open(path)).value();
+  auto best = reader->best_genome(run).value();
+  EXPECT_EQ(best->status, "verified");
+  ASSERT_TRUE(best->verified_by && best->evaluated_by);
+  EXPECT_NE(*best->verified_by, *best->evaluated_by);
+  auto species = reader->best_verified_per_species().value();
+  ASSERT_EQ(species.size(), 1u);
+  EXPECT_EQ(species[0].best.fitness, best->fitness);
+}
+
+TEST(ServerRun, ExpiredLeaseIsReissuedToAnotherClientAndTheLateResultStillAcknowledged) {
+  TempDir dir;
+  const std::string path = dir.file("expiry.db");
+  const auto run = create_run(path, small_params(4, 3), 5);
+  auto o = test_options();
+  o.coordinator.run.lease_duration = std::chrono::milliseconds(300);
+  o.coordinator.run.duplicate_stragglers = false;
+  InProcessServer server(path, o);
+  FakeClient slow(server.port), other(server.port);
+  ASSERT_TRUE(slow.handshake("", "slow")->ok);
+  ASSERT_TRUE(other.handshake("", "other")->ok);
+  auto first = slow.lease(4);
+  ASSERT_TRUE(first.has_value());
+  ASSERT_EQ(first->items.size(), 4u);  // generation 0: all four
+  EXPECT_EQ(first->deadline_ms, 300u);
+  // The slow client goes silent; after the deadline the other one gets the same genomes.
+  auto second = other.lease(4);
+  ASSERT_TRUE(second.has_value()) << other.last_unexpected;
+  ASSERT_EQ(second->items.size(), 4u);
+  EXPECT_NE(second->lease_id, first->lease_id);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(second->items[i].individual_id, first->items[i].individual_id);
+  EXPECT_TRUE(server.log.contains("run " + std::to_string(run) + ": 1 lease(s) expired; their genomes are queued again"));
+  EXPECT_TRUE(eventually([&] {
+    return sql_int(path, "SELECT count(*) FROM leases WHERE state = 'expired' AND id = " + std::to_string(first->lease_id)) == 1;
+  }));
+  // The late result of the slow client is still accepted (first wins) ...
+  slow.send(FakeClient::evaluate(*first));
+  auto ack = slow.receive_as<protocol::ResultAck>();
+  ASSERT_TRUE(ack.has_value()) << slow.last_unexpected;
+  EXPECT_EQ(ack->individual_ids.size(), 4u);
+  // ... and the other client's identical answer is a duplicate, acknowledged again.
+  other.send(FakeClient::evaluate(*second));
+  ack = other.receive_as<protocol::ResultAck>();
+  ASSERT_TRUE(ack.has_value()) << other.last_unexpected;
+  EXPECT_EQ(ack->individual_ids.size(), 4u);
+  EXPECT_EQ(sql_int(path, "SELECT evaluations FROM runs WHERE id = " + std::to_string(run)), 4);
+}
+
+TEST(ServerRun, StragglerGenomesAreDuplicatedToAnIdleClient) {
+  TempDir dir;
+  const std::string path = dir.file("straggler.db");
+  create_run(path, small_params(4, 3), 6);
+  auto o = test_options();
+  o.coordinator.run.min_straggler_age = std::chrono::milliseconds(100);
+  InProcessServer server(path, o);
+  FakeClient slow(server.port), idle(server.port);
+  ASSERT_TRUE(slow.handshake("", "slow")->ok);
+  ASSERT_TRUE(idle.handshake("", "idle")->ok);
+  auto first = slow.lease(4);
+  ASSERT_TRUE(first.has_value());
+  auto dup = idle.lease(4);  // long before the 5 s deadline
+  ASSERT_TRUE(dup.has_value()) << idle.last_unexpected;
+  EXPECT_TRUE(is_side_lease(dup->lease_id));
+  ASSERT_EQ(dup->items.size(), 4u);
+  EXPECT_EQ(dup->items[0].individual_id, first->items[0].individual_id);
+  idle.send(FakeClient::evaluate(*dup));
+  ASSERT_TRUE(idle.receive_as<protocol::ResultAck>().has_value()) << idle.last_unexpected;
+  slow.send(FakeClient::evaluate(*first));  // the loser: acknowledged, not counted twice
+  ASSERT_TRUE(slow.receive_as<protocol::ResultAck>().has_value()) << slow.last_unexpected;
+  EXPECT_EQ(sql_int(path, "SELECT evaluations FROM runs"), 4);
+}
+
+TEST(ServerRun, RestartReissuesOutstandingLeasesAndAcceptsTheirLateResults) {
+  TempDir dir;
+  const std::string path = dir.file("restart.db");
+  const auto params = small_params(20, 4);
+  const auto run = create_run(path, params, 31);
+  protocol::WorkLease held;
+  {
+    InProcessServer server(path);
+    FakeClient c(server.port);
+    ASSERT_TRUE(c.handshake("", "steady")->ok);
+    auto l = c.lease(4);
+    ASSERT_TRUE(l.has_value());
+    c.send(FakeClient::evaluate(*l));
+    ASSERT_TRUE(c.receive_as<protocol::ResultAck>().has_value());
+    auto h = c.lease(4);
+    ASSERT_TRUE(h.has_value());
+    held = *h;
+    // Wait until the lease row is committed, then stop abruptly.
+    ASSERT_TRUE(eventually([&] { return sql_int(path, "SELECT count(*) FROM leases WHERE id = " + std::to_string(held.lease_id)) == 1; }));
+    server.halt();
+  }
+  InProcessServer server(path);
+  FakeClient c(server.port);
+  ASSERT_TRUE(c.handshake("", "steady")->ok);  // same name and build: same client id
+  c.send(FakeClient::evaluate(held));
+  auto ack = c.receive_as<protocol::ResultAck>();
+  ASSERT_TRUE(ack.has_value()) << c.last_unexpected << "\n" << server.log.all();
+  EXPECT_EQ(ack->individual_ids.size(), 4u);
+  std::atomic<bool> stop{false};
+  std::thread worker([&] { c.work([&] { return stop.load(); }); });
+  EXPECT_TRUE(eventually([&] { return run_state(path, run) == store::RunState::done; }));
+  stop = true;
+  worker.join();
+  expect_same_as_reference(path, run, params, 31);
+}
+
+TEST(ServerRun, LyingClientIsFlaggedAndItsResultsDiscarded) {
+  TempDir dir;
+  const std::string path = dir.file("liar.db");
+  const auto params = small_params(20, 5);
+  const auto run = create_run(path, params, 41);
+  InProcessServer server(path);
+  std::atomic<bool> stop{false};
+  FakeClient liar(server.port), h1(server.port), h2(server.port);
+  ASSERT_TRUE(liar.handshake("", "liar")->ok);
+  ASSERT_TRUE(h1.handshake("", "honest-1")->ok);
+  ASSERT_TRUE(h2.handshake("", "honest-2")->ok);
+  std::thread tl([&] { liar.work([&] { return stop.load(); }, 100.0, 4); });
+  std::thread t1([&] { h1.work([&] { return stop.load(); }, 0.0, 2); });
+  std::thread t2([&] { h2.work([&] { return stop.load(); }, 0.0, 3); });
+  EXPECT_TRUE(eventually([&] { return run_state(path, run) == store::RunState::done; }));
+  stop = true;
+  tl.join();
+  t1.join();
+  t2.join();
+  auto reader = std::move(store::StoreReader::open(path)).value();
+  auto flagged = reader->flagged_clients().value();
+  ASSERT_EQ(flagged.size(), 1u) << server.log.all();
+  EXPECT_EQ(flagged[0].name, "liar");
+  EXPECT_NE(flagged[0].reason.find("not reproduced"), std::string::npos) << flagged[0].reason;
+  EXPECT_TRUE(server.log.contains("client " + std::to_string(flagged[0].id) + " flagged: fitness of run "));
+  // None of its results survive, and the run is exactly the honest one.
+  EXPECT_EQ(sql_int(path, "SELECT count(*) FROM individuals WHERE fitness IS NOT NULL AND evaluated_by = " +
+                              std::to_string(flagged[0].id)),
+            0);
+  expect_same_as_reference(path, run, params, 41);
+  // It cannot come back.
+  FakeClient again(server.port);
+  auto refused = again.handshake("", "liar");
+  ASSERT_TRUE(refused.has_value());
+  EXPECT_FALSE(refused->ok);
+  EXPECT_EQ(refused->reason, "client 'liar' is flagged: " + flagged[0].reason);
+}
+
+TEST(ServerRun, PauseResumeAndCancelArePickedUpFromTheDatabase) {
+  TempDir dir;
+  const std::string path = dir.file("pause.db");
+  const auto run = create_run(path, small_params(20, 50), 51);
+  const std::string R = std::to_string(run);
+  InProcessServer server(path);
+  FakeClient c(server.port);
+  ASSERT_TRUE(c.handshake("", "pauser")->ok);
+  auto held = c.lease(4);
+  ASSERT_TRUE(held.has_value());
+  sql_exec(path, "UPDATE runs SET state = 'paused' WHERE id = " + R);
+  ASSERT_TRUE(eventually([&] { return server.log.contains("run " + R + " is no longer running"); }));
+  c.send(FakeClient::evaluate(*held));
+  auto reject = c.receive_as<protocol::ResultReject>();
+  ASSERT_TRUE(reject.has_value()) << c.last_unexpected;
+  EXPECT_EQ(reject->reason, "run " + R + " is not running (paused, cancelled or done); results for lease " +
+                                std::to_string(held->lease_id) + " are not recorded");
+  EXPECT_FALSE(c.lease(4, 2).has_value());  // NoWork twice
+  EXPECT_EQ(c.last_unexpected, "");
+  sql_exec(path, "UPDATE runs SET state = 'running' WHERE id = " + R);
+  auto resumed = c.lease(4);
+  ASSERT_TRUE(resumed.has_value());
+  EXPECT_EQ(resumed->items[0].individual_id, held->items[0].individual_id);  // never evaluated: out again
+  sql_exec(path, "UPDATE runs SET state = 'cancelled' WHERE id = " + R);
+  ASSERT_TRUE(eventually([&] { return server.on_io([&] { return server.server().coordinator().active_runs(); }) == 0; }));
+  EXPECT_FALSE(c.lease(4, 2).has_value());
+  EXPECT_EQ(run_state(path, run), store::RunState::cancelled);
+}
+
+// strider-server as a child process; stdout is read for its "listening on" line.
+struct ChildServer {
+  pid_t pid = -1;
+  unsigned short port = 0;
+  ChildServer(const std::string& db, const std::string& log_file) {
+    int out[2];
+    if (pipe(out) != 0) return;
+    pid = fork();
+    if (pid == 0) {
+      dup2(out[1], 1);
+      FILE* err = std::fopen(log_file.c_str(), "a");
+      if (err) dup2(fileno(err), 2);
+      close(out[0]);
+      execl(STRIDER_SERVER_EXE, STRIDER_SERVER_EXE, "--db", db.c_str(), "--listen", "127.0.0.1:0", "--lease-seconds", "2",
+            static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    close(out[1]);
+    std::string line;
+    char c = 0;
+    while (read(out[0], &c, 1) == 1 && c != '\n') line += c;
+    close(out[0]);
+    const std::string prefix = "listening on 127.0.0.1:";
+    if (line.rfind(prefix, 0) == 0) port = static_cast<unsigned short>(std::stoi(line.substr(prefix.size())));
+  }
+  int stop(int signal) {
+    kill(pid, signal);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    pid = -1;
+    return status;
+  }
+  ~ChildServer() {
+    if (pid > 0) stop(SIGKILL);
+  }
+};
+
+TEST(ServerProcess, KilledMidGenerationResumesWithNothingAcknowledgedLost) {
+  TempDir dir;
+  const std::string path = dir.file("kill.db");
+  const auto params = small_params(20, 8);
+  const auto run = create_run(path, params, 61);
+  std::set<std::uint64_t> acked;
+  {
+    ChildServer child(path, dir.file("server.log"));
+    ASSERT_NE(child.port, 0);
+    FakeClient c(child.port);
+    ASSERT_TRUE(c.handshake("", "survivor")->ok);
+    std::atomic<bool> stop{false};
+    std::thread worker([&] {
+      c.work([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        return stop.load();
+      }, 0.0, 2, &acked);
+    });
+    auto reader = std::move(store::StoreReader::open(path)).value();
+    ASSERT_TRUE(eventually([&] {
+      auto s = reader->run_status(run).value();
+      return s.generation >= 2 && s.generation_evaluated > 2;
+    }));
+    const int status = child.stop(SIGKILL);
+    EXPECT_TRUE(WIFSIGNALED(status));
+    stop = true;
+    worker.join();
+  }
+  ASSERT_FALSE(acked.empty());
+  {
+    // Every acknowledged result is in the database.
+    auto reader = std::move(store::StoreReader::open(path)).value();
+    for (std::uint64_t id : acked) {
+      const IndividualKey k = decode_individual(id);
+      if (k.verification) continue;
+      auto g = reader->individual(k.run, k.generation, k.index);
+      ASSERT_TRUE(g.ok());
+      EXPECT_TRUE(g->status == "done" || g->status == "verified") << id << " " << g->status;
+    }
+    EXPECT_LT(reader->run_status(run).value().generation, params.max_generations - 1);  // really interrupted
+  }
+  ChildServer child(path, dir.file("server.log"));
+  ASSERT_NE(child.port, 0);
+  FakeClient c(child.port);
+  ASSERT_TRUE(c.handshake("", "survivor")->ok);
+  std::atomic<bool> stop{false};
+  std::thread worker([&] { c.work([&] { return stop.load(); }); });
+  EXPECT_TRUE(eventually([&] { return run_state(path, run) == store::RunState::done; }));
+  stop = true;
+  worker.join();
+  const int status = child.stop(SIGTERM);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  expect_same_as_reference(path, run, params, 61);
+}
+
+}  // namespace
+}  // namespace strider::server
