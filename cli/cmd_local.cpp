@@ -42,7 +42,7 @@ constexpr const char* kUsage =
     "  --species NAME  models/NAME.xml (source tree, installed share/strider/models, ./models)\n"
     "  --model FILE    any model file instead\n"
     "  --objective N   a synthetic objective (sphere, rastrigin, walker): tests the service\n"
-    "  --clients N     client processes (default 1)\n"
+    "  --clients N     client processes (default 2: a candidate best is verified by a second client)\n"
     "  --threads T     simulation threads per client (default: cores / clients, at least 1)\n"
     "  --budget SPEC   comma-separated key=value: population=P, generations=G, minutes=M,\n"
     "                  evaluations=E; stops at whichever comes first\n"
@@ -332,7 +332,7 @@ int run(const std::vector<std::string>& args) {
     seed = *v;
   }
   const int ncores = cores();
-  int nclients = 1;
+  int nclients = 2;  // the server verifies a candidate best on a second client
   if (const auto c = a.value("--clients")) {
     const auto v = parse_u64(*c);
     if (!v || *v < 1 || *v > 256) return fail("--clients '" + *c + "' is not a number of clients in [1, 256]");

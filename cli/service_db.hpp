@@ -54,14 +54,14 @@ inline Result<std::unique_ptr<store::StoreReader>> open_reader(const std::string
   return store::StoreReader::open(path);
 }
 
-// Read-write access (creates the file and schema if needed).
-// Caveat: Store::open expires every outstanding lease in the file (crash
-// recovery for a starting server). A running server keeps serving from its
-// own lease table and late results are still accepted, but the leases'
-// rows read 'expired'. Commands that write while a server runs (run create,
-// pause, resume, cancel) accept that until the store can open without
-// recovery.
-inline Result<std::unique_ptr<store::Store>> open_store(const std::string& path) { return store::Store::open(path); }
+// Read-write access (creates the file and schema if needed). Without crash
+// recovery: a server may be running on the file, and its outstanding leases
+// are live; only the server recovers them when it starts.
+inline Result<std::unique_ptr<store::Store>> open_store(const std::string& path) {
+  store::StoreOptions options;
+  options.recover_leases = false;
+  return store::Store::open(path, std::move(options));
+}
 
 // Waits for a store write; the future fires after COMMIT.
 inline store::WriteResult wait(std::future<store::WriteResult> f) { return f.get(); }

@@ -103,19 +103,11 @@ std::optional<RunState> parse_run_state(std::string_view text) {
   return std::nullopt;
 }
 
-Result<std::unique_ptr<Store>> Store::open(const std::string& path, StoreOptions options) {
-  auto db = SqliteDb::open(path, true, options.durability, false);
-  if (!db.ok()) return db.errors();
-  const std::int64_t now = options.clock_ms();
-  if (auto v = apply_migrations(db.value(), now); !v.ok()) return v.errors();
-
-  // Recovery before anyone can lease: whatever was out when the previous
-  // server died is re-issuable. Its results, if they arrive, are still
-  // accepted (record_result accepts pending individuals).
-  std::unique_ptr<Store> store(new Store());
-  store->path_ = path;
-  store->options_ = std::move(options);
-  SqliteDb& w = db.value();
+namespace {
+// Crash recovery, in one transaction: whatever was out when the previous
+// server died becomes re-issuable. Its results, if they arrive, are still
+// accepted (record_result accepts pending individuals).
+Status recover(SqliteDb& w, RecoveryReport& report) {
   Status s = w.exec("BEGIN IMMEDIATE");
   if (s.ok()) {
     auto st = w.prepare(
@@ -132,20 +124,33 @@ Result<std::unique_ptr<Store>> Store::open(const std::string& path, StoreOptions
         }
         if (!row.value()) break;
         SqliteStatement& q = st.value();
-        store->recovery_.leases.push_back(LeaseRecord{q.column_int64(0), q.column_int64(1), q.column_int64(2),
-                                                      static_cast<int>(q.column_int64(3)),
-                                                      decode_indices(q.column_blob(4)), q.column_int64(5)});
+        report.leases.push_back(LeaseRecord{q.column_int64(0), q.column_int64(1), q.column_int64(2),
+                                            static_cast<int>(q.column_int64(3)), decode_indices(q.column_blob(4)),
+                                            q.column_int64(5)});
       }
     }
   }
   if (s.ok()) s = w.exec("UPDATE individuals SET status = 'pending', lease = NULL WHERE status = 'leased'");
-  store->recovery_.individuals_reissued = w.changes();
+  report.individuals_reissued = w.changes();
   if (s.ok()) s = w.exec("UPDATE leases SET state = 'expired' WHERE state = 'outstanding'");
-  store->recovery_.leases_expired = w.changes();
+  report.leases_expired = w.changes();
   if (s.ok()) s = w.exec("COMMIT");
-  if (!s.ok()) {
-    (void)w.exec("ROLLBACK");
-    return s.errors();
+  if (!s.ok()) (void)w.exec("ROLLBACK");
+  return s;
+}
+}  // namespace
+
+Result<std::unique_ptr<Store>> Store::open(const std::string& path, StoreOptions options) {
+  auto db = SqliteDb::open(path, true, options.durability, false);
+  if (!db.ok()) return db.errors();
+  const std::int64_t now = options.clock_ms();
+  if (auto v = apply_migrations(db.value(), now); !v.ok()) return v.errors();
+
+  std::unique_ptr<Store> store(new Store());
+  store->path_ = path;
+  store->options_ = std::move(options);
+  if (store->options_.recover_leases) {
+    if (Status s = recover(db.value(), store->recovery_); !s.ok()) return s.errors();
   }
   store->writer_ = std::make_unique<Writer>(std::move(db).value(), store->options_.max_batch);
   auto reader = StoreReader::open(path);

@@ -37,6 +37,10 @@ namespace strider::store {
 struct StoreOptions {
   Durability durability = Durability::full;
   std::size_t max_batch = 10000;
+  // Crash recovery on open (outstanding leases expire, leased individuals
+  // become pending). Only the server may do this: a CLI process opening the
+  // file while a server runs must leave the server's live leases alone.
+  bool recover_leases = true;
   // Milliseconds since the epoch; replaceable for tests.
   std::function<std::int64_t()> clock_ms = [] {
     return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())

@@ -87,6 +87,14 @@ TEST(StoreServerWrites, OutstandingLeasesAreRecoveredOnOpen) {
   reader.reset();
   f.store.reset();
 
+  // A CLI process opening the file while a server runs leaves its leases live.
+  StoreOptions no_recovery;
+  no_recovery.recover_leases = false;
+  auto cli = std::move(Store::open(f.path, no_recovery)).value();
+  EXPECT_TRUE(cli->recovery().leases.empty());
+  EXPECT_EQ(cli->run_status(f.run).value().leases_outstanding, 2);
+  cli.reset();
+
   auto store = std::move(Store::open(f.path)).value();
   const auto& leases = store->recovery().leases;
   ASSERT_EQ(leases.size(), 2u);
