@@ -88,16 +88,30 @@ ResultVerdict LeaseTable::complete(LeaseId lease, ClientId client, ItemId item) 
   ItemState& is = iit->second;
   // Re-queued or re-leased to someone else after an expiry: this result
   // wins; the queue entry goes stale and the other lease just loses the item.
+  const LeaseId other_holder = is.state == State::kLeased && is.lease != lease ? is.lease : 0;
   is.state = State::kFinished;
   is.lease = 0;
-  if (ls.open) {
-    const bool all_done = std::all_of(ls.items.begin(), ls.items.end(), [&](ItemId i) {
-      auto f = items_.find(i);
-      return f == items_.end() || f->second.state == State::kFinished;
-    });
-    if (all_done) ls.open = false;
+  close_if_done(ls);
+  if (other_holder != 0) {
+    auto other = leases_.find(other_holder);
+    if (other != leases_.end()) close_if_done(other->second);
   }
   return ResultVerdict::kAccepted;
+}
+
+void LeaseTable::close_if_done(LeaseState& lease) {
+  if (!lease.open) return;
+  lease.open = !std::all_of(lease.items.begin(), lease.items.end(), [&](ItemId i) {
+    auto f = items_.find(i);
+    return f == items_.end() || f->second.state == State::kFinished;
+  });
+}
+
+bool LeaseTable::reclaim_now(LeaseId lease) {
+  auto it = leases_.find(lease);
+  if (it == leases_.end() || !it->second.open) return false;
+  reclaim(lease, it->second);
+  return true;
 }
 
 void LeaseTable::reclaim(LeaseId id, LeaseState& lease) {

@@ -75,6 +75,10 @@ class LeaseTable {
   // Re-queues the unfinished items of every open lease past its deadline;
   // returns the ids of the leases reclaimed.
   std::vector<LeaseId> expire(Clock::time_point now);
+  // Reclaims an open lease at once (its client is known to be gone): its
+  // unfinished items go to the front of the queue; late results are still
+  // accepted. False if the lease is not open.
+  bool reclaim_now(LeaseId lease);
   // Drops every unfinished item of a run (paused or cancelled).
   void drop_run(std::uint64_t run_id);
   // Forgets finished items and closed leases that hold only finished items.
@@ -101,6 +105,8 @@ class LeaseTable {
     bool open = true;  // false once expired or all items finished
   };
   void reclaim(LeaseId id, LeaseState& lease);
+  // Closes the lease once all of its items are finished (through it or not).
+  void close_if_done(LeaseState& lease);
 
   Clock::duration lease_duration_;
   LeaseId next_lease_id_;

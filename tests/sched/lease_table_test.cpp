@@ -103,6 +103,29 @@ TEST_F(LeaseTableTest, LateResultFromExpiredLeaseStillCountsOnce) {
   EXPECT_EQ(table.complete(fast->id, 2, 1), ResultVerdict::kDuplicate);
 }
 
+TEST_F(LeaseTableTest, LeaseClosesWhenItsItemsFinishThroughAnotherLease) {
+  table.enqueue(item(1));
+  auto slow = table.issue(1, 1, t0);
+  table.expire(t0 + seconds(31));
+  auto fast = table.issue(2, 1, t0 + seconds(31));
+  ASSERT_EQ(table.leases_open(), 1u);
+  EXPECT_EQ(table.complete(slow->id, 1, 1), ResultVerdict::kAccepted);
+  EXPECT_EQ(table.leases_open(), 0u);  // the fast lease has nothing left to do
+  EXPECT_FALSE(table.heartbeat(fast->id, 2, t0 + seconds(32)));
+}
+
+TEST_F(LeaseTableTest, ReclaimNowRequeuesAtOnce) {
+  for (ItemId i = 1; i <= 3; ++i) table.enqueue(item(i));
+  auto lease = table.issue(1, 2, t0);
+  EXPECT_TRUE(table.reclaim_now(lease->id));
+  EXPECT_FALSE(table.reclaim_now(lease->id));
+  EXPECT_EQ(table.queued(), 3u);
+  auto next = table.issue(2, 3, t0);
+  ASSERT_EQ(next->items.size(), 3u);
+  EXPECT_EQ(next->items[0].id, 1u);
+  EXPECT_EQ(table.complete(lease->id, 1, 2), ResultVerdict::kAccepted);  // late, still counts
+}
+
 TEST_F(LeaseTableTest, VerificationItemAvoidsExcludedClient) {
   WorkItem v = item(9);
   v.exclude_client = 3;
