@@ -58,6 +58,8 @@ struct SimWorld::Impl {
     dJointID motor;
     std::size_t parent, child;
     double mid_rad;  // centre of the joint's range
+    double cos_mid, sin_mid;
+    double cos_half;  // cos of half the range: inside <=> cos(angle - mid) > cos_half
   };
   std::vector<Limit> limits;
 
@@ -65,12 +67,19 @@ struct SimWorld::Impl {
   // unwrapped to within half a turn of the range's centre, so the angle is
   // continuous through the whole range (which may extend past +-pi) and a
   // limit overshoot is never mistaken for the opposite limit.
+  // Well inside its range a joint's exact angle does not matter to ODE (no
+  // limit row either way), so the atan2 is spent only near a limit.
   void update_limit_angles() {
     for (const Limit& l : limits) {
       const Pose& p = poses[l.parent];
       const Pose& c = poses[l.child];
-      const double raw = std::atan2(c.s * p.c - c.c * p.s, c.c * p.c + c.s * p.s);
-      dJointSetAMotorAngle(l.motor, 0, l.mid_rad + std::remainder(raw - l.mid_rad, 2 * M_PI));
+      const double cos_rel = c.c * p.c + c.s * p.s, sin_rel = c.s * p.c - c.c * p.s;
+      const double cos_from_mid = cos_rel * l.cos_mid + sin_rel * l.sin_mid;
+      double angle = l.mid_rad;
+      if (!(cos_from_mid > l.cos_half + 1e-9)) {
+        angle += std::remainder(std::atan2(sin_rel, cos_rel) - l.mid_rad, 2 * M_PI);
+      }
+      dJointSetAMotorAngle(l.motor, 0, angle);
     }
   }
 
@@ -175,7 +184,8 @@ SimWorld::SimWorld(const CompiledModel& model, const WorldOptions& options)
     // Set hi first: ODE ignores a lo stop above the current hi stop.
     dJointSetAMotorParam(motor, dParamHiStop, j.hi_rad);
     dJointSetAMotorParam(motor, dParamLoStop, j.lo_rad);
-    w.limits.push_back({motor, p, c, 0.5 * (j.lo_rad + j.hi_rad)});
+    const double mid = 0.5 * (j.lo_rad + j.hi_rad), half = 0.5 * (j.hi_rad - j.lo_rad);
+    w.limits.push_back({motor, p, c, mid, std::cos(mid), std::sin(mid), std::cos(half)});
   }
   w.update_limit_angles();
 
