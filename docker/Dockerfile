@@ -17,8 +17,8 @@ RUN apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --
       libode8 libpugixml1v5 libsqlite3-0 libssl3 ca-certificates \
  && rm -rf /var/lib/apt/lists/*
 COPY --from=build /opt/strider /opt/strider
-COPY models /opt/strider/share/strider/models
 ENV PATH=/opt/strider/bin:$PATH
+# Models are installed to /opt/strider/share/strider/models.
 # Unprivileged: neither role needs root.
 RUN useradd --system --home /var/lib/strider --create-home strider
 USER strider

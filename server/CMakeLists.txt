@@ -16,3 +16,4 @@ target_link_libraries(strider_server PUBLIC strider_core strider_protocol stride
 
 add_executable(strider-server server_main.cpp)
 target_link_libraries(strider-server PRIVATE strider_server)
+install(TARGETS strider-server RUNTIME DESTINATION bin)
