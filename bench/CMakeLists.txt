@@ -4,3 +4,12 @@ if(TARGET strider_sim AND TARGET strider_model)
   target_link_libraries(strider-bench-sim PRIVATE strider_sim strider_model strider_genome)
   target_compile_definitions(strider-bench-sim PRIVATE STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 endif()
+# Coordinator benchmark: a real strider-server under N in-process fake
+# clients (protocol library, one Asio thread); prints "name: value" lines.
+if(TARGET strider-server AND TARGET strider_protocol AND TARGET strider_store)
+  add_executable(strider-bench-coordinator bench_coordinator.cpp)
+  target_link_libraries(strider-bench-coordinator PRIVATE strider_protocol strider_store strider_opt strider_objective
+                        Boost::boost Threads::Threads)
+  target_compile_definitions(strider-bench-coordinator PRIVATE STRIDER_SERVER_BIN="$<TARGET_FILE:strider-server>")
+  add_dependencies(strider-bench-coordinator strider-server)
+endif()

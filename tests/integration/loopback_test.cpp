@@ -1,0 +1,96 @@
+// Loopback: strider-server and three strider-client processes on 127.0.0.1
+// finish a small run, on the synthetic objective and on the bundled test
+// biped; the CLI reports it (status, best, export) and the result is the
+// in-process GeneticAlgorithm's for the same seed, bit for bit.
+#include "tests/integration/integration_fixture.hpp"
+
+namespace strider::integration {
+namespace {
+
+class Loopback : public IntegrationTest {
+ protected:
+  // Creates the run, serves it with three clients until done, checks
+  // status/best and the determinism promise; returns `strider best --json`.
+  std::string serve_and_check(const std::vector<std::string>& create_args, const std::string& species,
+                              std::int64_t* run_out) {
+    const std::string db = path("run.db");
+    const std::int64_t run = create_run(db, create_args);
+    *run_out = run;
+    if (run <= 0) return "";
+    const ServerProcess server = start_server(db);
+    if (!server.process) return "";
+    for (const char* id : {"alpha", "beta", "gamma"}) start_client(server.address, id);
+    if (!wait_for_state(db, run, store::RunState::done, seconds(90), {server.process})) return "";
+
+    // strider status --json: the run is done.
+    const auto st = strider({"status", "--db", db, "--json"});
+    EXPECT_EQ(st.status, 0) << st.err;
+    EXPECT_EQ(json_raw(st.out, "state").value_or("?"), "\"done\"") << st.out;
+    EXPECT_EQ(json_raw(st.out, "run").value_or("?"), std::to_string(run)) << st.out;
+
+    // Determinism: the stored run is the in-process reference run.
+    const RunHistory reference = reference_for(db, run);
+    const RunHistory stored = stored_history(db, run);
+    expect_same_run(stored, reference);
+
+    // strider best --json: the species, verified, with the reference's best genome.
+    const auto best = strider({"best", "--db", db, "--json"});
+    EXPECT_EQ(best.status, 0) << best.err;
+    EXPECT_EQ(json_raw(best.out, "species").value_or("?"), "\"" + species + "\"") << best.out;
+    EXPECT_EQ(json_raw(best.out, "verified").value_or("?"), "true") << best.out;
+    EXPECT_EQ(json_raw(best.out, "run").value_or("?"), std::to_string(run)) << best.out;
+    if (reference.best_fitness) {
+      EXPECT_TRUE(same_bits(json_number(best.out, "fitness"), *reference.best_fitness)) << best.out;
+      EXPECT_TRUE(same_bits(json_numbers(json_raw(best.out, "genome").value_or("")), reference.best_genes))
+          << best.out;
+    }
+    // The server logged who verified it: two different clients took part.
+    EXPECT_NE(server.process->output().find("authenticated as client"), std::string::npos);
+    return best.out;
+  }
+};
+
+TEST_F(Loopback, SphereRunWithThreeClientsMatchesInProcessGa) {
+  std::int64_t run = 0;
+  const std::string best = serve_and_check({"--objective", "sphere", "--population", "30", "--generations", "6",
+                                            "--seed", "11", "--stall-generations", "0"},
+                                           "sphere", &run);
+  ASSERT_FALSE(best.empty());
+  // Export writes the best genome as a genome file with every gene exact.
+  const std::string file = path("sphere.genome");
+  const auto ex = strider({"export", "--db", path("run.db"), "--run", std::to_string(run), "-o", file});
+  ASSERT_EQ(ex.status, 0) << ex.err;
+  const std::string text = read_file(file);
+  std::string genes_only;
+  for (std::size_t at = 0; at < text.size();) {
+    const auto eol = text.find('\n', at);
+    const std::string line = text.substr(at, eol == std::string::npos ? std::string::npos : eol - at);
+    if (!line.empty() && line[0] != '#') genes_only += line + "\n";
+    at = eol == std::string::npos ? text.size() : eol + 1;
+  }
+  EXPECT_TRUE(same_bits(json_numbers(genes_only), json_numbers(json_raw(best, "genome").value_or(""))))
+      << text;
+}
+
+TEST_F(Loopback, TestBipedRunWithThreeClientsReproducesWithSimulate) {
+  const std::string model = kModelsDir + "/test-biped.xml";
+  std::int64_t run = 0;
+  const std::string best = serve_and_check({"--model", model, "--population", "10", "--generations", "3", "--seed",
+                                            "5", "--stall-generations", "0"},
+                                           "test-biped", &run);
+  ASSERT_FALSE(best.empty());
+  // export then simulate --genome: the stored fitness, bit for bit.
+  const std::string file = path("biped.genome");
+  const auto ex = strider({"export", "--db", path("run.db"), "--run", std::to_string(run), "-o", file});
+  ASSERT_EQ(ex.status, 0) << ex.err;
+  const auto sim = strider({"simulate", "--model", model, "--genome", file, "--json"});
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const double stored = json_number(best, "fitness");
+  EXPECT_TRUE(same_bits(json_number(sim.out, "fitness"), stored))
+      << "simulate: " << sim.out << "\nbest: " << best;
+  EXPECT_TRUE(same_bits(json_number(sim.out, "speed_m_s"), json_number(best, "speed_m_s")))
+      << "simulate: " << sim.out << "\nbest: " << best;
+}
+
+}  // namespace
+}  // namespace strider::integration
