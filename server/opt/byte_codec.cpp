@@ -8,7 +8,11 @@ void ByteWriter::u32(std::uint32_t v) {
   for (int i = 0; i < 4; ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
 }
 void ByteWriter::u64(std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  // Little-endian by construction; one resize instead of eight push_backs
+  // (a saved population is ~60,000 of these per generation).
+  std::uint8_t le[8];
+  for (int i = 0; i < 8; ++i) le[i] = static_cast<std::uint8_t>(v >> (8 * i));
+  bytes_.insert(bytes_.end(), le, le + 8);
 }
 void ByteWriter::f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
 void ByteWriter::str(std::string_view s) {

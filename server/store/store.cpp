@@ -104,6 +104,11 @@ std::optional<RunState> parse_run_state(std::string_view text) {
 }
 
 namespace {
+Status save_optimiser_state(SqliteDb& db, std::int64_t run, const std::vector<std::uint8_t>& state) {
+  return exec_bound(db, "UPDATE optimiser_states SET state = ? WHERE run = ?",
+                    [&](SqliteStatement& st) { st.bind_blob(1, state).bind(2, run); });
+}
+
 // Crash recovery, in one transaction: whatever was out when the previous
 // server died becomes re-issuable. Its results, if they arrive, are still
 // accepted (record_result accepts pending individuals).
@@ -195,17 +200,20 @@ std::future<WriteResult> Store::create_run(const RunInfo& info, const opt::Optim
         const RunInfo& r = snap->info;
         Status s = exec_bound(
             db,
-            "INSERT INTO runs (name, model_hash, objective, state, seed, ga_params, optimiser_kind, optimiser_state, "
-            "generation, parent_run, created_ms, updated_ms) VALUES (?, ?, ?, ?, ?, ?, ?, ?, 0, ?, ?, ?)",
+            "INSERT INTO runs (name, model_hash, objective, state, seed, ga_params, optimiser_kind, "
+            "generation, parent_run, created_ms, updated_ms) VALUES (?, ?, ?, ?, ?, ?, ?, 0, ?, ?, ?)",
             [&](SqliteStatement& st) {
               st.bind(1, r.name);
               if (r.model_hash) st.bind(2, *r.model_hash); else st.bind_null(2);
               if (r.objective) st.bind(3, *r.objective); else st.bind_null(3);
               st.bind(4, to_string(r.state)).bind(5, static_cast<std::int64_t>(r.seed)).bind(6, r.ga_params);
-              st.bind(7, snap->kind).bind_blob(8, snap->state).bind(9, r.parent_run).bind(10, now).bind(11, now);
+              st.bind(7, snap->kind).bind(8, r.parent_run).bind(9, now).bind(10, now);
             });
         if (!s.ok()) return s.errors();
         const std::int64_t run = db.last_insert_rowid();
+        s = exec_bound(db, "INSERT INTO optimiser_states (run, state) VALUES (?, ?)",
+                       [&](SqliteStatement& st) { st.bind(1, run).bind_blob(2, snap->state); });
+        if (!s.ok()) return s.errors();
         if (Status g = insert_generation(db, run, *snap->copy, now); !g.ok()) return g.errors();
         return run;
       },
@@ -224,7 +232,7 @@ std::future<WriteResult> Store::record_result(const EvaluationResult& result, Co
             "UPDATE individuals SET status = 'done', lease = NULL, fitness = ?, fell = ?, fall_time_s = ?, "
             "distance_m = ?, speed_m_s = ?, cycle_time_s = ?, stride_length_m = ?, metabolic_energy_j = ?, "
             "mechanical_energy_j = ?, evaluated_by = ?, evaluated_ms = ? "
-            "WHERE run = ? AND generation = ? AND idx = ? AND status IN ('pending', 'leased')",
+            "WHERE run = ? AND generation = ? AND idx = ? AND (status = 'pending' OR status = 'leased')",
             [&](SqliteStatement& st) {
               st.bind(1, r.fitness);
               if (m.fell) st.bind(2, *m.fell ? 1 : 0); else st.bind_null(2);
@@ -277,11 +285,9 @@ std::future<WriteResult> Store::advance_generation(std::int64_t run, const opt::
                                                            ", expected " + std::to_string(completed.generation + 1)));
         // The guard on generation makes a retried advance a no-op.
         Status s = exec_bound(db,
-                              "UPDATE runs SET generation = ?, optimiser_state = ?, updated_ms = ? "
-                              "WHERE id = ? AND generation = ?",
+                              "UPDATE runs SET generation = ?, updated_ms = ? WHERE id = ? AND generation = ?",
                               [&](SqliteStatement& st) {
-                                st.bind(1, copy->generation()).bind_blob(2, state).bind(3, now).bind(4, run);
-                                st.bind(5, completed.generation);
+                                st.bind(1, copy->generation()).bind(2, now).bind(3, run).bind(4, completed.generation);
                               });
         if (!s.ok()) return s.errors();
         if (db.changes() == 0) {
@@ -296,6 +302,7 @@ std::future<WriteResult> Store::advance_generation(std::int64_t run, const opt::
           return WriteResult::failure(
               store_error(who, exists ? "is not at generation " + std::to_string(completed.generation) : "no such run"));
         }
+        if (Status o = save_optimiser_state(db, run, state); !o.ok()) return o.errors();
         if (Status c = complete_generation(db, run, completed, now); !c.ok()) return c.errors();
         if (Status g = insert_generation(db, run, *copy, now); !g.ok()) return g.errors();
         return std::int64_t{1};
@@ -309,10 +316,9 @@ std::future<WriteResult> Store::finish_run(std::int64_t run, const opt::Generati
   return writer_->submit(
       [run, completed, blob = optimizer.save_state(), state, now](SqliteDb& db) -> WriteResult {
         if (Status c = complete_generation(db, run, completed, now); !c.ok()) return c.errors();
-        return changes_or(db, exec_bound(db, "UPDATE runs SET state = ?, optimiser_state = ?, updated_ms = ? WHERE id = ?",
-                                         [&](SqliteStatement& st) {
-                                           st.bind(1, to_string(state)).bind_blob(2, blob).bind(3, now).bind(4, run);
-                                         }));
+        if (Status o = save_optimiser_state(db, run, blob); !o.ok()) return o.errors();
+        return changes_or(db, exec_bound(db, "UPDATE runs SET state = ?, updated_ms = ? WHERE id = ?",
+                                         [&](SqliteStatement& st) { st.bind(1, to_string(state)).bind(2, now).bind(3, run); }));
       },
       std::move(done));
 }
@@ -341,7 +347,7 @@ std::future<WriteResult> Store::record_results(std::vector<EvaluationResult> res
             "UPDATE individuals SET status = 'done', lease = NULL, fitness = ?, fell = ?, fall_time_s = ?, "
             "distance_m = ?, speed_m_s = ?, cycle_time_s = ?, stride_length_m = ?, metabolic_energy_j = ?, "
             "mechanical_energy_j = ?, evaluated_by = ?, evaluated_ms = ? "
-            "WHERE run = ? AND generation = ? AND idx = ? AND status IN ('pending', 'leased')");
+            "WHERE run = ? AND generation = ? AND idx = ? AND (status = 'pending' OR status = 'leased')");
         if (!update.ok()) return update.errors();
         for (const EvaluationResult& r : results) {
           const std::string who = individual_name(r.run, r.generation, r.index);

@@ -330,7 +330,7 @@ Result<ResumePoint> StoreReader::resume_point(std::int64_t run) {
   ResumePoint p;
   p.run = run;
   {
-    auto st = db_.cached("SELECT state, generation, optimiser_state FROM runs WHERE id = ?");
+    auto st = db_.cached("SELECT r.state, r.generation, o.state FROM runs r JOIN optimiser_states o ON o.run = r.id WHERE r.id = ?");
     if (!st.ok()) return st.errors();
     auto row = st.value()->bind(1, run).step();
     if (!row.ok()) return row.errors();

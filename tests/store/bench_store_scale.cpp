@@ -65,8 +65,8 @@ int main(int argc, char** argv) {
     check(st.value().run());
     for (int r = 0; r < kRunsPerSpecies; ++r) {
       auto rs = db.prepare(
-          "INSERT INTO runs (name, model_hash, state, seed, ga_params, optimiser_kind, optimiser_state, created_ms, "
-          "updated_ms) VALUES ('bench', ?, 'running', 1, '', 'ga', x'', 0, 0)");
+          "INSERT INTO runs (name, model_hash, state, seed, ga_params, optimiser_kind, created_ms, "
+          "updated_ms) VALUES ('bench', ?, 'running', 1, '', 'ga', 0, 0)");
       rs.value().bind(1, "hash" + std::to_string(s));
       check(rs.value().run());
     }
