@@ -20,6 +20,7 @@ void LeaseTable::enqueue(WorkItem item) {
   if (items_.count(id)) return;
   items_.emplace(id, ItemState{std::move(item), State::kQueued, 0});
   queue_.push_back(id);
+  ++queued_;
 }
 
 std::optional<Lease> LeaseTable::issue(ClientId client, std::size_t max_items,
@@ -51,6 +52,7 @@ std::optional<Lease> LeaseTable::issue(ClientId client, std::size_t max_items,
   for (const auto& item : lease.items) {
     auto& s = items_.at(item.id);
     s.state = State::kLeased;
+    --queued_;
     s.lease = lease.id;
     state.items.push_back(item.id);
   }
@@ -89,6 +91,7 @@ ResultVerdict LeaseTable::complete(LeaseId lease, ClientId client, ItemId item) 
   // Re-queued or re-leased to someone else after an expiry: this result
   // wins; the queue entry goes stale and the other lease just loses the item.
   const LeaseId other_holder = is.state == State::kLeased && is.lease != lease ? is.lease : 0;
+  if (is.state == State::kQueued) --queued_;
   is.state = State::kFinished;
   is.lease = 0;
   close_if_done(ls);
@@ -123,6 +126,7 @@ void LeaseTable::reclaim(LeaseId id, LeaseState& lease) {
     f->second.state = State::kQueued;
     f->second.lease = 0;
     queue_.push_front(*it);
+    ++queued_;
   }
 }
 
@@ -139,6 +143,7 @@ std::vector<LeaseId> LeaseTable::expire(Clock::time_point now) {
 void LeaseTable::drop_run(std::uint64_t run_id) {
   for (auto& [id, s] : items_) {
     if (s.item.run_id == run_id && s.state != State::kFinished) {
+      if (s.state == State::kQueued) --queued_;
       s.state = State::kFinished;  // never handed out again; results ignored
       s.lease = 0;
     }
@@ -156,12 +161,6 @@ void LeaseTable::forget(const std::vector<ItemId>& items) {
                                    [&](ItemId i) { return items_.count(i) != 0; });
     it = gone ? leases_.erase(it) : std::next(it);
   }
-}
-
-std::size_t LeaseTable::queued() const {
-  return static_cast<std::size_t>(std::count_if(items_.begin(), items_.end(), [](const auto& kv) {
-    return kv.second.state == State::kQueued;
-  }));
 }
 
 std::size_t LeaseTable::leases_open() const {

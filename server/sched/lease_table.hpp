@@ -84,7 +84,7 @@ class LeaseTable {
   // Forgets finished items and closed leases that hold only finished items.
   void forget(const std::vector<ItemId>& items);
 
-  std::size_t queued() const;
+  std::size_t queued() const { return queued_; }  // O(1): asked on every lease
   std::size_t leases_open() const;
   LeaseId next_lease_id() const { return next_lease_id_; }
   bool is_finished(ItemId item) const;
@@ -111,6 +111,7 @@ class LeaseTable {
   Clock::duration lease_duration_;
   LeaseId next_lease_id_;
   std::deque<ItemId> queue_;  // lazily skips items no longer queued
+  std::size_t queued_ = 0;    // items in state kQueued
   std::unordered_map<ItemId, ItemState> items_;
   std::unordered_map<LeaseId, LeaseState> leases_;
 };
