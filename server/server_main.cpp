@@ -1,4 +1,4 @@
-// strider-server --db FILE --listen ADDR:PORT [--token-file F] [--lease-seconds N]
+// strider-server --db FILE --listen ADDR:PORT [--token-file F] [--lease-seconds N] [--verification-seconds N]
 // Serves every active run in the database to simulator clients
 // (docs/server.md). Prints "listening on ADDR:PORT" once bound; exits 0 on
 // SIGINT/SIGTERM after draining.
@@ -18,11 +18,14 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: strider-server --db FILE --listen ADDR:PORT [--token-file F] [--lease-seconds N]\n"
+    "                      [--verification-seconds N]\n"
     "  --db FILE          the run database (created if missing)\n"
     "  --listen ADDR:PORT address to listen on, e.g. 127.0.0.1:7000 (port 0: any free port);\n"
     "                     any address other than loopback requires --token-file\n"
     "  --token-file F     shared cluster token (at least 16 bytes); clients must present it\n"
-    "  --lease-seconds N  lease deadline (default 60)\n";
+    "  --lease-seconds N  lease deadline (default 60)\n"
+    "  --verification-seconds N  how long a candidate best waits for another client to\n"
+    "                     take its verification before it is left unverified (default 10)\n";
 
 int usage_error(const std::string& message) {
   std::cerr << "strider-server: " << message << "\n" << kUsage;
@@ -35,6 +38,7 @@ int main(int argc, char** argv) {
   using namespace strider;
   std::string db, listen, token_file;
   int lease_seconds = 60;
+  int verification_seconds = 10;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     if (arg == "--help" || arg == "-h") {
@@ -50,6 +54,11 @@ int main(int argc, char** argv) {
       const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), lease_seconds);
       if (ec != std::errc() || end != value.data() + value.size() || lease_seconds < 1 || lease_seconds > 86400)
         return usage_error("--lease-seconds must be a whole number from 1 to 86400, got '" + value + "'");
+    } else if (arg == "--verification-seconds") {
+      const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), verification_seconds);
+      if (ec != std::errc() || end != value.data() + value.size() || verification_seconds < 1 ||
+          verification_seconds > 86400)
+        return usage_error("--verification-seconds must be a whole number from 1 to 86400, got '" + value + "'");
     } else {
       return usage_error("unknown option " + std::string(arg));
     }
@@ -60,6 +69,7 @@ int main(int argc, char** argv) {
   server::ServerOptions options;
   options.listen = listen;
   options.coordinator.run.lease_duration = std::chrono::seconds(lease_seconds);
+  options.coordinator.run.verification_wait = std::chrono::seconds(verification_seconds);
   if (!token_file.empty()) {
     auto token = server::read_token_file(token_file);
     if (!token.ok()) {

@@ -436,6 +436,7 @@ RunCoordinator::Verification* RunCoordinator::find_verification(int generation, 
 void RunCoordinator::vote(Verification& v, std::int64_t client, double fitness) {
   v.votes.emplace_back(client, fitness);
   v.side_lease = 0;
+  v.waiting_since = Clock::now();  // a mismatch waits for a third opinion
   const std::string who = name() + " generation " + std::to_string(v.generation) + " individual " + std::to_string(v.index);
   if (v.votes.size() == 1) {
     if (same_bits(fitness, v.claimed)) {
@@ -484,6 +485,7 @@ void RunCoordinator::try_advance() {
       nv.genes = optimizer_->ask()[static_cast<std::size_t>(index)].genes;
       nv.claimed = running_best_->first;
       nv.evaluator = evaluator_[static_cast<std::size_t>(index)];
+      nv.waiting_since = Clock::now();
       verifications_.push_back(std::move(nv));
       v = &verifications_.back();
       if (hooks_.work_available) hooks_.work_available();
@@ -491,10 +493,16 @@ void RunCoordinator::try_advance() {
     if (!v->settled) {
       std::set<std::int64_t> excluded{v->evaluator};
       for (const auto& p : v->votes) excluded.insert(p.first);
-      if (v->side_lease != 0 || (hooks_.verifier_available && hooks_.verifier_available(excluded))) return;  // wait
+      if (v->side_lease != 0) return;  // out with a verifier: wait for its answer (or its lease's expiry)
+      const bool verifier = hooks_.verifier_available && hooks_.verifier_available(excluded);
+      const bool waited_too_long = Clock::now() - v->waiting_since >= options_.verification_wait;
+      if (verifier && !waited_too_long) return;  // wait for one to ask for work
       v->settled = true;
       log(name() + " generation " + std::to_string(g) + ": best individual " + std::to_string(index) + " (fitness " +
-          num(v->claimed) + ") left unverified: no other client connected");
+          num(v->claimed) + ") left unverified: " +
+          (verifier ? "no other client took the verification within " +
+                          std::to_string(options_.verification_wait.count()) + " ms"
+                    : std::string("no other client connected")));
     }
   }
   const opt::GenerationSummary summary = *optimizer_->summary();
@@ -583,7 +591,10 @@ void RunCoordinator::expire(Clock::time_point now) {
     for (std::uint64_t id : it->second.items) {
       const IndividualKey k = decode_individual(id);
       if (k.verification) {
-        if (Verification* v = find_verification(k.generation, k.index); v && v->side_lease == it->first) v->side_lease = 0;
+        if (Verification* v = find_verification(k.generation, k.index); v && v->side_lease == it->first) {
+          v->side_lease = 0;
+          v->waiting_since = now;
+        }
       } else {
         duplicated_.erase(k.index);
       }

@@ -46,6 +46,10 @@ struct RunOptions {
   std::size_t max_lease_items = 256;  // cap on WorkRequest.max_genomes
   bool duplicate_stragglers = true;
   std::chrono::milliseconds min_straggler_age{1000};
+  // A candidate best waits at most this long for another client to take its
+  // verification (a connected client may never ask for work); after that the
+  // generation advances with the best left unverified.
+  std::chrono::milliseconds verification_wait{10000};
 };
 
 // What a run needs from the coordinator that owns it.
@@ -140,6 +144,7 @@ class RunCoordinator {
     std::int64_t evaluator = 0;
     std::vector<std::pair<std::int64_t, double>> votes;  // (verifier, fitness)
     std::uint64_t side_lease = 0;  // while out
+    Clock::time_point waiting_since;  // created, or last returned without a verdict
     bool settled = false;
     bool verified = false;
   };

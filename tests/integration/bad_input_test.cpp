@@ -23,7 +23,7 @@ class BadInput : public IntegrationTest {
     run_ = create_run(db_, {"--objective", "sphere", "--population", "20", "--generations", "4", "--seed", "3",
                             "--stall-generations", "0"});
     // Short leases: a lease the bad peer holds goes back to the queue soon.
-    server_ = start_server(db_, "127.0.0.1:0", {"--token-file", token_file_, "--lease-seconds", "2"});
+    server_ = start_server(db_, "127.0.0.1:0", {"--token-file", token_file_, "--lease-seconds", "2", "--verification-seconds", "1"});
   }
 
   // The server's log has `text` for the peer on `port` (within 5 s).
@@ -288,13 +288,10 @@ TEST_F(BadInput, SilentPeerLeavingReleasesTheVerificationWait) {
   expect_same_run(stored_history(db_, run_), reference_for(db_, run_));
 }
 
-// Known server limitation (reported): a candidate best waits for
-// verification while any other unflagged client is connected, and a
-// verification lease is only handed out on that client's WorkRequest. A
-// client that stays connected but never asks for work (hung, or busy for
-// long) therefore holds up the generation until it disconnects (idle
-// timeout 300 s). Enable once the server gives up on such a verifier.
-TEST_F(BadInput, DISABLED_ConnectedPeerThatNeverAsksForWorkDoesNotStallTheRun) {
+// A client that stays connected but never asks for work (hung, or busy for
+// long) must not hold up the generation's verification: the server gives up
+// on it after --verification-seconds and leaves that best unverified.
+TEST_F(BadInput, ConnectedPeerThatNeverAsksForWorkDoesNotStallTheRun) {
   auto c = peer("silent");
   expect_good_client_finishes();
 }
