@@ -1,7 +1,8 @@
 // strider-bench-sim: per-step cost of the full model (muscles on) against the
-// bare chain (same bodies, hinges, plane constraints and contacts, muscles
+// bare chain (same bodies, joints with limits and ground contacts, muscles
 // off), and the cost of one evaluation at the largest time step whose
-// fitness is within 1% of a dt = 2.5e-5 s run. Early termination is off so
+// fitness is within 1% of a dt = 2.5e-5 s run (the fixed genome's, or, when
+// that is chaotic, every one of an ensemble's). Early termination is off so
 // every evaluation simulates the whole time limit. Prints "name: value"
 // lines; timings are the minimum of several repeats (the machine is shared).
 //
@@ -13,7 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "common/core/rng.hpp"
 #include "common/genome/genome_file.hpp"
+#include "common/genome/genome_layout.hpp"
 #include "common/model/model_loader.hpp"
 #include "common/sim/evaluation.hpp"
 
@@ -78,19 +81,54 @@ int main(int argc, char** argv) {
   o.dt_s = 2.5e-5;
   const double reference = strider::sim::evaluate(m, g, o).value().fitness;
   std::printf("fitness_at_dt_2.5e-05: %.6f\n", reference);
+  const std::vector<double> dts = {2e-3, 1e-3, 5e-4, 4e-4, 3e-4, 2.5e-4, 1e-4, 5e-5};
   // The largest dt such that it and every smaller dt tried are within 1%.
   double chosen = 0;
-  for (double dt : {2e-3, 1e-3, 5e-4, 2.5e-4, 1e-4, 5e-5}) {
+  for (double dt : dts) {
     o.dt_s = dt;
-    const auto r = strider::sim::evaluate(m, g, o).value();
-    const double rel = std::fabs(r.fitness - reference) / std::fabs(reference);
-    std::printf("fitness_at_dt_%g: %.6f (%.3f%% from reference%s)\n", dt, r.fitness, 100 * rel,
-                r.fell ? ", fell" : "");
+    const Timed t = timed_eval(m, g, o, 1);
+    const double rel = std::fabs(t.result.fitness - reference) / std::fabs(reference);
+    std::printf("fitness_at_dt_%g: %.6f (%.3f%% from reference%s; %.1f ms)\n", dt, t.result.fitness, 100 * rel,
+                t.result.fell ? ", fell" : "", 1e3 * t.seconds);
     if (rel > 0.01) chosen = 0;
     else if (chosen == 0) chosen = dt;
   }
-  if (chosen == 0) {
-    std::printf("converged: none within 1%%\n");
+
+  // A fragile or falling gait is chaotic: its fitness at one dt says little
+  // about convergence. So also over an ensemble of genomes drawn from a seed
+  // and run as the optimiser runs them (early termination on): the median
+  // relative deviation from their dt = 2.5e-5 fitness.
+  const strider::genome::GenomeLayout layout(m);
+  strider::Rng rng(20261212);
+  std::vector<strider::genome::Genome> ensemble(16, strider::genome::Genome(layout.gene_count()));
+  for (auto& genes : ensemble)
+    for (std::size_t i = 0; i < genes.size(); ++i) genes[i] = rng.uniform(layout.bounds(i).lo, layout.bounds(i).hi);
+  EvaluationOptions live;
+  live.dt_s = 2.5e-5;
+  std::vector<double> ref;
+  for (const auto& genes : ensemble) ref.push_back(strider::sim::evaluate(m, genes, live).value().fitness);
+  double chosen_ensemble = 0;  // largest dt with every genome within 1% there and below
+  for (double dt : dts) {
+    live.dt_s = dt;
+    std::vector<double> dev;
+    for (std::size_t k = 0; k < ensemble.size(); ++k)
+      dev.push_back(std::fabs(strider::sim::evaluate(m, ensemble[k], live).value().fitness - ref[k]) / std::fabs(ref[k]));
+    std::sort(dev.begin(), dev.end());
+    std::printf("ensemble_median_deviation_at_dt_%g: %.3f%% (worst %.3f%%, %zu genomes)\n", dt,
+                100 * 0.5 * (dev[dev.size() / 2 - 1] + dev[dev.size() / 2]), 100 * dev.back(), dev.size());
+    if (dev.back() > 0.01) chosen_ensemble = 0;
+    else if (chosen_ensemble == 0) chosen_ensemble = dt;
+  }
+
+  // Timing always simulates the fixed genome for the whole time limit.
+  if (chosen != 0) {
+    std::printf("converged_by: fixed genome within 1%% at this dt and every smaller one\n");
+  } else if (chosen_ensemble != 0) {
+    std::printf("converged_by: the fixed genome is chaotic (no dt within 1%%); every ensemble genome is within 1%% "
+                "at this dt and every smaller one\n");
+    chosen = chosen_ensemble;
+  } else {
+    std::printf("converged_by: nothing within 1%%; timing at dt 1e-4\n");
     chosen = 1e-4;
   }
   o.dt_s = chosen;
