@@ -32,7 +32,7 @@
 namespace strider::cli {
 namespace {
 
-constexpr const char* kDefaultBudget = "population=100,generations=30,minutes=5";
+constexpr const char* kDefaultBudget = "population=100,generations=100,minutes=5";
 
 constexpr const char* kUsage =
     "usage: strider local (--species NAME | --model FILE | --objective NAME) [--clients N] [--threads T]\n"
@@ -46,7 +46,7 @@ constexpr const char* kUsage =
     "  --threads T     simulation threads per client (default: cores / clients, at least 1)\n"
     "  --budget SPEC   comma-separated key=value: population=P, generations=G, minutes=M,\n"
     "                  evaluations=E; stops at whichever comes first\n"
-    "                  (default population=100,generations=30,minutes=5; with a --budget,\n"
+    "                  (default population=100,generations=100,minutes=5; with a --budget,\n"
     "                  population 100 and generations 30, or 1000 if minutes or evaluations given)\n"
     "  --seed S        run seed (default 1)\n"
     "  --db FILE       keep the database (default: a temporary one, deleted at the end)\n"
