@@ -531,7 +531,8 @@ void RunCoordinator::try_advance() {
   }
   auto log_sink = hooks_.log;
   const std::int64_t run = run_;
-  store_.advance_generation(run_, summary, *optimizer_, [log_sink, run](const store::WriteResult& w) {
+  generation_start_state_ = optimizer_->save_state();  // kept for discarding a liar's results
+  store_.advance_generation(run_, summary, *optimizer_, generation_start_state_, [log_sink, run](const store::WriteResult& w) {
     if (!w.ok() && log_sink) log_sink("run " + std::to_string(run) + ": advance failed: " + to_string(w.errors()));
   });
   // Forget the completed generation.
@@ -551,8 +552,9 @@ void RunCoordinator::try_advance() {
   if (hooks_.work_available) hooks_.work_available();
 }
 
+// Precondition: generation_start_state_ holds the optimiser saved at the
+// start of this generation.
 void RunCoordinator::start_generation() {
-  generation_start_state_ = optimizer_->save_state();
   best_before_generation_.reset();
   if (auto b = optimizer_->best()) best_before_generation_ = b->fitness;
   const std::size_t n = optimizer_->ask().size();

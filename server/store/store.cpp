@@ -27,16 +27,17 @@ Status exec_bound(SqliteDb& db, const std::string& sql, Bind&& bind) {
   return st.value()->run();
 }
 
-Status insert_generation(SqliteDb& db, std::int64_t run, const opt::Optimizer& optimizer, std::int64_t now_ms) {
+Status insert_generation(SqliteDb& db, std::int64_t run, int generation, const std::vector<opt::Candidate>& candidates,
+                         std::int64_t now_ms) {
   if (Status s = exec_bound(db, "INSERT INTO generations (run, idx, started_ms) VALUES (?, ?, ?)",
-                            [&](SqliteStatement& st) { st.bind(1, run).bind(2, optimizer.generation()).bind(3, now_ms); });
+                            [&](SqliteStatement& st) { st.bind(1, run).bind(2, generation).bind(3, now_ms); });
       !s.ok())
     return s;
   auto st = db.cached(
       "INSERT INTO individuals (run, generation, idx, genome, carried, status, fitness) VALUES (?, ?, ?, ?, ?, ?, ?)");
   if (!st.ok()) return st.errors();
-  for (const opt::Candidate& c : optimizer.ask()) {
-    st.value()->bind(1, run).bind(2, optimizer.generation()).bind(3, c.index).bind_blob(4, encode_genome(c.genes));
+  for (const opt::Candidate& c : candidates) {
+    st.value()->bind(1, run).bind(2, generation).bind(3, c.index).bind_blob(4, encode_genome(c.genes));
     st.value()->bind(5, c.fitness ? 1 : 0).bind(6, std::string_view(c.fitness ? "done" : "pending")).bind(7, c.fitness);
     if (Status s = st.value()->run(); !s.ok()) return s;
   }
@@ -214,7 +215,7 @@ std::future<WriteResult> Store::create_run(const RunInfo& info, const opt::Optim
         s = exec_bound(db, "INSERT INTO optimiser_states (run, state) VALUES (?, ?)",
                        [&](SqliteStatement& st) { st.bind(1, run).bind_blob(2, snap->state); });
         if (!s.ok()) return s.errors();
-        if (Status g = insert_generation(db, run, *snap->copy, now); !g.ok()) return g.errors();
+        if (Status g = insert_generation(db, run, 0, snap->copy->ask(), now); !g.ok()) return g.errors();
         return run;
       },
       std::move(done));
@@ -272,22 +273,30 @@ std::future<WriteResult> Store::record_result(const EvaluationResult& result, Co
 
 std::future<WriteResult> Store::advance_generation(std::int64_t run, const opt::GenerationSummary& completed,
                                                    const opt::Optimizer& optimizer, Completion done) {
+  return advance_generation(run, completed, optimizer, optimizer.save_state(), std::move(done));
+}
+
+std::future<WriteResult> Store::advance_generation(std::int64_t run, const opt::GenerationSummary& completed,
+                                                   const opt::Optimizer& optimizer,
+                                                   std::vector<std::uint8_t> saved_state, Completion done) {
   const std::int64_t now = options_.clock_ms();
-  auto state = optimizer.save_state();
-  auto restored = opt::Optimizer::restore(state);
-  if (!restored.ok()) return ready(WriteResult(restored.errors()), done);
-  std::shared_ptr<opt::Optimizer> copy = std::move(restored).value();
+  // Snapshot what the transaction needs on the caller's (network) thread,
+  // cheaply: the state bytes and the new generation's candidates, no restore.
+  const int generation = optimizer.generation();
+  if (generation != completed.generation + 1)
+    return ready(WriteResult::failure(store_error("run " + std::to_string(run),
+                                                  "optimiser is at generation " + std::to_string(generation) +
+                                                      ", expected " + std::to_string(completed.generation + 1))),
+                 done);
+  auto candidates = std::make_shared<const std::vector<opt::Candidate>>(optimizer.ask());
   return writer_->submit(
-      [run, completed, state = std::move(state), copy, now](SqliteDb& db) -> WriteResult {
+      [run, completed, generation, state = std::move(saved_state), candidates, now](SqliteDb& db) -> WriteResult {
         const std::string who = "run " + std::to_string(run);
-        if (copy->generation() != completed.generation + 1)
-          return WriteResult::failure(store_error(who, "optimiser is at generation " + std::to_string(copy->generation()) +
-                                                           ", expected " + std::to_string(completed.generation + 1)));
         // The guard on generation makes a retried advance a no-op.
         Status s = exec_bound(db,
                               "UPDATE runs SET generation = ?, updated_ms = ? WHERE id = ? AND generation = ?",
                               [&](SqliteStatement& st) {
-                                st.bind(1, copy->generation()).bind(2, now).bind(3, run).bind(4, completed.generation);
+                                st.bind(1, generation).bind(2, now).bind(3, run).bind(4, completed.generation);
                               });
         if (!s.ok()) return s.errors();
         if (db.changes() == 0) {
@@ -295,7 +304,7 @@ std::future<WriteResult> Store::advance_generation(std::int64_t run, const opt::
           if (!st.ok()) return st.errors();
           auto row = st.value()->bind(1, run).step();
           if (!row.ok()) return row.errors();
-          const bool already = row.value() && st.value()->column_int64(0) == copy->generation();
+          const bool already = row.value() && st.value()->column_int64(0) == generation;
           const bool exists = row.value();
           st.value()->reset();
           if (already) return std::int64_t{0};
@@ -304,7 +313,7 @@ std::future<WriteResult> Store::advance_generation(std::int64_t run, const opt::
         }
         if (Status o = save_optimiser_state(db, run, state); !o.ok()) return o.errors();
         if (Status c = complete_generation(db, run, completed, now); !c.ok()) return c.errors();
-        if (Status g = insert_generation(db, run, *copy, now); !g.ok()) return g.errors();
+        if (Status g = insert_generation(db, run, generation, *candidates, now); !g.ok()) return g.errors();
         return std::int64_t{1};
       },
       std::move(done));

@@ -75,6 +75,11 @@ class Store {
   // Returns 1, or 0 if the run was already at g+1 (a retried advance).
   std::future<WriteResult> advance_generation(std::int64_t run, const opt::GenerationSummary& completed,
                                               const opt::Optimizer& optimizer, Completion done = {});
+  // The same with the optimiser's state already saved by the caller (it is
+  // large: one save per generation is enough).
+  std::future<WriteResult> advance_generation(std::int64_t run, const opt::GenerationSummary& completed,
+                                              const opt::Optimizer& optimizer, std::vector<std::uint8_t> saved_state,
+                                              Completion done = {});
   // The optimiser is done(): stores the last summary, final state, and `state`.
   std::future<WriteResult> finish_run(std::int64_t run, const opt::GenerationSummary& completed,
                                       const opt::Optimizer& optimizer, RunState state = RunState::done,
