@@ -485,7 +485,6 @@ void RunCoordinator::try_advance() {
       nv.genes = optimizer_->ask()[static_cast<std::size_t>(index)].genes;
       nv.claimed = running_best_->first;
       nv.evaluator = evaluator_[static_cast<std::size_t>(index)];
-      nv.waiting_since = Clock::now();
       verifications_.push_back(std::move(nv));
       v = &verifications_.back();
       if (hooks_.work_available) hooks_.work_available();
@@ -494,6 +493,8 @@ void RunCoordinator::try_advance() {
       std::set<std::int64_t> excluded{v->evaluator};
       for (const auto& p : v->votes) excluded.insert(p.first);
       if (v->side_lease != 0) return;  // out with a verifier: wait for its answer (or its lease's expiry)
+      // The wait is counted from when the generation first waits on it.
+      if (v->waiting_since == Clock::time_point{}) v->waiting_since = Clock::now();
       const bool verifier = hooks_.verifier_available && hooks_.verifier_available(excluded);
       const bool waited_too_long = Clock::now() - v->waiting_since >= options_.verification_wait;
       if (verifier && !waited_too_long) return;  // wait for one to ask for work

@@ -144,7 +144,9 @@ class RunCoordinator {
     std::int64_t evaluator = 0;
     std::vector<std::pair<std::int64_t, double>> votes;  // (verifier, fitness)
     std::uint64_t side_lease = 0;  // while out
-    Clock::time_point waiting_since;  // created, or last returned without a verdict
+    // When the generation started waiting on it (unset until then), or when
+    // it last came back without a verdict.
+    Clock::time_point waiting_since;
     bool settled = false;
     bool verified = false;
   };
