@@ -114,7 +114,9 @@ TEST(ServiceLocal, SigtermStopsEverythingAndLeavesRunPaused) {
     const int null = open("/dev/null", O_WRONLY);
     dup2(null, 1);
     dup2(null, 2);
-    execl(STRIDER_BIN, STRIDER_BIN, "local", "--objective", "rastrigin", "--budget", "population=50,generations=100000",
+    // A population large enough that the stall stop cannot end the run
+    // before the SIGTERM (population 50 stalled within a second).
+    execl(STRIDER_BIN, STRIDER_BIN, "local", "--objective", "rastrigin", "--budget", "population=5000,generations=100000",
           "--threads", "1", "--db", db.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
