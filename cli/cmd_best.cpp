@@ -37,12 +37,7 @@ struct Entry {
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db", "--species"}, {"--json", "--help"}});
-  if (a.has("--help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
-  if (!a.has("--db")) return fail(std::string("--db is required\n") + kUsage);
+  if (auto stop = service::check_usage(a, kUsage, {"--db"}, [](const std::string& m) { return fail(m); })) return *stop;
   auto reader = service::open_reader(*a.value("--db"));
   if (!reader.ok()) {
     service::print_errors("best", reader.errors());

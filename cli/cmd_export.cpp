@@ -24,13 +24,7 @@ int fail(const std::string& message, int status = 2) {
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db", "--run", "-o"}, {"--help"}});
-  if (a.has("--help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
-  for (const char* flag : {"--db", "--run", "-o"})
-    if (!a.has(flag)) return fail(std::string(flag) + " is required\n" + kUsage);
+  if (auto stop = service::check_usage(a, kUsage, {"--db", "--run", "-o"}, [](const std::string& m) { return fail(m); })) return *stop;
   const auto id = service::parse_run_id(*a.value("--run"));
   if (!id) return fail("--run '" + *a.value("--run") + "' is not a run id (a positive integer)");
   auto reader = service::open_reader(*a.value("--db"));

@@ -81,12 +81,7 @@ int run_create(const std::vector<std::string>& args) {
       args, {{"--db", "--model", "--objective", "--population", "--generations", "--seed", "--name", "--from", "--elite",
               "--tournament", "--crossover", "--mutation-probability", "--mutation-sigma", "--stall-generations"},
              {"--help"}});
-  if (a.has("--help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
-  if (!a.has("--db")) return fail(std::string("--db is required\n") + kUsage);
+  if (auto stop = service::check_usage(a, kUsage, {"--db"}, fail)) return *stop;
   if (a.has("--model") == a.has("--objective"))
     return fail(std::string("give exactly one of --model and --objective\n") + kUsage);
   if (!a.has("--seed")) return fail(std::string("--seed is required\n") + kUsage);
@@ -178,12 +173,7 @@ int run_create(const std::vector<std::string>& args) {
 
 int run_list(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db"}, {"--json", "--help"}});
-  if (a.has("--help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
-  if (!a.has("--db")) return fail(std::string("--db is required\n") + kUsage);
+  if (auto stop = service::check_usage(a, kUsage, {"--db"}, fail)) return *stop;
   auto reader = service::open_reader(*a.value("--db"));
   if (!reader.ok()) return fail_diagnostics(reader.errors());
   auto runs = service::list_runs(*reader.value());
@@ -230,13 +220,7 @@ int run_list(const std::vector<std::string>& args) {
 // pause / resume / cancel: the allowed transitions only.
 int run_set_state(const std::vector<std::string>& args, const std::string& verb) {
   const ParsedArgs a = parse_args(args, {{"--db", "--run"}, {"--help"}});
-  if (a.has("--help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
-  if (!a.has("--db")) return fail(std::string("--db is required\n") + kUsage);
-  if (!a.has("--run")) return fail(std::string("--run is required\n") + kUsage);
+  if (auto stop = service::check_usage(a, kUsage, {"--db", "--run"}, fail)) return *stop;
   const auto id = service::parse_run_id(*a.value("--run"));
   if (!id) return fail("--run '" + *a.value("--run") + "' is not a run id (a positive integer)");
   store::RunState current;

@@ -28,12 +28,7 @@ int fail(const std::string& message) {
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db"}, {"--json", "--help"}});
-  if (a.has("--help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
-  if (!a.has("--db")) return fail(std::string("--db is required\n") + kUsage);
+  if (auto stop = service::check_usage(a, kUsage, {"--db"}, [](const std::string& m) { return fail(m); })) return *stop;
   auto reader = service::open_reader(*a.value("--db"));
   if (!reader.ok()) {
     service::print_errors("status", reader.errors());

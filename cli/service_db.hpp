@@ -15,11 +15,13 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "cli/args.hpp"
 #include "cli/json_writer.hpp"
 #include "common/core/result.hpp"
 #include "server/opt/ga_params.hpp"
@@ -28,6 +30,22 @@
 #include "server/store/store_reader.hpp"
 
 namespace strider::cli::service {
+
+// How every database command starts: --help prints the usage (exit 0); a
+// parse error or a missing required flag is a usage error reported through
+// `fail`. Returns the exit status to stop with, or nothing to go on.
+template <class Fail>
+std::optional<int> check_usage(const ParsedArgs& a, const char* usage, std::initializer_list<const char*> required,
+                               Fail&& fail) {
+  if (a.has("--help")) {
+    std::fputs(usage, stdout);
+    return 0;
+  }
+  if (!a.error.empty()) return fail(a.error + "\n" + usage);
+  for (const char* flag : required)
+    if (!a.has(flag)) return fail(std::string(flag) + " is required\n" + usage);
+  return std::nullopt;
+}
 
 // A heartbeat older than this means the server is not running (it writes
 // one a second).
