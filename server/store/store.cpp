@@ -606,32 +606,31 @@ std::future<WriteResult> Store::expire_leases(std::int64_t now_ms, Completion do
       std::move(done));
 }
 
+namespace {
+// A second client's verdict on a recorded result: sets the status and who
+// checked it, if the result is still in one of the states `from` allows.
+Writer::Request mark_checked(std::int64_t run, int generation, int index, std::int64_t client, const char* status,
+                             const char* from) {
+  return [=](SqliteDb& db) {
+    return changes_or(db, exec_bound(db,
+                                     std::string("UPDATE individuals SET status = '") + status +
+                                         "', verified_by = ? WHERE run = ? AND generation = ? AND idx = ? AND " + from,
+                                     [&](SqliteStatement& st) {
+                                       st.bind(1, client).bind(2, run).bind(3, generation).bind(4, index);
+                                     }));
+  };
+}
+}  // namespace
+
 std::future<WriteResult> Store::mark_verified(std::int64_t run, int generation, int index, std::int64_t client,
                                               Completion done) {
-  return writer_->submit(
-      [=](SqliteDb& db) {
-        return changes_or(db, exec_bound(db,
-                                         "UPDATE individuals SET status = 'verified', verified_by = ? "
-                                         "WHERE run = ? AND generation = ? AND idx = ? AND status = 'done'",
-                                         [&](SqliteStatement& st) {
-                                           st.bind(1, client).bind(2, run).bind(3, generation).bind(4, index);
-                                         }));
-      },
-      std::move(done));
+  return writer_->submit(mark_checked(run, generation, index, client, "verified", "status = 'done'"), std::move(done));
 }
 
 std::future<WriteResult> Store::mark_rejected(std::int64_t run, int generation, int index, std::int64_t client,
                                               Completion done) {
   return writer_->submit(
-      [=](SqliteDb& db) {
-        return changes_or(db, exec_bound(db,
-                                         "UPDATE individuals SET status = 'rejected', verified_by = ? "
-                                         "WHERE run = ? AND generation = ? AND idx = ? AND status IN ('done', 'verified')",
-                                         [&](SqliteStatement& st) {
-                                           st.bind(1, client).bind(2, run).bind(3, generation).bind(4, index);
-                                         }));
-      },
-      std::move(done));
+      mark_checked(run, generation, index, client, "rejected", "status IN ('done', 'verified')"), std::move(done));
 }
 
 Result<RunStatus> Store::run_status(std::int64_t run) {
