@@ -13,3 +13,8 @@ if(TARGET strider-server AND TARGET strider_protocol AND TARGET strider_store)
   target_compile_definitions(strider-bench-coordinator PRIVATE STRIDER_SERVER_BIN="$<TARGET_FILE:strider-server>")
   add_dependencies(strider-bench-coordinator strider-server)
 endif()
+# Search benchmark: an optimiser driven with in-process evaluation on all
+# cores; prints "name: value" lines (docs/optimiser.md has the table).
+add_executable(strider-bench-search bench_search.cpp ${PROJECT_SOURCE_DIR}/server/opt/optimizer_factory.cpp)
+target_link_libraries(strider-bench-search PRIVATE strider_opt strider_sim strider_model strider_genome Threads::Threads)
+target_compile_definitions(strider-bench-search PRIVATE STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

@@ -62,8 +62,7 @@ protocol::ResultItem evaluate_simulation(const CachedModel& model, const protoco
   r.mechanical_energy_j = e.mechanical_energy_j;
   if (e.diverged) {
     r.status = protocol::EvaluationStatus::kDiverged;
-    r.error_text = "the simulation diverged (non-finite body state) at t = " +
-                   genome::format_number(e.duration_s) + " s";
+    r.error_text = "the simulation diverged: " + e.diverged_reason;
   }
   return r;
 }

@@ -16,7 +16,7 @@ namespace strider::client {
 // Simulation: strider::sim::evaluate with default options; the item's
 // numbers are the EvaluationResult's, bit for bit (fall_time_s is the
 // simulated duration when the model did not fall). A run that went
-// non-finite is status diverged with the last finite distance. Synthetic
+// non-finite or implausible is status diverged, scored as evaluate() does. Synthetic
 // objective: fitness = objective value, metrics 0, fell false.
 protocol::ResultItem evaluate_lease_item(const CachedModel& model, const protocol::LeaseItem& item);
 

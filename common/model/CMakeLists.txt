@@ -4,6 +4,7 @@ add_library(strider_model
   element_reader.cpp
   model_loader.cpp
   model_structure.cpp
+  model_variant.cpp
   start_state.cpp)
 target_link_libraries(strider_model PUBLIC strider_core Eigen3::Eigen PRIVATE pugixml::pugixml)
 

@@ -127,6 +127,15 @@ struct StartConditions {
   double trunk_angle_rad = 0;
 };
 
+// How an evaluation's fitness is taken (element <evaluation>). Robustness:
+// the genome is simulated once per factor with every start velocity scaled
+// by it, and the fitness is the worst of those distances, so a gait that only
+// works from one exact start state is not rewarded.
+struct EvaluationSettings {
+  std::vector<double> start_speed_factors{1.0};  // 1..kMaxStartSpeedFactors values in [0.5, 2]
+};
+inline constexpr std::size_t kMaxStartSpeedFactors = 9;
+
 struct CompiledModel {
   std::string name;
   std::string source_file;
@@ -136,6 +145,7 @@ struct CompiledModel {
   FallBounds fall;
   GenomeBounds genome;
   StartConditions start;
+  EvaluationSettings evaluation;
   std::vector<Segment> segments;
   std::vector<Joint> joints;
   std::vector<Muscle> muscles;   // genome order

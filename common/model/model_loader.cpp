@@ -1,12 +1,14 @@
 #include "common/model/model_loader.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <sstream>
 #include <system_error>
 #include <utility>
 
@@ -95,6 +97,7 @@ class Loader {
   void read_fall(pugi::xml_node node);
   void read_genome(pugi::xml_node node);
   void read_start(pugi::xml_node node);
+  void read_evaluation(pugi::xml_node node);
   void read_segment(pugi::xml_node node);
   void read_joint(pugi::xml_node node);
   void read_muscle(pugi::xml_node node);
@@ -108,7 +111,8 @@ class Loader {
   ModelDraft draft_;
   CompiledModel& model_ = draft_.model;
 
-  int provenance_line_ = 0, world_line_ = 0, fall_line_ = 0, genome_line_ = 0, start_line_ = 0;
+  int provenance_line_ = 0, world_line_ = 0, fall_line_ = 0, genome_line_ = 0, start_line_ = 0,
+      evaluation_line_ = 0;
   std::map<std::string, int> segment_names_, joint_names_, muscle_names_, contact_names_, item_names_;
   std::map<std::string, SegmentIndex> segment_index_;
 
@@ -221,6 +225,37 @@ void Loader::read_genome(pugi::xml_node node) {
   }
   r.finish();
   reject_children(node, "genome");
+}
+
+void Loader::read_evaluation(pugi::xml_node node) {
+  ElementReader r(source_, node, "evaluation", draft_.diagnostics);
+  if (const auto list = r.text("start_speed_factors", Need::kRequired)) {
+    std::vector<double> factors;
+    std::istringstream in(*list);
+    std::string word;
+    bool ok = true;
+    while (ok && in >> word) {
+      double v = 0;
+      const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
+      if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(v)) {
+        r.error("start_speed_factors", "not a number: '" + word + "'");
+        ok = false;
+      } else if (!(v >= 0.5 && v <= 2.0)) {
+        r.error("start_speed_factors", "factor " + word + " is outside [0.5, 2]");
+        ok = false;
+      } else {
+        factors.push_back(v);
+      }
+    }
+    if (ok && (factors.empty() || factors.size() > kMaxStartSpeedFactors)) {
+      r.error("start_speed_factors", "needs 1 to " + std::to_string(kMaxStartSpeedFactors) + " factors, got " +
+                                         std::to_string(factors.size()));
+    } else if (ok) {
+      model_.evaluation.start_speed_factors = std::move(factors);
+    }
+  }
+  r.finish();
+  reject_children(node, "evaluation");
 }
 
 void Loader::read_start(pugi::xml_node node) {
@@ -521,6 +556,8 @@ Result<CompiledModel> Loader::run() {
       if (first_of_kind(child, genome_line_)) read_genome(child);
     } else if (kind == "start") {
       if (first_of_kind(child, start_line_)) read_start(child);
+    } else if (kind == "evaluation") {
+      if (first_of_kind(child, evaluation_line_)) read_evaluation(child);
     } else if (kind == "segment") {
       read_segment(child);
     } else if (kind == "joint") {

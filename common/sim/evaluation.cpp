@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "common/genome/controller.hpp"
 #include "common/sim/sim_world.hpp"
@@ -33,16 +34,37 @@ void record_frame(const SimWorld& world, const std::vector<Probe>& probes, Kinem
   trace.frames.push_back(std::move(f));
 }
 
-}  // namespace
+// The largest rate at which the muscles could add energy to the bodies (W):
+// a contractile element's power a F0 g(v) |v| is at most F0 v_max when
+// shortening (g <= 1, |v| <= v_max) and negative when lengthening.
+double muscle_power_cap_w(const CompiledModel& model) {
+  double p = 0;
+  for (const Muscle& m : model.muscles) p += m.fmax_n * m.vmax_fibre_lengths_per_s * m.fibre_length_m;
+  return p;
+}
 
-Result<EvaluationResult> evaluate(const CompiledModel& model, const genome::Genome& genes,
-                                  const EvaluationOptions& options,
-                                  const std::string& genome_source) {
-  const genome::GenomeLayout layout(model);
-  if (Diagnostics d = layout.check(genes, genome_source); !d.empty()) return d;
-  const genome::Controller controller(model, genes);
+// Elastic energy the muscle-tendon units hold at tension T (J): tendon and
+// parallel element in series carry at most T each.
+double elastic_energy_cap_j(const Muscle& m, double tension_n) {
+  const double k_se = m.fmax_n / (m.serial_strain_at_fmax * m.tendon_length_m);
+  const double k_pe = m.fmax_n / (m.parallel_strain_at_fmax * m.fibre_length_m);
+  return 0.5 * tension_n * tension_n * (1.0 / k_se + 1.0 / k_pe);
+}
 
-  SimWorld world(model, {options.dt_s, options.muscles_enabled});
+// Energy the bodies may gain before the state counts as implausible:
+// twice what the muscles could supply (their power cap over the elapsed
+// time plus the elastic energy they held at the start), plus the start
+// kinetic energy and the work of lifting the whole body by one leg length as
+// room for contact springs and constraint stabilisation.
+constexpr double kEnergyGuardMargin = 2.0;
+
+Result<EvaluationResult> evaluate_once(const CompiledModel& model, const genome::Controller& controller,
+                                       const EvaluationOptions& options, double start_speed_factor) {
+  WorldOptions wo;
+  wo.dt_s = options.dt_s;
+  wo.muscles_enabled = options.muscles_enabled;
+  wo.start_speed_factor = start_speed_factor;
+  SimWorld world(model, wo);
   const double dt = world.dt_s();
   const double limit = options.time_limit_s > 0 ? options.time_limit_s : model.world.time_limit_s;
   const auto total_steps = static_cast<std::size_t>(std::llround(limit / dt));
@@ -103,6 +125,17 @@ Result<EvaluationResult> evaluate(const CompiledModel& model, const genome::Geno
   std::size_t cycles = 0;
   double last_finite_x = x_start;
   bool stopped_nan = false;
+  const double energy0 = world.body_energy_j();
+  double kinetic0 = 0;
+  for (std::size_t i = 0; i < model.segments.size(); ++i) {
+    const Segment& s = model.segments[i];
+    const Vec2 v = world.velocity_m_s(SegmentIndex(i));
+    kinetic0 += 0.5 * s.mass_kg * v.squaredNorm() +
+                0.5 * s.inertia_kg_m2 * std::pow(start_speed_factor * s.initial_angular_velocity_rad_s, 2);
+  }
+  const double power_cap = options.muscles_enabled ? muscle_power_cap_w(model) : 0.0;
+  const double slack = kinetic0 + model.total_mass_kg * model.world.gravity_m_s2 * model.leg_length_m;
+  double elastic0 = 0;  // set after the first step, from the start tensions
 
   for (std::size_t n = 0; n < total_steps; ++n) {
     const std::size_t period = controller.period(static_cast<double>(n) * dt);
@@ -118,9 +151,24 @@ Result<EvaluationResult> evaluate(const CompiledModel& model, const genome::Geno
 
     const double t = world.time_s();
     std::string reason;
-    const bool finite = world.state_finite();
+    bool finite = world.state_finite();
+    if (n == 0 && options.muscles_enabled)
+      for (std::size_t m = 0; m < model.muscles.size(); ++m)
+        elastic0 += elastic_energy_cap_j(model.muscles[m], world.tension_n(MuscleIndex(m)));
+    if (finite) {
+      const double bound = kEnergyGuardMargin * (power_cap * t + elastic0) + slack;
+      const double gained = world.body_energy_j() - energy0;
+      r.energy_guard_ratio = std::max(r.energy_guard_ratio, gained / bound);
+      if (!(gained <= bound)) {
+        finite = false;
+        r.diverged_reason = "implausible state at t = " + fmt(t) + " s: the bodies gained " + fmt(gained) +
+                            " J, more than the bound of " + fmt(bound) + " J the muscles could supply";
+      }
+    } else {
+      r.diverged_reason = "non-finite body state at t = " + fmt(t) + " s";
+    }
     if (!finite) {
-      reason = "non-finite body state";
+      reason = r.diverged_reason;
     } else {
       const Vec2 com = world.com_m(trunk);
       last_finite_x = com.x();
@@ -180,7 +228,8 @@ Result<EvaluationResult> evaluate(const CompiledModel& model, const genome::Geno
   r.steps = world.steps();
   r.duration_s = world.time_s();
   r.distance_m = (stopped_nan ? last_finite_x : world.com_m(trunk).x()) - x_start;
-  r.fitness = r.distance_m;
+  r.fitness = stopped_nan ? std::min(0.0, r.distance_m) : r.distance_m;
+  r.start_speed_factor = start_speed_factor;
   r.whole_cycles = cycles;
   r.cycle_time_s = cycle;
   r.leg_length_m = model.leg_length_m;
@@ -198,6 +247,26 @@ Result<EvaluationResult> evaluate(const CompiledModel& model, const genome::Geno
     r.duty_factor = sum / static_cast<double>(feet.size());
   }
   return r;
+}
+
+}  // namespace
+
+Result<EvaluationResult> evaluate(const CompiledModel& model, const genome::Genome& genes,
+                                  const EvaluationOptions& options, const std::string& genome_source) {
+  const genome::GenomeLayout layout(model);
+  if (Diagnostics d = layout.check(genes, genome_source); !d.empty()) return d;
+  const genome::Controller controller(model, genes);
+  const std::vector<double>& factors =
+      options.start_speed_factors.empty() ? model.evaluation.start_speed_factors : options.start_speed_factors;
+  std::optional<EvaluationResult> worst;
+  for (const double f : factors) {
+    Result<EvaluationResult> one = evaluate_once(model, controller, options, f);
+    if (!one.ok()) return one;
+    // The worst distance decides; ties keep the earlier factor.
+    if (!worst || one.value().fitness < worst->fitness) worst = std::move(one).value();
+  }
+  worst->runs = factors.size();
+  return *worst;
 }
 
 std::string kinematics_csv(const KinematicsTrace& trace) {

@@ -8,8 +8,17 @@
 // step: trunk centre of mass below fall.min_trunk_com_height_m; trunk
 // rotated more than fall.max_trunk_pitch_rad from its start angle; an end of
 // the trunk, a thigh or a shank below y = 0; a NaN/inf state; an ODE
-// solver message. A NaN/inf state always ends the run (fitness = the last
-// finite distance).
+// solver message.
+//
+// Divergence (docs/model-format.md "Plausibility guard"): a NaN/inf state,
+// or bodies holding more energy than the start state plus everything the
+// muscles could have supplied, always ends the run. Such a run is marked
+// diverged and scores min(0, distance at the last plausible step): a
+// numerical blow-up is never rewarded.
+//
+// Robustness: the model's <evaluation start_speed_factors> (default {1})
+// runs the genome once per factor, every start velocity scaled by it; the
+// fitness is the worst distance and the reported metrics are that run's.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -26,6 +35,8 @@ struct EvaluationOptions {
   bool muscles_enabled = true;     // false: bare chain (benchmark, tests)
   double time_limit_s = 0;         // 0: the model's time limit
   double kinematics_interval_s = 0;  // > 0: record a frame this often and at the end
+  // Empty: the model's evaluation.start_speed_factors. Otherwise these.
+  std::vector<double> start_speed_factors;
 };
 
 // One row of the stick-figure trajectory; values are in the order of
@@ -45,7 +56,8 @@ struct EvaluationResult {
   bool fell = false;
   double fall_time_s = 0;    // time of the first fall (valid if fell)
   std::string fall_reason;   // empty unless fell
-  bool diverged = false;     // the state went NaN/inf; fitness is the last finite distance
+  bool diverged = false;     // non-finite or implausible state; fitness min(0, last plausible distance)
+  std::string diverged_reason;  // empty unless diverged
   double distance_m = 0;     // trunk com x_end - x_start (= fitness)
   double duration_s = 0;     // simulated time
   double speed_m_s = 0;      // mean forward speed over whole cycles
@@ -61,6 +73,11 @@ struct EvaluationResult {
   std::size_t steps = 0;
   double max_out_of_plane_m = 0;  // largest |z| of any body during the run
   double max_tilt_rad = 0;        // largest tilt of any body's z axis
+  // Largest (body energy gained) / (energy bound) over the run; the guard
+  // fires above 1. Healthy gaits stay far below.
+  double energy_guard_ratio = 0;
+  double start_speed_factor = 1;  // of the reported (worst) run
+  std::size_t runs = 1;           // simulations behind this result
   KinematicsTrace kinematics;     // empty unless requested
 };
 

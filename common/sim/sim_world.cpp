@@ -52,6 +52,7 @@ struct SimWorld::Impl {
   std::vector<ContactRuntime> contact_points;
   bool muscles_enabled = true;
   double dt = 1e-4;
+  double gravity_m_s2 = 9.81;
   std::size_t steps = 0;
   dSurfaceParameters surface{};
   struct Limit {
@@ -127,6 +128,7 @@ SimWorld::SimWorld(const CompiledModel& model, const WorldOptions& options)
   dWorldSetStepThreadingImplementation(w.world, dThreadingImplementationGetFunctions(w.threading),
                                        w.threading);
   dWorldSetGravity(w.world, 0, -model.world.gravity_m_s2, 0);
+  w.gravity_m_s2 = model.world.gravity_m_s2;
   dWorldSetERP(w.world, model.world.erp);
   dWorldSetCFM(w.world, model.world.cfm);
   dWorldSetAutoDisableFlag(w.world, 0);
@@ -147,8 +149,9 @@ SimWorld::SimWorld(const CompiledModel& model, const WorldOptions& options)
     dMatrix3 r;
     dRFromAxisAndAngle(r, 0, 0, 1, s.initial_angle_rad);
     dBodySetRotation(b, r);
-    dBodySetLinearVel(b, s.initial_velocity_m_s.x(), s.initial_velocity_m_s.y(), 0);
-    dBodySetAngularVel(b, 0, 0, s.initial_angular_velocity_rad_s);
+    const double k = options.start_speed_factor;
+    dBodySetLinearVel(b, k * s.initial_velocity_m_s.x(), k * s.initial_velocity_m_s.y(), 0);
+    dBodySetAngularVel(b, 0, 0, k * s.initial_angular_velocity_rad_s);
     w.bodies[i] = b;
     w.com_local[i] = s.com_m;
     if (options.hold_trunk && i == model.trunk.value) {
@@ -339,6 +342,20 @@ double SimWorld::tilt_rad() const {
     worst_sq = std::max(worst_sq, r[2] * r[2] + r[6] * r[6]);
   }
   return std::asin(std::min(1.0, std::sqrt(worst_sq)));
+}
+
+double SimWorld::body_energy_j() const {
+  double e = 0;
+  for (dBodyID b : impl_->bodies) {
+    dMass m;
+    dBodyGetMass(b, &m);
+    const dReal* v = dBodyGetLinearVel(b);
+    const dReal* w = dBodyGetAngularVel(b);
+    const dReal* p = dBodyGetPosition(b);
+    // Planar motion: the pitch inertia (I33) is the only one that spins.
+    e += 0.5 * m.mass * (v[0] * v[0] + v[1] * v[1]) + 0.5 * m.I[10] * w[2] * w[2] + m.mass * impl_->gravity_m_s2 * p[1];
+  }
+  return e;
 }
 
 bool SimWorld::state_finite() const {

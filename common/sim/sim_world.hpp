@@ -30,6 +30,9 @@ struct WorldOptions {
   double dt_s = 0;              // 0: the model's world.dt_s
   bool muscles_enabled = true;  // false: the bare chain (no muscle forces)
   bool hold_trunk = false;      // true: the trunk is fixed to the world (model checks)
+  // Every start velocity (linear and angular) scaled by this factor: the
+  // same pose entered a little faster or slower (robust fitness).
+  double start_speed_factor = 1.0;
 };
 
 // What one step produced (energies are this step's increments).
@@ -70,6 +73,9 @@ class SimWorld {
   // away from world z, now (m, rad).
   double out_of_plane_m() const;
   double tilt_rad() const;
+  // Kinetic plus gravitational potential energy of all bodies (J), the
+  // ground y = 0 as the zero of potential energy.
+  double body_energy_j() const;
   // False if any body position or velocity is NaN or infinite.
   bool state_finite() const;
 

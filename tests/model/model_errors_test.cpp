@@ -367,3 +367,32 @@ TEST(ModelErrors, GarbageNeverCrashes) {
 
 }  // namespace
 }  // namespace strider
+
+namespace strider {
+namespace {
+
+constexpr std::string_view kStart = "<start froude=\"1.5\" support_side=\"left\" trunk_angle_rad=\"0\"/>";
+
+std::string with_evaluation(std::string_view attrs) {
+  return std::string(kStart) + "\n  <evaluation " + std::string(attrs) + "/>";
+}
+
+TEST(ModelErrors, EvaluationElement) {
+  const auto ok = load_model_text(replace_once(valid_model(), kStart, with_evaluation("start_speed_factors=\"0.99 1 1.01\"")), "m.xml");
+  ASSERT_TRUE(ok.ok()) << to_string(ok.errors());
+  EXPECT_EQ(ok.value().evaluation.start_speed_factors, (std::vector<double>{0.99, 1, 1.01}));
+  const auto plain = load_model_text(valid_model(), "m.xml");
+  EXPECT_EQ(plain.value().evaluation.start_speed_factors, std::vector<double>{1});
+
+  const std::string bad = replace_once(valid_model(), kStart, with_evaluation("start_speed_factors=\"1 2.5\""));
+  EXPECT_EQ(errors_of(bad), Lines{at(bad, "<evaluation", "evaluation attribute 'start_speed_factors': factor 2.5 is outside [0.5, 2]")});
+  const std::string word = replace_once(valid_model(), kStart, with_evaluation("start_speed_factors=\"1 fast\""));
+  EXPECT_EQ(errors_of(word), Lines{at(word, "<evaluation", "evaluation attribute 'start_speed_factors': not a number: 'fast'")});
+  const std::string many = replace_once(valid_model(), kStart, with_evaluation("start_speed_factors=\"1 1 1 1 1 1 1 1 1 1\""));
+  EXPECT_EQ(errors_of(many), Lines{at(many, "<evaluation", "evaluation attribute 'start_speed_factors': needs 1 to 9 factors, got 10")});
+  const std::string none = replace_once(valid_model(), kStart, with_evaluation("start_speed_factors=\" \""));
+  EXPECT_EQ(errors_of(none), Lines{at(none, "<evaluation", "evaluation attribute 'start_speed_factors': needs 1 to 9 factors, got 0")});
+}
+
+}  // namespace
+}  // namespace strider

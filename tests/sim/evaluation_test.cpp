@@ -145,3 +145,92 @@ TEST(Evaluation, BitIdenticalAcrossThreads) {
 
 }  // namespace
 }  // namespace strider::sim
+
+namespace strider::sim {
+namespace {
+
+CompiledModel homo() {
+  auto r = load_model_file(STRIDER_MODELS_DIR "/homo.xml");
+  EXPECT_TRUE(r.ok()) << to_string(r.errors());
+  return r.value();
+}
+
+genome::Genome random_genome_for(const CompiledModel& m, std::uint64_t seed) {
+  Rng rng(seed);
+  genome::Genome g;
+  const genome::GenomeLayout layout(m);
+  for (const auto& b : layout.all_bounds()) g.push_back(rng.uniform(b.lo, b.hi));
+  return g;
+}
+
+TEST(Robustness, FitnessIsTheWorstOverStartSpeeds) {
+  const CompiledModel m = homo();
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const genome::Genome g = random_genome_for(m, seed);
+    EvaluationOptions o;
+    o.dt_s = 1e-3;
+    double worst = 1e300;
+    for (double f : {0.95, 1.0, 1.05}) {
+      o.start_speed_factors = {f};
+      const auto one = evaluate(m, g, o);
+      ASSERT_TRUE(one.ok());
+      EXPECT_EQ(one.value().start_speed_factor, f);
+      worst = std::min(worst, one.value().fitness);
+    }
+    o.start_speed_factors = {0.95, 1.0, 1.05};
+    const auto all = evaluate(m, g, o);
+    ASSERT_TRUE(all.ok());
+    EXPECT_EQ(bits(all.value().fitness), bits(worst)) << "seed " << seed;
+    EXPECT_EQ(all.value().runs, 3u);
+  }
+}
+
+TEST(Robustness, StartSpeedFactorScalesEveryStartVelocity) {
+  // With the factor, the trunk covers a different distance in the first
+  // step by exactly its start speed difference (to first order).
+  const CompiledModel m = homo();
+  const genome::Genome g = random_genome_for(m, 9);
+  EvaluationOptions o;
+  o.time_limit_s = 1e-4;
+  o.start_speed_factors = {1.0};
+  const double d1 = evaluate(m, g, o).value().distance_m;
+  o.start_speed_factors = {1.1};
+  const double d11 = evaluate(m, g, o).value().distance_m;
+  EXPECT_NEAR(d11 - d1, 0.1 * m.trunk_speed_m_s * 1e-4, 1e-6);
+}
+
+TEST(PlausibilityGuard, AbsurdMuscleForceIsDivergedNotRewarded) {
+  const CompiledModel base = homo();
+  std::string text = base.text;
+  const std::string key = "fmax_n=\"";
+  const auto at = text.find(key) + key.size();  // the first muscle: the left hip extensor
+  text.replace(at, text.find('"', at) - at, "1e12");
+  const auto absurd = load_model_text(text, "absurd.xml");
+  ASSERT_TRUE(absurd.ok()) << to_string(absurd.errors());
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const auto r = evaluate(absurd.value(), random_genome_for(absurd.value(), seed));
+    ASSERT_TRUE(r.ok());
+    EXPECT_TRUE(r.value().diverged) << "seed " << seed;
+    EXPECT_LE(r.value().fitness, 0.0) << "seed " << seed;
+    EXPECT_NE(r.value().diverged_reason.find("more than the bound"), std::string::npos) << r.value().diverged_reason;
+  }
+}
+
+TEST(PlausibilityGuard, OrdinaryGaitsStayFarBelowTheBound) {
+  const CompiledModel m = homo();
+  EvaluationOptions o;
+  o.dt_s = 1e-3;
+  o.early_termination = false;  // falls and their impacts included
+  double worst = 0;
+  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+    const auto r = evaluate(m, random_genome_for(m, seed), o);
+    ASSERT_TRUE(r.ok());
+    EXPECT_FALSE(r.value().diverged) << "seed " << seed << ": " << r.value().diverged_reason;
+    worst = std::max(worst, r.value().energy_guard_ratio);
+  }
+  std::printf("largest energy guard ratio over 16 random genomes: %.4f\n", worst);
+  EXPECT_LT(worst, 0.5);
+}
+
+}  // namespace
+}  // namespace strider::sim

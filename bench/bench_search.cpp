@@ -1,0 +1,236 @@
+// strider-bench-search: how cheaply an optimiser finds a good-quality gait.
+// For each seed it drives the optimiser (the same ask/tell code the server
+// runs) with in-process evaluation on all cores, on the species model with
+// the run settings a `strider run create` would give it (search step,
+// robust start speeds), until the evaluation budget is spent or the
+// optimiser is done. Good quality (the method's rule): no fall within the
+// time limit and at least 15 m covered. The best gait is then re-simulated
+// at half the search step, and its cycle time checked against the bounds.
+// Prints "name: value" lines: one block per seed, then the summary.
+//
+// usage: strider-bench-search [--optimiser cmaes|ga] [--species homo] [--seeds 1-5]
+//          [--budget 50000] [--population 0] [--robust 0] [--dt 0.001]
+//          [--threads N] [--models DIR]
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/genome/genome_layout.hpp"
+#include "common/model/model_loader.hpp"
+#include "common/model/model_variant.hpp"
+#include "common/sim/evaluation.hpp"
+#include "common/sim/gait_quality.hpp"
+#include "server/opt/optimizer_factory.hpp"
+
+namespace {
+
+using namespace strider;
+
+struct Options {
+  std::string optimiser = "cmaes";
+  std::string species = "homo";
+  int seed_first = 1, seed_last = 5;
+  long long budget = 50000;
+  int population = 0;  // 0: the optimiser's default
+  double robust = 0;   // start speed factors 1 -+ robust; 0: off
+  double dt_s = 1e-3;
+  int threads = 0;     // 0: hardware concurrency
+  std::string models = STRIDER_MODELS_DIR;
+};
+
+[[noreturn]] void usage(const std::string& why) {
+  std::fprintf(stderr,
+               "strider-bench-search: %s\nusage: strider-bench-search [--optimiser cmaes|ga] [--species NAME] "
+               "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--dt S] [--threads N] "
+               "[--models DIR]\n",
+               why.c_str());
+  std::exit(2);
+}
+
+double number(const std::string& flag, const std::string& v) {
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !std::isfinite(d)) usage(flag + " '" + v + "' is not a number");
+  return d;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string f = argv[i];
+    if (i + 1 >= argc) usage(f + " needs a value");
+    const std::string v = argv[++i];
+    if (f == "--optimiser") o.optimiser = v;
+    else if (f == "--species") o.species = v;
+    else if (f == "--seeds") {
+      const auto dash = v.find('-');
+      o.seed_first = static_cast<int>(number(f, v.substr(0, dash)));
+      o.seed_last = dash == std::string::npos ? o.seed_first : static_cast<int>(number(f, v.substr(dash + 1)));
+      if (o.seed_first < 0 || o.seed_last < o.seed_first) usage("--seeds '" + v + "' is not a range A-B");
+    } else if (f == "--budget") o.budget = static_cast<long long>(number(f, v));
+    else if (f == "--population") o.population = static_cast<int>(number(f, v));
+    else if (f == "--robust") o.robust = number(f, v);
+    else if (f == "--dt") o.dt_s = number(f, v);
+    else if (f == "--threads") o.threads = static_cast<int>(number(f, v));
+    else if (f == "--models") o.models = v;
+    else usage("unknown flag " + f);
+  }
+  if (o.budget < 1) usage("--budget must be at least 1");
+  if (!(o.robust >= 0 && o.robust <= 0.5)) usage("--robust must be in [0, 0.5]");
+  if (!(o.dt_s > 0)) usage("--dt must be > 0");
+  if (o.threads <= 0) o.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return o;
+}
+
+// Evaluates genomes[i] into out[i] on `threads` threads.
+void evaluate_all(const CompiledModel& model, const std::vector<const std::vector<double>*>& genomes,
+                  std::vector<sim::EvaluationResult>& out, int threads) {
+  out.assign(genomes.size(), {});
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < genomes.size();) {
+      auto r = sim::evaluate(model, *genomes[i]);
+      if (r.ok()) {
+        out[i] = std::move(r).value();
+      } else {
+        out[i].fitness = -1e9;  // cannot happen for genomes inside the bounds
+        out[i].fell = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+}
+
+struct SeedOutcome {
+  std::optional<long long> evals_to_good_quality;
+  double wall_to_good_quality_s = 0;
+  long long evaluations = 0;
+  double best_fitness_m = 0;
+  sim::EvaluationResult best;
+  sim::EvaluationResult half_step;
+  bool bound_binding = false;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse(argc, argv);
+  const auto base = load_model_file(o.models + "/" + o.species + ".xml");
+  if (!base.ok()) {
+    std::fprintf(stderr, "%s\n", to_string(base.errors()).c_str());
+    return 1;
+  }
+  ModelVariant variant;
+  variant.reason = "strider-bench-search";
+  variant.dt_s = o.dt_s;
+  if (o.robust > 0) variant.start_speed_factors = robust_start_speed_factors(o.robust);
+  const auto model = make_model_variant(base.value(), variant);
+  if (!model.ok()) {
+    std::fprintf(stderr, "%s\n", to_string(model.errors()).c_str());
+    return 1;
+  }
+  ModelVariant half = variant;
+  half.dt_s = o.dt_s / 2;
+  const auto half_model = make_model_variant(base.value(), half);
+  const genome::GenomeLayout layout(model.value());
+  std::vector<opt::GeneBound> bounds;
+  for (const auto& b : layout.all_bounds()) bounds.push_back({b.lo, b.hi});
+
+  std::printf("optimiser: %s\nspecies: %s\nseeds: %d-%d\nbudget_evals: %lld\npopulation: %d\nrobust: %g\n"
+              "dt_s: %g\nthreads: %d\n",
+              o.optimiser.c_str(), o.species.c_str(), o.seed_first, o.seed_last, o.budget, o.population, o.robust,
+              o.dt_s, o.threads);
+  std::fflush(stdout);
+  const auto t_all = std::chrono::steady_clock::now();
+  long long total_evals = 0;
+  std::vector<SeedOutcome> outcomes;
+  for (int seed = o.seed_first; seed <= o.seed_last; ++seed) {
+    std::string params;
+    if (o.population > 0) params += "population_size = " + std::to_string(o.population) + "\n";
+    params += "max_generations = 100000000\n";
+    if (o.optimiser == "ga") params += "stall_generations = 0\n";
+    auto created = opt::create_optimizer(o.optimiser, params, bounds, static_cast<std::uint64_t>(seed));
+    if (!created.ok()) {
+      std::fprintf(stderr, "%s\n", to_string(created.errors()).c_str());
+      return 1;
+    }
+    opt::Optimizer& opt = *created.value();
+    SeedOutcome out;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<sim::EvaluationResult> results;
+    std::optional<sim::EvaluationResult> best;
+    while (out.evaluations < o.budget) {
+      const std::vector<int> pending = opt.pending();
+      std::vector<const std::vector<double>*> genomes;
+      for (int i : pending) genomes.push_back(&opt.ask()[static_cast<std::size_t>(i)].genes);
+      evaluate_all(model.value(), genomes, results, o.threads);
+      for (std::size_t k = 0; k < pending.size(); ++k) {
+        ++out.evaluations;
+        if (!opt.tell(pending[k], results[k].fitness).ok()) return 1;
+        if (!out.evals_to_good_quality && sim::good_quality(results[k])) {
+          out.evals_to_good_quality = out.evaluations;
+          out.wall_to_good_quality_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
+        if (!best || results[k].fitness > best->fitness) best = results[k];
+      }
+      if (opt.done() || !opt.advance().ok()) break;
+    }
+    total_evals += out.evaluations;
+    out.best = *best;
+    out.best_fitness_m = best->fitness;
+    const auto b = opt.best();
+    auto hs = sim::evaluate(half_model.value(), b->genes);
+    if (hs.ok()) out.half_step = hs.value();
+    out.bound_binding = sim::cycle_time_bound_binding(model.value(), out.best.cycle_time_s).has_value();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("seed_%d_evaluations: %lld\nseed_%d_evals_to_good_quality: %s\n", seed, out.evaluations, seed,
+                out.evals_to_good_quality ? std::to_string(*out.evals_to_good_quality).c_str() : "none");
+    std::printf("seed_%d_best_distance_m: %.4f\nseed_%d_best_speed_m_s: %.4f\nseed_%d_best_fell: %s\n"
+                "seed_%d_best_cycle_time_s: %.4f\nseed_%d_cycle_time_bound_binding: %s\n",
+                seed, out.best.distance_m, seed, out.best.speed_m_s, seed, out.best.fell ? "yes" : "no", seed,
+                out.best.cycle_time_s, seed, out.bound_binding ? "yes" : "no");
+    std::printf("seed_%d_best_energy_guard_ratio: %.4f\n", seed, out.best.energy_guard_ratio);
+    std::printf("seed_%d_half_step_distance_m: %.4f\nseed_%d_half_step_fell: %s\nseed_%d_wall_s: %.1f\n", seed,
+                out.half_step.distance_m, seed, out.half_step.fell ? "yes" : "no", seed, wall);
+    std::fflush(stdout);
+    outcomes.push_back(std::move(out));
+  }
+  const double wall_all = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
+  std::vector<double> to_good, speeds, wall_good;
+  int survives_half = 0, binding = 0;
+  for (const auto& s : outcomes) {
+    if (s.evals_to_good_quality) {
+      to_good.push_back(static_cast<double>(*s.evals_to_good_quality));
+      wall_good.push_back(s.wall_to_good_quality_s);
+    }
+    speeds.push_back(s.best.speed_m_s);
+    if (!s.half_step.fell && !s.best.fell) ++survives_half;
+    if (s.bound_binding) ++binding;
+  }
+  const auto n = outcomes.size();
+  std::printf("good_quality_found: %zu of %zu\n", to_good.size(), n);
+  if (to_good.empty()) std::printf("evals_to_good_quality_median: none\nwall_s_to_good_quality_median: none\n");
+  else std::printf("evals_to_good_quality_median: %.0f\nwall_s_to_good_quality_median: %.1f\n", median(to_good),
+                   median(wall_good));
+  std::printf("best_speed_m_s_median: %.4f\nbest_speed_m_s_min: %.4f\nbest_speed_m_s_max: %.4f\n", median(speeds),
+              *std::min_element(speeds.begin(), speeds.end()), *std::max_element(speeds.begin(), speeds.end()));
+  std::printf("survives_half_step: %d of %zu\ncycle_time_bound_binding: %d of %zu\n", survives_half, n, binding, n);
+  std::printf("evals_per_s: %.1f\nwall_s: %.1f\n", static_cast<double>(total_evals) / wall_all, wall_all);
+  return 0;
+}

@@ -1,0 +1,81 @@
+#include "common/model/model_variant.hpp"
+
+#include <charconv>
+#include <sstream>
+
+#include <pugixml.hpp>
+
+#include "common/model/model_loader.hpp"
+
+namespace strider {
+namespace {
+
+// Shortest text that reads back to the same double.
+std::string number_text(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+// Replaces (or adds) the provenance item describing `what`.
+void record(pugi::xml_node root, const std::string& what, const std::string& note) {
+  pugi::xml_node prov = root.child("provenance");
+  if (!prov) prov = root.prepend_child("provenance");
+  for (pugi::xml_node item : prov.children("item")) {
+    if (what == item.attribute("what").value()) {
+      prov.remove_child(item);
+      break;
+    }
+  }
+  pugi::xml_node item = prov.append_child("item");
+  item.append_attribute("what") = what.c_str();
+  item.append_attribute("status") = "DERIVED";
+  item.append_attribute("note") = note.c_str();
+}
+
+void set(pugi::xml_node node, const char* name, const std::string& value) {
+  pugi::xml_attribute a = node.attribute(name);
+  if (!a) a = node.append_attribute(name);
+  a = value.c_str();
+}
+
+}  // namespace
+
+std::vector<double> robust_start_speed_factors(double e) { return {1.0 - e, 1.0, 1.0 + e}; }
+
+Result<CompiledModel> make_model_variant(const CompiledModel& base, const ModelVariant& v) {
+  pugi::xml_document doc;
+  const auto parsed = doc.load_buffer(base.text.data(), base.text.size(),
+                                      pugi::parse_default | pugi::parse_comments | pugi::parse_declaration);
+  if (!parsed) {
+    return Result<CompiledModel>::failure(
+        Diagnostic{base.source_file, 0, "", "", std::string("base model does not parse: ") + parsed.description()});
+  }
+  pugi::xml_node root = doc.child("strider_model");
+  const std::string from = "run setting (" + v.reason + ") on model " + base.name + " " + base.content_hash;
+  if (v.dt_s) {
+    set(root.child("world"), "dt_s", number_text(*v.dt_s));
+    record(root, "world dt_s", from + ", whose step is " + number_text(base.world.dt_s) + " s");
+  }
+  if (v.start_speed_factors) {
+    std::string list;
+    for (double f : *v.start_speed_factors) list += (list.empty() ? "" : " ") + number_text(f);
+    pugi::xml_node e = root.child("evaluation");
+    if (!e) e = root.insert_child_after("evaluation", root.child("start"));
+    set(e, "start_speed_factors", list);
+    record(root, "evaluation start_speed_factors", from + ": fitness is the worst distance over these start speeds");
+  }
+  if (v.cycle_time_min_s) {
+    set(root.child("genome"), "cycle_time_min_s", number_text(*v.cycle_time_min_s));
+    record(root, "genome cycle_time_min_s", from + ", whose bound is " + number_text(base.genome.cycle_time_min_s) + " s");
+  }
+  if (v.cycle_time_max_s) {
+    set(root.child("genome"), "cycle_time_max_s", number_text(*v.cycle_time_max_s));
+    record(root, "genome cycle_time_max_s", from + ", whose bound is " + number_text(base.genome.cycle_time_max_s) + " s");
+  }
+  std::ostringstream out;
+  doc.save(out, "  ", pugi::format_default, pugi::encoding_utf8);
+  return load_model_text(out.str(), base.source_file + " (variant: " + v.reason + ")");
+}
+
+}  // namespace strider

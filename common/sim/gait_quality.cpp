@@ -1,0 +1,26 @@
+#include "common/sim/gait_quality.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace strider::sim {
+
+bool good_quality(const EvaluationResult& r) {
+  return !r.fell && !r.diverged && r.distance_m >= kGoodQualityDistanceM;
+}
+
+std::optional<BoundSide> cycle_time_bound_binding(const CompiledModel& model, double cycle_time_s) {
+  const double lo = model.genome.cycle_time_min_s, hi = model.genome.cycle_time_max_s;
+  if (cycle_time_s <= lo * (1 + kBindingFraction)) return BoundSide::kLower;
+  if (cycle_time_s >= hi * (1 - kBindingFraction)) return BoundSide::kUpper;
+  return std::nullopt;
+}
+
+std::string describe_binding(const CompiledModel& model, BoundSide side) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s cycle-time bound %.4g s", side == BoundSide::kLower ? "lower" : "upper",
+                side == BoundSide::kLower ? model.genome.cycle_time_min_s : model.genome.cycle_time_max_s);
+  return buf;
+}
+
+}  // namespace strider::sim

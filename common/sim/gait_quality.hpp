@@ -1,0 +1,30 @@
+#pragma once
+// What makes a gait count: the method's "good quality" rule and the test of
+// whether a cycle-time bound, rather than the body, limited the best gait.
+#include <optional>
+#include <string>
+
+#include "common/model/model.hpp"
+#include "common/sim/evaluation.hpp"
+
+namespace strider::sim {
+
+// The method's rule for a run worth building on: no fall within the time
+// limit, no divergence, and at least this distance covered.
+inline constexpr double kGoodQualityDistanceM = 15.0;
+bool good_quality(const EvaluationResult& r);
+
+// A best gait whose cycle time lies within this fraction of a bound's value
+// sits on that bound: the bound, not the model, may be what limits it.
+inline constexpr double kBindingFraction = 0.03;
+// The rule for widening a binding bound: move it out by this factor
+// (upper x 1.25, lower / 1.25), then search again until the best sits inside.
+inline constexpr double kWidenFactor = 1.25;
+
+enum class BoundSide { kLower, kUpper };
+std::optional<BoundSide> cycle_time_bound_binding(const CompiledModel& model, double cycle_time_s);
+
+// "upper bound 0.8 s" etc., for output.
+std::string describe_binding(const CompiledModel& model, BoundSide side);
+
+}  // namespace strider::sim
