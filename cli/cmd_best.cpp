@@ -2,6 +2,7 @@
 // species' best is its best *verified* genome (re-evaluated bit-identically
 // by a second client); a species with no verified genome yet shows its best
 // unverified one, marked verified = false.
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "cli/args.hpp"
 #include "cli/command_registry.hpp"
+#include "cli/gait_check.hpp"
 #include "cli/json_writer.hpp"
 #include "cli/service_db.hpp"
 
@@ -33,6 +35,7 @@ struct Entry {
   std::string species_key;  // hash or objective:NAME
   store::GenomeRecord best;
   bool verified = false;
+  std::optional<GaitCheck> check;  // at half the run's step
 };
 
 int run(const std::vector<std::string>& args) {
@@ -103,8 +106,16 @@ int run(const std::vector<std::string>& args) {
         }
       }
     }
-    if (found) entries.push_back(std::move(e));
+    if (!found) continue;
+    // Runs of one species under other settings (a search step, robust
+    // starts) use variants of its model, each with its own hash: the
+    // species' best is the best over all of them, verified first.
+    auto same = std::find_if(entries.begin(), entries.end(), [&](const Entry& x) { return x.species == e.species; });
+    if (same == entries.end()) entries.push_back(std::move(e));
+    else if (std::make_pair(e.verified, e.best.fitness) > std::make_pair(same->verified, same->best.fitness))
+      *same = std::move(e);
   }
+  for (Entry& e : entries) e.check = check_gait(*reader.value(), e.species_key, e.best.genes);
   if (wanted && entries.empty()) return fail("species '" + *wanted + "' has no evaluated genome yet", 1);
 
   std::string out;
@@ -128,6 +139,7 @@ int run(const std::vector<std::string>& args) {
       service::json_optional(j, "fall_time_s", m.fall_time_s);
       service::json_optional(j, "metabolic_energy_j", m.metabolic_energy_j);
       service::json_optional(j, "mechanical_energy_j", m.mechanical_energy_j);
+      add_json(j, e.check);
       j.boolean("verified", e.verified);
       j.string("status", e.best.status);
       j.raw("genome", service::json_number_array(e.best.genes));
@@ -145,6 +157,7 @@ int run(const std::vector<std::string>& args) {
              " s, stride " + service::fmt(m.stride_length_m, 4) + " m, fell " +
              (m.fell ? (*m.fell ? "yes at " + service::fmt(m.fall_time_s, 4) + " s" : std::string("no")) : "-") +
              "\n";
+      if (e.check) out += describe(*e.check);
     }
   }
   std::fputs(out.c_str(), stdout);

@@ -7,15 +7,19 @@
 
 #include "cli/args.hpp"
 #include "cli/command_registry.hpp"
+#include "cli/gait_check.hpp"
 #include "cli/service_db.hpp"
 
 namespace strider::cli {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: strider export --db FILE --run RUN -o FILE\n"
+    "usage: strider export --db FILE --run RUN -o FILE [--model-out FILE]\n"
     "  writes the run's best recorded genome (verified or not; the header says which)\n"
-    "  for `strider simulate --model MODEL --genome FILE`\n";
+    "  for `strider simulate --model MODEL --genome FILE`, and reports its re-simulation\n"
+    "  at half the run's time step\n"
+    "  --model-out FILE  also write the run's model (with the run's settings: step, robust\n"
+    "                    start speeds), the model that reproduces the fitness exactly\n";
 
 int fail(const std::string& message, int status = 2) {
   std::fprintf(stderr, "strider export: %s\n", message.c_str());
@@ -23,7 +27,7 @@ int fail(const std::string& message, int status = 2) {
 }
 
 int run(const std::vector<std::string>& args) {
-  const ParsedArgs a = parse_args(args, {{"--db", "--run", "-o"}, {"--help"}});
+  const ParsedArgs a = parse_args(args, {{"--db", "--run", "-o", "--model-out"}, {"--help"}});
   if (auto stop = service::check_usage(a, kUsage, {"--db", "--run", "-o"}, [](const std::string& m) { return fail(m); })) return *stop;
   const auto id = service::parse_run_id(*a.value("--run"));
   if (!id) return fail("--run '" + *a.value("--run") + "' is not a run id (a positive integer)");
@@ -49,6 +53,25 @@ int run(const std::vector<std::string>& args) {
   std::printf("run %lld generation %d individual %d: fitness %s (%s), %zu genes -> %s\n", static_cast<long long>(g.run),
               g.generation, g.index, service::fmt(g.fitness, 17).c_str(), g.status.c_str(), g.genes.size(),
               path.c_str());
+  auto run_row = service::find_run(*reader.value(), *id);
+  if (!run_row.ok()) {
+    service::print_errors("export", run_row.errors());
+    return 1;
+  }
+  if (const auto& hash = run_row.value().model_hash) {
+    if (const auto check = check_gait(*reader.value(), *hash, g.genes)) std::fputs(describe(*check).c_str(), stdout);
+    if (const auto model_out = a.value("--model-out")) {
+      const auto xml = reader.value()->model_xml(*hash);
+      if (!xml.ok() || !xml.value()) return fail("run " + std::to_string(*id) + "'s model " + *hash + " is not in the database", 1);
+      std::ofstream out(*model_out, std::ios::binary | std::ios::trunc);
+      out << *xml.value();
+      out.close();
+      if (!out) return fail("cannot write '" + *model_out + "'", 1);
+      std::printf("model %s -> %s\n", hash->c_str(), model_out->c_str());
+    }
+  } else if (a.has("--model-out")) {
+    return fail("run " + std::to_string(*id) + " optimises a synthetic objective: it has no model to write", 1);
+  }
   return 0;
 }
 

@@ -7,6 +7,7 @@
 
 #include "cli/args.hpp"
 #include "cli/command_registry.hpp"
+#include "cli/gait_check.hpp"
 #include "cli/json_writer.hpp"
 #include "cli/service_db.hpp"
 
@@ -58,6 +59,7 @@ int run(const std::vector<std::string>& args) {
     out += "[";
   }
   bool first = true;
+  std::string checks;
   for (const service::RunRow& r : runs.value()) {
     auto s = reader.value()->run_status(r.id);
     if (!s.ok()) {
@@ -70,6 +72,13 @@ int run(const std::vector<std::string>& args) {
     const long long working = rl ? rl->clients_working : 0;
     const long long leases = rl ? rl->leases_outstanding : 0;
     const std::string state(store::to_string(st.state));
+    // The run's best gait at half its step (species runs only).
+    std::optional<GaitCheck> check;
+    if (r.model_hash) {
+      auto best = reader.value()->best_genome(r.id);
+      if (best.ok() && best.value()) check = check_gait(*reader.value(), *r.model_hash, best.value()->genes);
+    }
+    if (check && !json) checks += "run " + std::to_string(r.id) + " best" + describe(*check).substr(1);
     if (json) {
       JsonWriter j;
       j.integer("run", r.id);
@@ -89,6 +98,7 @@ int run(const std::vector<std::string>& args) {
       j.integer("clients_working", working);
       j.integer("leases_outstanding", leases);
       j.boolean("server_running", lv.server_running);
+      add_json(j, check);
       out += (first ? "" : ",") + j.str();
     } else {
       char line[512];
@@ -103,6 +113,7 @@ int run(const std::vector<std::string>& args) {
     first = false;
   }
   if (json) out += "]\n";
+  else out += checks;
   std::fputs(out.c_str(), stdout);
   return 0;
 }

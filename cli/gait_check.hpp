@@ -1,0 +1,76 @@
+#pragma once
+// The checks every reported best gait carries (issue: a best is only worth
+// quoting if it is the same gait at a finer step and not pinned to a
+// cycle-time bound): its re-simulation at half the search step, and whether
+// its cycle time sits on a bound.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/json_writer.hpp"
+#include "cli/service_db.hpp"
+#include "common/model/model_loader.hpp"
+#include "common/sim/evaluation.hpp"
+#include "common/sim/gait_quality.hpp"
+
+namespace strider::cli {
+
+struct GaitCheck {
+  double half_dt_s = 0;
+  bool half_step_fell = false;
+  double half_step_distance_m = 0;
+  std::optional<sim::BoundSide> binding;
+  std::string binding_text;  // "upper cycle-time bound 0.8 s", or empty
+};
+
+// Re-simulates `genes` on `model` at half its step. Nothing for a genome
+// the model cannot run (wrong length: a synthetic objective's run).
+inline std::optional<GaitCheck> check_gait(const CompiledModel& model, const std::vector<double>& genes) {
+  sim::EvaluationOptions o;
+  o.dt_s = model.world.dt_s / 2;
+  const auto r = sim::evaluate(model, genes, o);
+  if (!r.ok()) return std::nullopt;
+  GaitCheck c;
+  c.half_dt_s = o.dt_s;
+  c.half_step_fell = r.value().fell;
+  c.half_step_distance_m = r.value().distance_m;
+  if (!genes.empty()) {
+    c.binding = sim::cycle_time_bound_binding(model, genes[0]);
+    if (c.binding) c.binding_text = sim::describe_binding(model, *c.binding);
+  }
+  return c;
+}
+
+// The same for a genome of a run in a server database (its model by hash).
+inline std::optional<GaitCheck> check_gait(store::StoreReader& reader, const std::string& model_hash,
+                                           const std::vector<double>& genes) {
+  const auto xml = reader.model_xml(model_hash);
+  if (!xml.ok() || !xml.value() || xml.value()->rfind("objective:", 0) == 0) return std::nullopt;
+  const auto model = load_model_text(*xml.value(), "model " + model_hash);
+  if (!model.ok()) return std::nullopt;
+  return check_gait(model.value(), genes);
+}
+
+// "  at half step (5e-04 s): stays up, 12.9 m" / "; on the upper cycle-time bound 0.8 s (binding)".
+inline std::string describe(const GaitCheck& c) {
+  std::string s = "  at half step (" + service::fmt(c.half_dt_s, 3) + " s): " +
+                  (c.half_step_fell ? "falls" : "stays up") + ", " + service::fmt(c.half_step_distance_m, 4) + " m";
+  if (c.binding) s += "; cycle time on the " + c.binding_text + " (binding: widen it and search again)";
+  return s + "\n";
+}
+
+inline void add_json(JsonWriter& j, const std::optional<GaitCheck>& c) {
+  if (!c) {
+    j.null("half_step");
+    return;
+  }
+  JsonWriter h;
+  h.number("dt_s", c->half_dt_s);
+  h.boolean("fell", c->half_step_fell);
+  h.number("distance_m", c->half_step_distance_m);
+  j.raw("half_step", h.str());
+  if (c->binding) j.string("cycle_time_bound_binding", c->binding == sim::BoundSide::kLower ? "lower" : "upper");
+  else j.null("cycle_time_bound_binding");
+}
+
+}  // namespace strider::cli
