@@ -9,7 +9,7 @@
 // Prints "name: value" lines: one block per seed, then the summary.
 //
 // usage: strider-bench-search [--optimiser cmaes|ga] [--species homo] [--seeds 1-5]
-//          [--budget 50000] [--population 0] [--robust 0] [--dt 0.001]
+//          [--budget 50000] [--population 0] [--robust 0] [--step-robust 0|1] [--dt 0.001]
 //          [--threads N] [--models DIR]
 #include <algorithm>
 #include <atomic>
@@ -40,6 +40,7 @@ struct Options {
   long long budget = 50000;
   int population = 0;  // 0: the optimiser's default
   double robust = 0;   // start speed factors 1 -+ robust; 0: off
+  bool step_robust = false;  // also at half the step (step factors 1, 0.5)
   double dt_s = 1e-3;
   int threads = 0;     // 0: hardware concurrency
   std::string models = STRIDER_MODELS_DIR;
@@ -48,7 +49,7 @@ struct Options {
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr,
                "strider-bench-search: %s\nusage: strider-bench-search [--optimiser cmaes|ga] [--species NAME] "
-               "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--dt S] [--threads N] "
+               "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--dt S] [--threads N] "
                "[--models DIR]\n",
                why.c_str());
   std::exit(2);
@@ -77,6 +78,7 @@ Options parse(int argc, char** argv) {
     } else if (f == "--budget") o.budget = static_cast<long long>(number(f, v));
     else if (f == "--population") o.population = static_cast<int>(number(f, v));
     else if (f == "--robust") o.robust = number(f, v);
+    else if (f == "--step-robust") o.step_robust = number(f, v) != 0;
     else if (f == "--dt") o.dt_s = number(f, v);
     else if (f == "--threads") o.threads = static_cast<int>(number(f, v));
     else if (f == "--models") o.models = v;
@@ -140,22 +142,20 @@ int main(int argc, char** argv) {
   variant.reason = "strider-bench-search";
   variant.dt_s = o.dt_s;
   if (o.robust > 0) variant.start_speed_factors = robust_start_speed_factors(o.robust);
+  if (o.step_robust) variant.step_factors = std::vector<double>{1.0, 0.5};
   const auto model = make_model_variant(base.value(), variant);
   if (!model.ok()) {
     std::fprintf(stderr, "%s\n", to_string(model.errors()).c_str());
     return 1;
   }
-  ModelVariant half = variant;
-  half.dt_s = o.dt_s / 2;
-  const auto half_model = make_model_variant(base.value(), half);
   const genome::GenomeLayout layout(model.value());
   std::vector<opt::GeneBound> bounds;
   for (const auto& b : layout.all_bounds()) bounds.push_back({b.lo, b.hi});
 
   std::printf("optimiser: %s\nspecies: %s\nseeds: %d-%d\nbudget_evals: %lld\npopulation: %d\nrobust: %g\n"
-              "dt_s: %g\nthreads: %d\n",
+              "step_robust: %d\ndt_s: %g\nthreads: %d\n",
               o.optimiser.c_str(), o.species.c_str(), o.seed_first, o.seed_last, o.budget, o.population, o.robust,
-              o.dt_s, o.threads);
+              o.step_robust ? 1 : 0, o.dt_s, o.threads);
   std::fflush(stdout);
   const auto t_all = std::chrono::steady_clock::now();
   long long total_evals = 0;
@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
     out.best = *best;
     out.best_fitness_m = best->fitness;
     const auto b = opt.best();
-    auto hs = sim::evaluate(half_model.value(), b->genes);
+    auto hs = sim::resimulate_at_half_step(model.value(), b->genes);
     if (hs.ok()) out.half_step = hs.value();
     out.bound_binding = sim::cycle_time_bound_binding(model.value(), out.best.cycle_time_s).has_value();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -13,6 +13,7 @@
 #include "common/genome/genome_layout.hpp"
 #include "common/model/model_loader.hpp"
 #include "common/sim/evaluation.hpp"
+#include "common/sim/gait_quality.hpp"
 
 namespace strider::cli {
 namespace {
@@ -112,6 +113,15 @@ int run(const std::vector<std::string>& args) {
     j.integer("whole_cycles", static_cast<long long>(r.whole_cycles));
     j.integer("steps", static_cast<long long>(r.steps));
     j.number("simulated_time_s", r.duration_s);
+    j.boolean("diverged", r.diverged);
+    if (r.diverged) j.string("diverged_reason", r.diverged_reason); else j.null("diverged_reason");
+    j.number("energy_guard_ratio", r.energy_guard_ratio);
+    j.integer("runs", static_cast<long long>(r.runs));
+    j.number("start_speed_factor", r.start_speed_factor);
+    if (const auto side = sim::cycle_time_bound_binding(model.value(), r.cycle_time_s))
+      j.string("cycle_time_bound_binding", *side == sim::BoundSide::kLower ? "lower" : "upper");
+    else
+      j.null("cycle_time_bound_binding");
     j.string("model_hash", model->content_hash);
     std::printf("%s\n", j.str().c_str());
     return 0;
@@ -124,7 +134,14 @@ int run(const std::vector<std::string>& args) {
     std::printf("fell            no\n");
   std::printf("distance        %.6g m in %.4g s (%zu steps)\n", r.distance_m, r.duration_s, r.steps);
   std::printf("speed           %.4g m/s over %zu whole cycles\n", r.speed_m_s, r.whole_cycles);
-  std::printf("cycle time      %.4g s\n", r.cycle_time_s);
+  if (r.diverged) std::printf("diverged        yes: %s (scored %.6g m, never rewarded)\n", r.diverged_reason.c_str(), r.fitness);
+  if (r.runs > 1)
+    std::printf("robust          worst of %zu start speeds: x%.4g\n", r.runs, r.start_speed_factor);
+  if (const auto side = sim::cycle_time_bound_binding(model.value(), r.cycle_time_s))
+    std::printf("cycle time      %.4g s, on the %s (binding)\n", r.cycle_time_s,
+                sim::describe_binding(model.value(), *side).c_str());
+  else
+    std::printf("cycle time      %.4g s\n", r.cycle_time_s);
   std::printf("stride length   %.4g m\n", r.stride_length_m);
   std::printf("leg length h    %.4g m\n", r.leg_length_m);
   std::printf("l/h             %.4g\n", r.relative_stride);

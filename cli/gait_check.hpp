@@ -23,15 +23,13 @@ struct GaitCheck {
   std::string binding_text;  // "upper cycle-time bound 0.8 s", or empty
 };
 
-// Re-simulates `genes` on `model` at half its step. Nothing for a genome
+// Re-simulates `genes` on `model` at half its search step. Nothing for a genome
 // the model cannot run (wrong length: a synthetic objective's run).
 inline std::optional<GaitCheck> check_gait(const CompiledModel& model, const std::vector<double>& genes) {
-  sim::EvaluationOptions o;
-  o.dt_s = model.world.dt_s / 2;
-  const auto r = sim::evaluate(model, genes, o);
+  const auto r = sim::resimulate_at_half_step(model, genes);
   if (!r.ok()) return std::nullopt;
   GaitCheck c;
-  c.half_dt_s = o.dt_s;
+  c.half_dt_s = r.value().dt_s;
   c.half_step_fell = r.value().fell;
   c.half_step_distance_m = r.value().distance_m;
   if (!genes.empty()) {

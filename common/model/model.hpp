@@ -9,6 +9,7 @@
 //   towards its distal end, which is at (length_m, 0). For the trunk the
 //   proximal end is the rear (tail) end and the distal end the front.
 // - Joint angle = child segment angle - parent segment angle (rad).
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -128,13 +129,19 @@ struct StartConditions {
 };
 
 // How an evaluation's fitness is taken (element <evaluation>). Robustness:
-// the genome is simulated once per factor with every start velocity scaled
-// by it, and the fitness is the worst of those distances, so a gait that only
-// works from one exact start state is not rewarded.
+// the genome is simulated once per combination of a start speed factor
+// (every start velocity scaled by it) and a step factor (dt_s scaled by
+// it), and the fitness is the worst of those distances, so a gait that only
+// works from one exact start state, or only at one time step, is not
+// rewarded.
 struct EvaluationSettings {
-  std::vector<double> start_speed_factors{1.0};  // 1..kMaxStartSpeedFactors values in [0.5, 2]
+  std::vector<double> start_speed_factors{1.0};  // 1..kMaxEvaluationFactors values in [0.5, 2]
+  std::vector<double> step_factors{1.0};         // 1..kMaxEvaluationFactors values in (0, 1]
+
+  // The smallest step any of the runs uses (s): the search step.
+  double finest_dt_s(double dt_s) const { return dt_s * *std::min_element(step_factors.begin(), step_factors.end()); }
 };
-inline constexpr std::size_t kMaxStartSpeedFactors = 9;
+inline constexpr std::size_t kMaxEvaluationFactors = 9;
 
 struct CompiledModel {
   std::string name;

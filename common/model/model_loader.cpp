@@ -227,33 +227,41 @@ void Loader::read_genome(pugi::xml_node node) {
   reject_children(node, "genome");
 }
 
+// A list of 1..kMaxEvaluationFactors numbers in [lo, hi] (lo open when
+// lo_open), separated by spaces; nothing when absent or invalid (reported).
+std::optional<std::vector<double>> read_factor_list(ElementReader& r, const char* name, double lo, bool lo_open,
+                                                    double hi) {
+  const auto list = r.text(name, Need::kOptional);
+  if (!list) return std::nullopt;
+  std::vector<double> factors;
+  std::istringstream in(*list);
+  std::string word;
+  while (in >> word) {
+    double v = 0;
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
+    if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(v)) {
+      r.error(name, "not a number: '" + word + "'");
+      return std::nullopt;
+    }
+    if (!((lo_open ? v > lo : v >= lo) && v <= hi)) {
+      r.error(name, "factor " + word + " is outside " + (lo_open ? "(" : "[") + model_detail::format_number(lo) +
+                        ", " + model_detail::format_number(hi) + "]");
+      return std::nullopt;
+    }
+    factors.push_back(v);
+  }
+  if (factors.empty() || factors.size() > kMaxEvaluationFactors) {
+    r.error(name, "needs 1 to " + std::to_string(kMaxEvaluationFactors) + " factors, got " +
+                      std::to_string(factors.size()));
+    return std::nullopt;
+  }
+  return factors;
+}
+
 void Loader::read_evaluation(pugi::xml_node node) {
   ElementReader r(source_, node, "evaluation", draft_.diagnostics);
-  if (const auto list = r.text("start_speed_factors", Need::kRequired)) {
-    std::vector<double> factors;
-    std::istringstream in(*list);
-    std::string word;
-    bool ok = true;
-    while (ok && in >> word) {
-      double v = 0;
-      const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
-      if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(v)) {
-        r.error("start_speed_factors", "not a number: '" + word + "'");
-        ok = false;
-      } else if (!(v >= 0.5 && v <= 2.0)) {
-        r.error("start_speed_factors", "factor " + word + " is outside [0.5, 2]");
-        ok = false;
-      } else {
-        factors.push_back(v);
-      }
-    }
-    if (ok && (factors.empty() || factors.size() > kMaxStartSpeedFactors)) {
-      r.error("start_speed_factors", "needs 1 to " + std::to_string(kMaxStartSpeedFactors) + " factors, got " +
-                                         std::to_string(factors.size()));
-    } else if (ok) {
-      model_.evaluation.start_speed_factors = std::move(factors);
-    }
-  }
+  if (auto f = read_factor_list(r, "start_speed_factors", 0.5, false, 2.0)) model_.evaluation.start_speed_factors = *f;
+  if (auto f = read_factor_list(r, "step_factors", 0.0, true, 1.0)) model_.evaluation.step_factors = *f;
   r.finish();
   reject_children(node, "evaluation");
 }

@@ -57,14 +57,16 @@ Result<CompiledModel> make_model_variant(const CompiledModel& base, const ModelV
     set(root.child("world"), "dt_s", number_text(*v.dt_s));
     record(root, "world dt_s", from + ", whose step is " + number_text(base.world.dt_s) + " s");
   }
-  if (v.start_speed_factors) {
+  auto set_list = [&](const char* name, const std::vector<double>& factors, const std::string& meaning) {
     std::string list;
-    for (double f : *v.start_speed_factors) list += (list.empty() ? "" : " ") + number_text(f);
+    for (double f : factors) list += (list.empty() ? "" : " ") + number_text(f);
     pugi::xml_node e = root.child("evaluation");
     if (!e) e = root.insert_child_after("evaluation", root.child("start"));
-    set(e, "start_speed_factors", list);
-    record(root, "evaluation start_speed_factors", from + ": fitness is the worst distance over these start speeds");
-  }
+    set(e, name, list);
+    record(root, std::string("evaluation ") + name, from + ": fitness is the worst distance over these " + meaning);
+  };
+  if (v.start_speed_factors) set_list("start_speed_factors", *v.start_speed_factors, "start speeds");
+  if (v.step_factors) set_list("step_factors", *v.step_factors, "fractions of the time step");
   if (v.cycle_time_min_s) {
     set(root.child("genome"), "cycle_time_min_s", number_text(*v.cycle_time_min_s));
     record(root, "genome cycle_time_min_s", from + ", whose bound is " + number_text(base.genome.cycle_time_min_s) + " s");

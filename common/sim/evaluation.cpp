@@ -230,6 +230,7 @@ Result<EvaluationResult> evaluate_once(const CompiledModel& model, const genome:
   r.distance_m = (stopped_nan ? last_finite_x : world.com_m(trunk).x()) - x_start;
   r.fitness = stopped_nan ? std::min(0.0, r.distance_m) : r.distance_m;
   r.start_speed_factor = start_speed_factor;
+  r.dt_s = dt;
   r.whole_cycles = cycles;
   r.cycle_time_s = cycle;
   r.leg_length_m = model.leg_length_m;
@@ -256,16 +257,23 @@ Result<EvaluationResult> evaluate(const CompiledModel& model, const genome::Geno
   const genome::GenomeLayout layout(model);
   if (Diagnostics d = layout.check(genes, genome_source); !d.empty()) return d;
   const genome::Controller controller(model, genes);
-  const std::vector<double>& factors =
+  const std::vector<double>& speeds =
       options.start_speed_factors.empty() ? model.evaluation.start_speed_factors : options.start_speed_factors;
+  const std::vector<double>& steps =
+      options.step_factors.empty() ? model.evaluation.step_factors : options.step_factors;
+  const double dt = options.dt_s > 0 ? options.dt_s : model.world.dt_s;
   std::optional<EvaluationResult> worst;
-  for (const double f : factors) {
-    Result<EvaluationResult> one = evaluate_once(model, controller, options, f);
-    if (!one.ok()) return one;
-    // The worst distance decides; ties keep the earlier factor.
-    if (!worst || one.value().fitness < worst->fitness) worst = std::move(one).value();
+  for (const double step : steps) {
+    EvaluationOptions o = options;
+    o.dt_s = dt * step;
+    for (const double speed : speeds) {
+      Result<EvaluationResult> one = evaluate_once(model, controller, o, speed);
+      if (!one.ok()) return one;
+      // The worst distance decides; ties keep the earlier run.
+      if (!worst || one.value().fitness < worst->fitness) worst = std::move(one).value();
+    }
   }
-  worst->runs = factors.size();
+  worst->runs = speeds.size() * steps.size();
   return *worst;
 }
 

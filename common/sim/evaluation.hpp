@@ -16,8 +16,9 @@
 // diverged and scores min(0, distance at the last plausible step): a
 // numerical blow-up is never rewarded.
 //
-// Robustness: the model's <evaluation start_speed_factors> (default {1})
-// runs the genome once per factor, every start velocity scaled by it; the
+// Robustness: the model's <evaluation start_speed_factors step_factors>
+// (default {1} and {1}) run the genome once per combination, every start
+// velocity scaled by the speed factor and the step by the step factor; the
 // fitness is the worst distance and the reported metrics are that run's.
 #include <cstddef>
 #include <string>
@@ -35,8 +36,9 @@ struct EvaluationOptions {
   bool muscles_enabled = true;     // false: bare chain (benchmark, tests)
   double time_limit_s = 0;         // 0: the model's time limit
   double kinematics_interval_s = 0;  // > 0: record a frame this often and at the end
-  // Empty: the model's evaluation.start_speed_factors. Otherwise these.
+  // Empty: the model's evaluation settings. Otherwise these.
   std::vector<double> start_speed_factors;
+  std::vector<double> step_factors;  // of dt_s (or the model's step)
 };
 
 // One row of the stick-figure trajectory; values are in the order of
@@ -77,6 +79,7 @@ struct EvaluationResult {
   // fires above 1. Healthy gaits stay far below.
   double energy_guard_ratio = 0;
   double start_speed_factor = 1;  // of the reported (worst) run
+  double dt_s = 0;                // step of the reported (worst) run
   std::size_t runs = 1;           // simulations behind this result
   KinematicsTrace kinematics;     // empty unless requested
 };

@@ -16,6 +16,14 @@ std::optional<BoundSide> cycle_time_bound_binding(const CompiledModel& model, do
   return std::nullopt;
 }
 
+Result<EvaluationResult> resimulate_at_half_step(const CompiledModel& model, const genome::Genome& genes) {
+  EvaluationOptions o;
+  o.dt_s = model.evaluation.finest_dt_s(model.world.dt_s) / 2;
+  o.start_speed_factors = {1.0};
+  o.step_factors = {1.0};
+  return evaluate(model, genes, o);
+}
+
 std::string describe_binding(const CompiledModel& model, BoundSide side) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "%s cycle-time bound %.4g s", side == BoundSide::kLower ? "lower" : "upper",

@@ -24,6 +24,11 @@ inline constexpr double kWidenFactor = 1.25;
 enum class BoundSide { kLower, kUpper };
 std::optional<BoundSide> cycle_time_bound_binding(const CompiledModel& model, double cycle_time_s);
 
+// The genome re-simulated from the nominal start at half the model's
+// search step (the finest step its evaluation uses): a gait that is still
+// the same gait at a finer step is not an artefact of the integrator.
+Result<EvaluationResult> resimulate_at_half_step(const CompiledModel& model, const genome::Genome& genes);
+
 // "upper bound 0.8 s" etc., for output.
 std::string describe_binding(const CompiledModel& model, BoundSide side);
 
