@@ -42,13 +42,13 @@ std::vector<std::string> make_known_names() {
       "froude",
       "cycle_time_min_s_reference", "cycle_time_max_s_reference",
       "cycle_time_reference_leg_length_m"};
+  // Flexors have no inputs of their own: each is a copy of its joint's
+  // extensor (method.md: "the same properties", 59% of the mass).
   for (const char* j : kJoints) {
-    for (const char* kind : {"extensor", "flexor"}) {
-      const std::string m = std::string(j) + "_" + kind;
-      n.push_back(m + "_moment_arm_per_leg_length");
-      n.push_back(m + "_fibre_length_per_leg_length");
-      n.push_back(m + "_tendon_per_fibre");
-    }
+    const std::string m = std::string(j) + "_extensor";
+    n.push_back(m + "_moment_arm_per_leg_length");
+    n.push_back(m + "_fibre_length_per_leg_length");
+    n.push_back(m + "_tendon_per_fibre");
   }
   return n;
 }
@@ -240,31 +240,39 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
 
   std::vector<MuscleSpec> muscles;
   for (int j = 0; j < 3; ++j) {
-    const double ext_mass = mass * r.get(std::string("extensor_mass_percent_") + kJoints[j], 0, 100) / 100.0;
-    for (const bool ext : {true, false}) {
-      MuscleSpec m;
-      m.joint = j;
-      m.extensor = ext;
-      m.group = std::string(kJoints[j]) + (ext ? "_extensor" : "_flexor");
-      // Extension: hip and ankle joint angle decreases, knee increases.
-      const int ext_sign = (j == 1) ? -1 : +1;
-      m.required_sign = ext ? ext_sign : -ext_sign;
-      m.wrapped = ext && j > 0;
-      m.mass_kg = ext ? ext_mass : ext_mass * flexor_share;
-      m.moment_arm_m = r.get(m.group + "_moment_arm_per_leg_length", 0, 1) * h;
-      if (r.has(m.group + "_fibre_length_per_leg_length")) {
-        m.fibre_m = r.get(m.group + "_fibre_length_per_leg_length", 0, 1) * h;
-      } else {
-        // Sellers' rule: fibre length = MTU excursion over the joint range,
-        // which with a constant moment arm is moment arm x range.
-        m.fibre_m = m.moment_arm_m * r.get(std::string(kJoints[j]) + "_range_deg", 0, 360) * kDeg;
-      }
-      m.tendon_m = m.fibre_m * r.get(m.group + "_tendon_per_fibre", 0, 100);
-      if (m.wrapped) m.wrap_angle_rad = r.get(m.group + "_wrap_angle_deg", 0, 180) * kDeg;
-      m.pcsa_m2 = m.mass_kg / muscle_density / m.fibre_m;
-      m.fmax_n = stress * m.pcsa_m2;
-      muscles.push_back(m);
+    MuscleSpec ext;
+    ext.joint = j;
+    ext.extensor = true;
+    ext.group = std::string(kJoints[j]) + "_extensor";
+    // Extension: hip and ankle joint angle decreases, knee increases.
+    ext.required_sign = (j == 1) ? -1 : +1;
+    ext.wrapped = j > 0;
+    ext.mass_kg = mass * r.get(std::string("extensor_mass_percent_") + kJoints[j], 0, 100) / 100.0;
+    ext.moment_arm_m = r.get(ext.group + "_moment_arm_per_leg_length", 0, 1) * h;
+    if (r.has(ext.group + "_fibre_length_per_leg_length")) {
+      ext.fibre_m = r.get(ext.group + "_fibre_length_per_leg_length", 0, 1) * h;
+    } else {
+      // Sellers' rule: fibre length = MTU excursion over the joint range,
+      // which with a constant moment arm is moment arm x range.
+      ext.fibre_m = ext.moment_arm_m * r.get(std::string(kJoints[j]) + "_range_deg", 0, 360) * kDeg;
     }
+    ext.tendon_m = ext.fibre_m * r.get(ext.group + "_tendon_per_fibre", 0, 100);
+    if (ext.wrapped) ext.wrap_angle_rad = r.get(ext.group + "_wrap_angle_deg", 0, 180) * kDeg;
+    ext.pcsa_m2 = ext.mass_kg / muscle_density / ext.fibre_m;
+    ext.fmax_n = stress * ext.pcsa_m2;
+    // The flexor is the extensor's copy (fibre, tendon, moment arm, wrap
+    // angle) on the flexion side with flexor_share of its mass. At the knee
+    // and ankle it wraps too, so its moment arm cannot shrink or reverse as
+    // the joint extends: it is the muscle that stops hyperextension.
+    MuscleSpec flex = ext;
+    flex.extensor = false;
+    flex.group = std::string(kJoints[j]) + "_flexor";
+    flex.required_sign = -ext.required_sign;
+    flex.mass_kg = ext.mass_kg * flexor_share;
+    flex.pcsa_m2 = flex.mass_kg / muscle_density / flex.fibre_m;
+    flex.fmax_n = stress * flex.pcsa_m2;
+    muscles.push_back(ext);
+    muscles.push_back(flex);
   }
 
   // --- world, fall, genome, start ---
@@ -360,7 +368,7 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
                                                   m.required_sign, parent_share[m.joint])
                                   : place_straight(pose, rest, m.moment_arm_m, m.required_sign);
     if (!placed) {
-      r.error(m.group + "_tendon_per_fibre",
+      r.error(std::string(kJoints[m.joint]) + "_extensor_tendon_per_fibre",
               m.group + ": rest length " + exact_text(rest) + " m is too short for its wrap (moment arm x wrap angle)");
       continue;
     }

@@ -21,11 +21,8 @@
   <value name="knee_included_angle_deg" value="89.988" status="PLACEHOLDER" note="Main &amp; Biewener 2007 emu regression 88.9 + 0.04 x 27.2 kg (species-data 4.4); emu value used for theropods (species-data 5.5)"/>
   <value name="ankle_included_angle_deg" value="128.832" status="PLACEHOLDER" note="Main &amp; Biewener 2007 emu regression 127.2 + 0.06 x 27.2 kg (species-data 4.4); emu value used for theropods (species-data 5.5)"/>
   <value name="hip_extensor_moment_arm_per_leg_length" value="0.0872652" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m"/>
-  <value name="hip_flexor_moment_arm_per_leg_length" value="0.0675009" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m"/>
   <value name="knee_extensor_moment_arm_per_leg_length" value="0.0514058" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m"/>
-  <value name="knee_flexor_moment_arm_per_leg_length" value="0.0731832" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m"/>
   <value name="ankle_extensor_moment_arm_per_leg_length" value="0.0343178" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m"/>
-  <value name="ankle_flexor_moment_arm_per_leg_length" value="0.0398937" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m"/>
   <value name="hip_range_deg" value="52.0727" status="SOURCED" note="joint range of Sellers' T. rex (species-data 3.4 'Muscle Length Data'); fibre length = moment arm x range (Sellers' excursion rule)"/>
   <value name="knee_range_deg" value="59.2931" status="SOURCED" note="joint range of Sellers' T. rex (species-data 3.4 'Muscle Length Data'); fibre length = moment arm x range (Sellers' excursion rule)"/>
   <value name="ankle_range_deg" value="86.9522" status="SOURCED" note="joint range of Sellers' T. rex (species-data 3.4 'Muscle Length Data'); fibre length = moment arm x range (Sellers' excursion rule)"/>
@@ -41,11 +38,8 @@
   <value name="extensor_mass_percent_ankle" value="5" status="SOURCED" note="method.md: extensor muscle mass 5% of body mass per joint"/>
   <value name="flexor_share" value="0.59" status="SOURCED" note="method.md: flexors 59% of the extensor's mass (human proportion); default reading, see docs/species-format.md"/>
   <value name="hip_extensor_tendon_per_fibre" value="0.992308" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
-  <value name="hip_flexor_tendon_per_fibre" value="0.626667" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
   <value name="knee_extensor_tendon_per_fibre" value="1.68868" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
-  <value name="knee_flexor_tendon_per_fibre" value="1.53846" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
   <value name="ankle_extensor_tendon_per_fibre" value="6.70909" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
-  <value name="ankle_flexor_tendon_per_fibre" value="2.5618" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
   <value name="knee_extensor_wrap_angle_deg" value="60" status="PLACEHOLDER" note="builder rule: wrap angle at mid-stance, chosen so the wrap stays engaged for 60 deg of extension and 120 deg of flexion"/>
   <value name="ankle_extensor_wrap_angle_deg" value="60" status="PLACEHOLDER" note="builder rule: wrap angle at mid-stance, chosen so the wrap stays engaged for 60 deg of extension and 120 deg of flexion"/>
   <value name="dt_s" value="0.0001" status="SOURCED" note="Sellers GaitSym models (species-data 3.1; physics-notes 5.2)"/>

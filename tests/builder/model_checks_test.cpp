@@ -109,12 +109,14 @@ TEST(ModelChecks, SupportLegMusclesAtRestLengthWithTargetMomentArms) {
       path::PathStatus status{};
       const double rest = mu.fibre_length_m + mu.tendon_length_m;
       EXPECT_NEAR(path_length(l.model, mu, 0, &status), rest, 1e-9 * rest) << name << " " << mu.name;
-      const bool wrapped_expected = mu.group == "knee_extensor" || mu.group == "ankle_extensor";
+      // Knee and ankle muscles wrap (the flexor is the extensor's copy).
+      const bool wrapped_expected = mu.group.rfind("hip", 0) != 0;
       EXPECT_EQ(status, wrapped_expected ? path::PathStatus::kWrapped : path::PathStatus::kStraight)
           << name << " " << mu.name;
       const double d = 1e-6;
       const double dl_dq = (path_length(l.model, mu, d) - path_length(l.model, mu, -d)) / (2 * d);
-      const double target = l.input.value(mu.group + "_moment_arm_per_leg_length") * h;
+      const std::string joint = mu.group.substr(0, mu.group.find('_'));
+      const double target = l.input.value(joint + "_extensor_moment_arm_per_leg_length") * h;
       EXPECT_NEAR(std::abs(dl_dq), target, 0.02 * target) << name << " " << mu.name;
       // Extension lowers the hip and ankle angles and raises the knee's: an
       // extensor lengthens when its joint flexes.
