@@ -16,8 +16,10 @@ double wrap_angle(double a) {
   return a;
 }
 
-LegAngles swing_of(const LegAngles& support, double hip_flexion, double knee_flexion) {
-  return {wrap_angle(support.hip_rad + hip_flexion), support.knee_rad - knee_flexion, support.ankle_rad};
+// Flexion raises the hip and ankle angles and lowers the knee's.
+LegAngles swing_of(const LegAngles& support, const SwingFlexion& flexion) {
+  return {wrap_angle(support.hip_rad + flexion.hip_rad), support.knee_rad - flexion.knee_rad,
+          support.ankle_rad + flexion.ankle_rad};
 }
 
 // Toe x minus whole-body centre-of-mass x, and the support leg's points.
@@ -49,8 +51,7 @@ LegPoints pose_leg(const PoseBody& body, const LegAngles& angles, const Vec2& hi
 }
 
 std::optional<MidStance> solve_mid_stance(const PoseBody& body, double knee_rad, double ankle_rad,
-                                          double swing_hip_flexion_rad,
-                                          double swing_knee_flexion_rad) {
+                                          const SwingFlexion& swing_flexion) {
   // Scan the thigh's world angle from well behind to well in front of the
   // vertical; the first crossing where the toe passes forward of the centre
   // of mass with the toe the support leg's lowest point is mid-stance.
@@ -62,7 +63,7 @@ std::optional<MidStance> solve_mid_stance(const PoseBody& body, double knee_rad,
   };
   auto f = [&](double thigh_world) {
     const LegAngles s = angles_at(thigh_world);
-    return balance(body, s, swing_of(s, swing_hip_flexion_rad, swing_knee_flexion_rad));
+    return balance(body, s, swing_of(s, swing_flexion));
   };
   for (int i = 0; i < n; ++i) {
     double lo = down - span + 2.0 * span * i / n;
@@ -75,7 +76,7 @@ std::optional<MidStance> solve_mid_stance(const PoseBody& body, double knee_rad,
     }
     MidStance out;
     out.support = angles_at(0.5 * (lo + hi));
-    out.swing = swing_of(out.support, swing_hip_flexion_rad, swing_knee_flexion_rad);
+    out.swing = swing_of(out.support, swing_flexion);
     const LegPoints a = pose_leg(body, out.support, Vec2::Zero());
     if (!(a.knee.y() > a.toe.y() && a.ankle.y() > a.toe.y() && a.hip.y() > a.toe.y())) continue;
     const LegPoints b = pose_leg(body, out.swing, Vec2::Zero());

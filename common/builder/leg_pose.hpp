@@ -3,8 +3,8 @@
 // (docs/species-format.md "Pose"): the support leg's knee and ankle angles
 // come from the input; its hip angle is chosen so that the contact point lies
 // vertically below the whole body's centre of mass (the definition of mid
-// stance); the swing leg takes the support leg's angles with extra hip and
-// knee flexion. World frame: x forward, y up; angles counter-clockwise.
+// stance); the swing leg takes the support leg's angles with extra flexion
+// at each joint (the builder's swing-pose rule chooses how much). World frame: x forward, y up; angles counter-clockwise.
 #include <array>
 #include <optional>
 
@@ -46,11 +46,17 @@ struct MidStance {
   double swing_clearance_m = 0;  // lowest swing-leg joint or toe above the support toe
 };
 
-// knee_rad < 0 (flexed), swing_knee_flexion_rad >= 0. Returns nothing if no
-// hip angle puts the toe below the centre of mass with the toe the lowest
-// point of the support leg.
+// Flexion of the swing leg's joints beyond the support angles, rad (each >= 0):
+// the hip and ankle angles rise, the knee angle falls.
+struct SwingFlexion {
+  double hip_rad = 0;
+  double knee_rad = 0;
+  double ankle_rad = 0;
+};
+
+// knee_rad < 0 (flexed). Returns nothing if no hip angle puts the toe below
+// the centre of mass with the toe the lowest point of the support leg.
 std::optional<MidStance> solve_mid_stance(const PoseBody& body, double knee_rad, double ankle_rad,
-                                          double swing_hip_flexion_rad,
-                                          double swing_knee_flexion_rad);
+                                          const SwingFlexion& swing_flexion);
 
 }  // namespace strider::builder

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -28,7 +29,7 @@ std::vector<std::string> make_known_names() {
       "trunk_length_per_leg_length", "trunk_com_fraction", "hip_position_fraction",
       "segment_density_kg_m3",
       "knee_included_angle_deg", "ankle_included_angle_deg",
-      "swing_hip_flexion_deg", "swing_knee_flexion_deg",
+      "swing_passive_torque_fraction",
       "joint_limit_deg",
       "extensor_mass_percent_hip", "extensor_mass_percent_knee", "extensor_mass_percent_ankle",
       "flexor_share",
@@ -223,8 +224,7 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
   // --- pose ---
   const double knee_incl = r.get("knee_included_angle_deg", 0, 180);
   const double ankle_incl = r.get("ankle_included_angle_deg", 0, 180);
-  const double swing_hip = r.get("swing_hip_flexion_deg", 0, 90, true, true) * kDeg;
-  const double swing_knee = r.get("swing_knee_flexion_deg", 0, 90, true, true) * kDeg;
+  const double swing_fraction = r.get("swing_passive_torque_fraction", 0, 1, false, true);
   const double limit = r.get("joint_limit_deg", 90, 180) * kDeg;
 
   // --- muscles ---
@@ -302,6 +302,20 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
   const auto trunk_cone = trunk_double_cone(trunk_mass, trunk_len, trunk_com, density);
   if (!trunk_cone) r.error("trunk_com_fraction", "outside the range two cones can have");
 
+  // --- swing pose: every joint flexed from the support angles until the
+  // stretched extensor's passive torque is swing_fraction of what the
+  // flexor holds at full activation (docs/species-format.md "Swing pose").
+  // Flexing by t stretches the extensor by r t (constant moment arm r), its
+  // tendon and parallel element in series (CE off): passive torque
+  // r^2 t Fe / (serial s_se + parallel s_pe); the flexor copy holds Ff r.
+  std::array<double, 3> swing_flexion{};
+  for (int j = 0; j < 3; ++j) {
+    const MuscleSpec& e = muscles[2 * j];
+    const MuscleSpec& f = muscles[2 * j + 1];
+    swing_flexion[j] = swing_fraction * (f.fmax_n / e.fmax_n) * (serial * e.tendon_m + parallel * e.fibre_m) /
+                       e.moment_arm_m;
+  }
+
   // --- mid-stance pose ---
   PoseBody body;
   body.trunk_angle_rad = trunk_angle;
@@ -312,13 +326,14 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
   body.mass_kg = seg_mass;
   const double knee_q = -(std::numbers::pi - knee_incl * kDeg);
   const double ankle_q = std::numbers::pi - ankle_incl * kDeg;
-  const auto stance = solve_mid_stance(body, knee_q, ankle_q, swing_hip, swing_knee);
+  const auto stance =
+      solve_mid_stance(body, knee_q, ankle_q, SwingFlexion{swing_flexion[0], swing_flexion[1], swing_flexion[2]});
   if (!stance) {
     r.error("knee_included_angle_deg", "no hip angle puts the toe below the centre of mass at mid-stance");
     return r.errors();
   }
   if (stance->swing_clearance_m < 0.05 * h) {
-    r.error("swing_knee_flexion_deg", "swing leg clears the ground by " + trig_text(stance->swing_clearance_m) +
+    r.error("swing_passive_torque_fraction", "swing leg clears the ground by " + trig_text(stance->swing_clearance_m) +
                                           " m, less than 5% of leg length");
   }
   // Joint limits: +-joint_limit_deg about the support leg's mid-stance angle,
@@ -452,7 +467,16 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
     const std::array<double, 3> q{a.hip_rad, a.knee_rad, a.ankle_rad};
     const std::array<E, 3> parent{"trunk", "thigh_" + side, "shank_" + side};
     const std::array<double, 3> anchor{hip_pos * trunk_len, seg_len[0], seg_len[1]};
-    x << "  <!-- " << side << (k == 0 ? " leg: support, mid-stance pose" : " leg: swing pose") << " -->\n";
+    if (k == 0) {
+      x << "  <!-- " << side << " leg: support, mid-stance pose -->\n";
+    } else {
+      char flexion[128];
+      std::snprintf(flexion, sizeof flexion, "hip %.2f, knee %.2f, ankle %.2f deg", swing_flexion[0] / kDeg,
+                    swing_flexion[1] / kDeg, swing_flexion[2] / kDeg);
+      x << "  <!-- " << side << " leg: swing pose = support angles + flexion " << flexion << ", where\n"
+        << "       each extensor's passive torque is " << X(swing_fraction)
+        << " of what its flexor holds at full activation -->\n";
+    }
     for (int j = 0; j < 3; ++j) {
       x << "  <joint name=\"" << kJoints[j] << "_" << side << "\" parent=\"" << parent[j] << "\" child=\""
         << kSegments[j] << "_" << side << "\" anchor_x_m=\"" << X(anchor[j]) << "\" anchor_y_m=\"0\" lo_rad=\""

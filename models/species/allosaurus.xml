@@ -57,6 +57,5 @@
   <value name="cycle_time_max_s_reference" value="0.8" status="SOURCED" note="method.md note on search difficulty: 0.4-0.8 s worked for a 71 kg biped"/>
   <value name="cycle_time_reference_leg_length_m" value="0.994" status="PLACEHOLDER" note="leg length of that 71 kg biped not given; taken as Table 1's 71 kg Homo (0.994 m); bounds scale as sqrt(h / h_ref) (dynamic similarity)"/>
   <value name="joint_limit_deg" value="170" status="PLACEHOLDER" note="method.md: joint limits extreme, the muscles limit motion; +-170 deg for every joint"/>
-  <value name="swing_hip_flexion_deg" value="30" status="PLACEHOLDER" note="builder rule: swing leg = support angles + 30 deg hip flexion"/>
-  <value name="swing_knee_flexion_deg" value="30" status="PLACEHOLDER" note="builder rule: swing leg = support angles + 30 deg knee flexion"/>
+  <value name="swing_passive_torque_fraction" value="0.5" status="PLACEHOLDER" note="builder rule: the swing hip and knee start flexed until the stretched extensor's passive torque is half what its flexor holds at full activation, leaving the flexor the other half to drive the swing (issue 7: the start state may not put more passive torque on a joint than its antagonist can hold)"/>
 </species>

@@ -5,7 +5,7 @@ target_link_libraries(test_builder PRIVATE strider_builder)
 target_compile_definitions(test_builder PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(TARGET strider_model AND TARGET strider_path)
-  strider_test(test_builder_models model_checks_test.cpp flexor_torque_test.cpp)
+  strider_test(test_builder_models model_checks_test.cpp flexor_torque_test.cpp start_torque_test.cpp)
   target_link_libraries(test_builder_models PRIVATE strider_builder strider_model strider_path strider_muscle)
   target_compile_definitions(test_builder_models PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

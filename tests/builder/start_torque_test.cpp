@@ -1,0 +1,57 @@
+// The start state of every committed model (issue 7): no joint of either leg
+// starts under a passive torque (all activations 0) larger than its
+// antagonist can hold at full activation, computed from the model's own
+// muscles through the path and muscle-tendon code (tests/builder/joint_torque.hpp).
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "common/model/model_loader.hpp"
+#include "tests/builder/joint_torque.hpp"
+#include "tests/builder/species_list.hpp"
+
+namespace strider::builder {
+namespace {
+
+using testing::joint_torque_n_m;
+using testing::find_muscle;
+using testing::kSpecies;
+using testing::moment_arm_m;
+using testing::source_path;
+using testing::tension_n;
+
+const char* const kJoints[3] = {"hip", "knee", "ankle"};
+
+CompiledModel load(const std::string& name) {
+  auto m = load_model_file(source_path("models/" + name + ".xml"));
+  if (!m.ok()) throw std::runtime_error(name + "\n" + to_string(m.errors()));
+  return m.value();
+}
+
+TEST(StartTorque, NoJointStartsUnderMorePassiveTorqueThanItsAntagonistHolds) {
+  std::printf("species        leg     joint  passive N m  antagonist N m  ratio\n");
+  for (const char* name : kSpecies) {
+    const CompiledModel m = load(name);
+    for (const Side side : {Side::kLeft, Side::kRight}) {
+      const bool support = side == m.start.support_side;
+      for (const char* joint : kJoints) {
+        const Muscle& ext = find_muscle(m, std::string(joint) + "_extensor", side);
+        const Muscle& flex = find_muscle(m, std::string(joint) + "_flexor", side);
+        const double passive = joint_torque_n_m(m, ext, 0) + joint_torque_n_m(m, flex, 0);
+        // The antagonist of a passive torque is the muscle pulling the other way.
+        const bool ext_opposes = joint_torque_n_m(m, ext, 1) * passive < 0;
+        const Muscle& antagonist = ext_opposes ? ext : flex;
+        const double active = std::abs(joint_torque_n_m(m, antagonist, 1) - joint_torque_n_m(m, antagonist, 0));
+        std::printf("%-14s %-7s %-6s %11.1f %15.1f %6.3f\n", name, support ? "support" : "swing", joint,
+                    std::abs(passive), active, std::abs(passive) / active);
+        EXPECT_LE(std::abs(passive), active) << name << (support ? " support " : " swing ") << joint;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace strider::builder
