@@ -4,7 +4,8 @@ add_library(strider_model
   element_reader.cpp
   model_loader.cpp
   model_structure.cpp
-  start_state.cpp)
+  start_state.cpp
+  joint_spin.cpp)
 target_link_libraries(strider_model PUBLIC strider_core Eigen3::Eigen PRIVATE pugixml::pugixml)
 
 # The fuzz target is declared here, not in tests/model, because fuzz builds
