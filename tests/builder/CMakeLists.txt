@@ -11,7 +11,7 @@ if(TARGET strider_model AND TARGET strider_path)
 endif()
 
 if(TARGET strider_sim AND TARGET strider_model AND TARGET strider_genome)
-  strider_test(test_builder_sim model_sim_test.cpp)
+  strider_test(test_builder_sim model_sim_test.cpp passive_range_test.cpp)
   target_link_libraries(test_builder_sim PRIVATE strider_sim strider_model strider_genome)
   target_compile_definitions(test_builder_sim PRIVATE STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
