@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Species input for strider build-model (docs/species-format.md). Every value carries
-     its provenance from ../shared/reference/species-data.md: SOURCED (source), DERIVED
+     its provenance: SOURCED (source), DERIVED
      (rule) or PLACEHOLDER (no source; replace when one is found). -->
 <species format_version="1" name="homo" taxon="Homo sapiens">
   <value name="body_mass_kg" value="71" status="SOURCED" note="Sellers &amp; Manning 2007 Table 1 (species-data.md 2.1)"/>
