@@ -4,7 +4,8 @@
 // come from the input; its hip angle is chosen so that the contact point lies
 // vertically below the whole body's centre of mass (the definition of mid
 // stance); the swing leg takes the support leg's angles with extra flexion
-// at each joint (the builder's swing-pose rule chooses how much). World frame: x forward, y up; angles counter-clockwise.
+// at each joint (the builder's swing-pose rule chooses how much). World
+// frame: x forward, y up; angles counter-clockwise.
 #include <array>
 #include <optional>
 

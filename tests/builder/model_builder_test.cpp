@@ -99,6 +99,34 @@ TEST(ModelBuilder, RejectsAWrapThatCannotBeThatShort) {
   EXPECT_NE(to_string(r.errors()).find("knee_extensor: rest length "), std::string::npos) << to_string(r.errors());
 }
 
+// Flexors have no inputs of their own and the swing pose has a rule, so the
+// old inputs are rejected rather than silently ignored.
+TEST(ModelBuilder, RejectsTheRemovedFlexorAndSwingInputs) {
+  SpeciesInput in = load("homo");
+  in.values.push_back({"knee_flexor_moment_arm_per_leg_length", 0.03, "DERIVED", "old", 98});
+  in.values.push_back({"swing_hip_flexion_deg", 30, "PLACEHOLDER", "old", 99});
+  const auto r = build_model(in, {"c", {}});
+  ASSERT_FALSE(r.ok());
+  const std::string all = to_string(r.errors());
+  EXPECT_NE(all.find("value 'knee_flexor_moment_arm_per_leg_length' attribute 'name': unknown value name"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("value 'swing_hip_flexion_deg' attribute 'name': unknown value name"), std::string::npos) << all;
+}
+
+TEST(ModelBuilder, EachFlexorHasTheFlexorShareOfItsExtensorsForce) {
+  for (const char* name : kSpecies) {
+    const SpeciesInput in = load(name);
+    const auto built = build_model(in, {"c", {}});
+    ASSERT_TRUE(built.ok()) << name;
+    const double share = in.value("flexor_share");
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_NEAR(built->summary.fmax_n[3 + j], share * built->summary.fmax_n[j], 1e-12 * built->summary.fmax_n[j])
+          << name << " joint " << j;
+    }
+  }
+}
+
 TEST(ModelBuilder, IsDeterministic) {
   const SpeciesInput in = load("velociraptor");
   EXPECT_EQ(build_model(in, {"c", {}})->xml_text, build_model(in, {"c", {}})->xml_text);

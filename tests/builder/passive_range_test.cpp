@@ -50,7 +50,8 @@ double wrap(double a) { return std::remainder(a, 2 * std::numbers::pi); }
 Vec2 toe_position_m(const CompiledModel& m, Side side) {
   for (const Contact& c : m.contacts) {
     const Segment& foot = m.segment(c.segment);
-    if (foot.side == side) return foot.initial_com_m + Eigen::Rotation2Dd(foot.initial_angle_rad) * (c.point_m - foot.com_m);
+    if (foot.side != side) continue;
+    return foot.initial_com_m + Eigen::Rotation2Dd(foot.initial_angle_rad) * (c.point_m - foot.com_m);
   }
   throw std::runtime_error(m.name + ": no contact on a leg");
 }
@@ -117,8 +118,8 @@ TEST_P(PassiveRange, HardSwingsWithMusclesOffStayClearOfTheStopsAndTheKneeBarely
       all.hi_rad = std::max(all.hi_rad, range[j].hi_rad);
       lo = jt.lo_rad;
       hi = jt.hi_rad;
-      EXPECT_GT(range[j].lo_rad, jt.lo_rad + kStopMarginDeg * kDeg) << name << " " << jt.name << " reached its low stop";
-      EXPECT_LT(range[j].hi_rad, jt.hi_rad - kStopMarginDeg * kDeg) << name << " " << jt.name << " reached its high stop";
+      EXPECT_GT(range[j].lo_rad, jt.lo_rad + kStopMarginDeg * kDeg) << name << " " << jt.name << " near its low stop";
+      EXPECT_LT(range[j].hi_rad, jt.hi_rad - kStopMarginDeg * kDeg) << name << " " << jt.name << " near its high stop";
     }
     if (std::string(joint) == "knee") knee_max = all.hi_rad;
     char cell[96];

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/builder/species_input.hpp"
 #include "common/model/model_loader.hpp"
 #include "tests/builder/joint_torque.hpp"
 #include "tests/builder/species_list.hpp"
@@ -35,6 +36,8 @@ TEST(StartTorque, NoJointStartsUnderMorePassiveTorqueThanItsAntagonistHolds) {
   std::printf("species        leg     joint  passive N m  antagonist N m  ratio\n");
   for (const char* name : kSpecies) {
     const CompiledModel m = load(name);
+    const auto input = load_species_file(source_path(std::string("models/species/") + name + ".xml"));
+    ASSERT_TRUE(input.ok()) << to_string(input.errors());
     for (const Side side : {Side::kLeft, Side::kRight}) {
       const bool support = side == m.start.support_side;
       for (const char* joint : kJoints) {
@@ -48,6 +51,11 @@ TEST(StartTorque, NoJointStartsUnderMorePassiveTorqueThanItsAntagonistHolds) {
         std::printf("%-14s %-7s %-6s %11.1f %15.1f %6.3f\n", name, support ? "support" : "swing", joint,
                     std::abs(passive), active, std::abs(passive) / active);
         EXPECT_LE(std::abs(passive), active) << name << (support ? " support " : " swing ") << joint;
+        // The swing-pose rule itself (docs/species-format.md "Swing pose"),
+        // which takes the moment arm as constant: within 5% of the fraction.
+        const double fraction = support ? 0 : input->value("swing_passive_torque_fraction");
+        EXPECT_NEAR(std::abs(passive) / active, fraction, 0.05 * fraction + 1e-9)
+            << name << (support ? " support " : " swing ") << joint;
       }
     }
   }

@@ -29,7 +29,8 @@ JointIndex joint_of(const CompiledModel& m, const std::string& name) {
 // A point's velocity on a segment: v_com + omega z x (p - com).
 Vec2 point_velocity(const Segment& s, const Vec2& world_p) {
   const Vec2 r = world_p - s.initial_com_m;
-  return s.initial_velocity_m_s + Vec2(-s.initial_angular_velocity_rad_s * r.y(), s.initial_angular_velocity_rad_s * r.x());
+  const double w = s.initial_angular_velocity_rad_s;
+  return s.initial_velocity_m_s + Vec2(-w * r.y(), w * r.x());
 }
 
 TEST(JointSpin, TurnsTheDistalSegmentsRigidlyAboutTheJointOnly) {
