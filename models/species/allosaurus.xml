@@ -40,8 +40,8 @@
   <value name="hip_extensor_tendon_per_fibre" value="0.992308" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
   <value name="knee_extensor_tendon_per_fibre" value="1.68868" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
   <value name="ankle_extensor_tendon_per_fibre" value="6.70909" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
-  <value name="knee_extensor_wrap_angle_deg" value="60" status="PLACEHOLDER" note="builder rule: wrap angle at mid-stance, chosen so the wrap stays engaged for 60 deg of extension and 120 deg of flexion"/>
-  <value name="ankle_extensor_wrap_angle_deg" value="60" status="PLACEHOLDER" note="builder rule: wrap angle at mid-stance, chosen so the wrap stays engaged for 60 deg of extension and 120 deg of flexion"/>
+  <value name="knee_extensor_wrap_angle_deg" value="60" status="PLACEHOLDER" note="builder rule: wrap angle at mid-stance, chosen so the wrap stays engaged for 60 deg of extension and 120 deg of flexion; the flexor copy wraps the other side with the same angle, engaged for 60 deg of flexion and 120 deg of extension"/>
+  <value name="ankle_extensor_wrap_angle_deg" value="60" status="PLACEHOLDER" note="builder rule: wrap angle at mid-stance, chosen so the wrap stays engaged for 60 deg of extension and 120 deg of flexion; the flexor copy wraps the other side with the same angle, engaged for 60 deg of flexion and 120 deg of extension"/>
   <value name="dt_s" value="0.0001" status="SOURCED" note="Sellers GaitSym models (species-data 3.1; physics-notes 5.2)"/>
   <value name="erp" value="0.2" status="SOURCED" note="physics-notes 5.2 (Sellers templates)"/>
   <value name="cfm" value="1e-10" status="SOURCED" note="physics-notes 5.2 (Sellers templates)"/>
