@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -28,7 +29,7 @@ std::vector<std::string> make_known_names() {
       "trunk_length_per_leg_length", "trunk_com_fraction", "hip_position_fraction",
       "segment_density_kg_m3",
       "knee_included_angle_deg", "ankle_included_angle_deg",
-      "swing_hip_flexion_deg", "swing_knee_flexion_deg",
+      "swing_passive_torque_fraction",
       "joint_limit_deg",
       "extensor_mass_percent_hip", "extensor_mass_percent_knee", "extensor_mass_percent_ankle",
       "flexor_share",
@@ -42,13 +43,13 @@ std::vector<std::string> make_known_names() {
       "froude",
       "cycle_time_min_s_reference", "cycle_time_max_s_reference",
       "cycle_time_reference_leg_length_m"};
+  // Flexors have no inputs of their own: each is a copy of its joint's
+  // extensor (method.md: "the same properties", 59% of the mass).
   for (const char* j : kJoints) {
-    for (const char* kind : {"extensor", "flexor"}) {
-      const std::string m = std::string(j) + "_" + kind;
-      n.push_back(m + "_moment_arm_per_leg_length");
-      n.push_back(m + "_fibre_length_per_leg_length");
-      n.push_back(m + "_tendon_per_fibre");
-    }
+    const std::string m = std::string(j) + "_extensor";
+    n.push_back(m + "_moment_arm_per_leg_length");
+    n.push_back(m + "_fibre_length_per_leg_length");
+    n.push_back(m + "_tendon_per_fibre");
   }
   return n;
 }
@@ -223,8 +224,7 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
   // --- pose ---
   const double knee_incl = r.get("knee_included_angle_deg", 0, 180);
   const double ankle_incl = r.get("ankle_included_angle_deg", 0, 180);
-  const double swing_hip = r.get("swing_hip_flexion_deg", 0, 90, true, true) * kDeg;
-  const double swing_knee = r.get("swing_knee_flexion_deg", 0, 90, true, true) * kDeg;
+  const double swing_fraction = r.get("swing_passive_torque_fraction", 0, 1, false, true);
   const double limit = r.get("joint_limit_deg", 90, 180) * kDeg;
 
   // --- muscles ---
@@ -240,31 +240,39 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
 
   std::vector<MuscleSpec> muscles;
   for (int j = 0; j < 3; ++j) {
-    const double ext_mass = mass * r.get(std::string("extensor_mass_percent_") + kJoints[j], 0, 100) / 100.0;
-    for (const bool ext : {true, false}) {
-      MuscleSpec m;
-      m.joint = j;
-      m.extensor = ext;
-      m.group = std::string(kJoints[j]) + (ext ? "_extensor" : "_flexor");
-      // Extension: hip and ankle joint angle decreases, knee increases.
-      const int ext_sign = (j == 1) ? -1 : +1;
-      m.required_sign = ext ? ext_sign : -ext_sign;
-      m.wrapped = ext && j > 0;
-      m.mass_kg = ext ? ext_mass : ext_mass * flexor_share;
-      m.moment_arm_m = r.get(m.group + "_moment_arm_per_leg_length", 0, 1) * h;
-      if (r.has(m.group + "_fibre_length_per_leg_length")) {
-        m.fibre_m = r.get(m.group + "_fibre_length_per_leg_length", 0, 1) * h;
-      } else {
-        // Sellers' rule: fibre length = MTU excursion over the joint range,
-        // which with a constant moment arm is moment arm x range.
-        m.fibre_m = m.moment_arm_m * r.get(std::string(kJoints[j]) + "_range_deg", 0, 360) * kDeg;
-      }
-      m.tendon_m = m.fibre_m * r.get(m.group + "_tendon_per_fibre", 0, 100);
-      if (m.wrapped) m.wrap_angle_rad = r.get(m.group + "_wrap_angle_deg", 0, 180) * kDeg;
-      m.pcsa_m2 = m.mass_kg / muscle_density / m.fibre_m;
-      m.fmax_n = stress * m.pcsa_m2;
-      muscles.push_back(m);
+    MuscleSpec ext;
+    ext.joint = j;
+    ext.extensor = true;
+    ext.group = std::string(kJoints[j]) + "_extensor";
+    // Extension: hip and ankle joint angle decreases, knee increases.
+    ext.required_sign = (j == 1) ? -1 : +1;
+    ext.wrapped = j > 0;
+    ext.mass_kg = mass * r.get(std::string("extensor_mass_percent_") + kJoints[j], 0, 100) / 100.0;
+    ext.moment_arm_m = r.get(ext.group + "_moment_arm_per_leg_length", 0, 1) * h;
+    if (r.has(ext.group + "_fibre_length_per_leg_length")) {
+      ext.fibre_m = r.get(ext.group + "_fibre_length_per_leg_length", 0, 1) * h;
+    } else {
+      // Sellers' rule: fibre length = MTU excursion over the joint range,
+      // which with a constant moment arm is moment arm x range.
+      ext.fibre_m = ext.moment_arm_m * r.get(std::string(kJoints[j]) + "_range_deg", 0, 360) * kDeg;
     }
+    ext.tendon_m = ext.fibre_m * r.get(ext.group + "_tendon_per_fibre", 0, 100);
+    if (ext.wrapped) ext.wrap_angle_rad = r.get(ext.group + "_wrap_angle_deg", 0, 180) * kDeg;
+    ext.pcsa_m2 = ext.mass_kg / muscle_density / ext.fibre_m;
+    ext.fmax_n = stress * ext.pcsa_m2;
+    // The flexor is the extensor's copy (fibre, tendon, moment arm, wrap
+    // angle) on the flexion side with flexor_share of its mass. At the knee
+    // and ankle it wraps too, so its moment arm cannot shrink or reverse as
+    // the joint extends: it is the muscle that stops hyperextension.
+    MuscleSpec flex = ext;
+    flex.extensor = false;
+    flex.group = std::string(kJoints[j]) + "_flexor";
+    flex.required_sign = -ext.required_sign;
+    flex.mass_kg = ext.mass_kg * flexor_share;
+    flex.pcsa_m2 = flex.mass_kg / muscle_density / flex.fibre_m;
+    flex.fmax_n = stress * flex.pcsa_m2;
+    muscles.push_back(ext);
+    muscles.push_back(flex);
   }
 
   // --- world, fall, genome, start ---
@@ -294,6 +302,20 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
   const auto trunk_cone = trunk_double_cone(trunk_mass, trunk_len, trunk_com, density);
   if (!trunk_cone) r.error("trunk_com_fraction", "outside the range two cones can have");
 
+  // --- swing pose: every joint flexed from the support angles until the
+  // stretched extensor's passive torque is swing_fraction of what the
+  // flexor holds at full activation (docs/species-format.md "Swing pose").
+  // Flexing by t stretches the extensor by r t (constant moment arm r), its
+  // tendon and parallel element in series (CE off): passive torque
+  // r^2 t Fe / (serial s_se + parallel s_pe); the flexor copy holds Ff r.
+  std::array<double, 3> swing_flexion{};
+  for (int j = 0; j < 3; ++j) {
+    const MuscleSpec& e = muscles[2 * j];
+    const MuscleSpec& f = muscles[2 * j + 1];
+    swing_flexion[j] = swing_fraction * (f.fmax_n / e.fmax_n) * (serial * e.tendon_m + parallel * e.fibre_m) /
+                       e.moment_arm_m;
+  }
+
   // --- mid-stance pose ---
   PoseBody body;
   body.trunk_angle_rad = trunk_angle;
@@ -304,13 +326,14 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
   body.mass_kg = seg_mass;
   const double knee_q = -(std::numbers::pi - knee_incl * kDeg);
   const double ankle_q = std::numbers::pi - ankle_incl * kDeg;
-  const auto stance = solve_mid_stance(body, knee_q, ankle_q, swing_hip, swing_knee);
+  const auto stance =
+      solve_mid_stance(body, knee_q, ankle_q, SwingFlexion{swing_flexion[0], swing_flexion[1], swing_flexion[2]});
   if (!stance) {
     r.error("knee_included_angle_deg", "no hip angle puts the toe below the centre of mass at mid-stance");
     return r.errors();
   }
   if (stance->swing_clearance_m < 0.05 * h) {
-    r.error("swing_knee_flexion_deg", "swing leg clears the ground by " + trig_text(stance->swing_clearance_m) +
+    r.error("swing_passive_torque_fraction", "swing leg clears the ground by " + trig_text(stance->swing_clearance_m) +
                                           " m, less than 5% of leg length");
   }
   // Joint limits: +-joint_limit_deg about the support leg's mid-stance angle,
@@ -360,7 +383,7 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
                                                   m.required_sign, parent_share[m.joint])
                                   : place_straight(pose, rest, m.moment_arm_m, m.required_sign);
     if (!placed) {
-      r.error(m.group + "_tendon_per_fibre",
+      r.error(std::string(kJoints[m.joint]) + "_extensor_tendon_per_fibre",
               m.group + ": rest length " + exact_text(rest) + " m is too short for its wrap (moment arm x wrap angle)");
       continue;
     }
@@ -444,7 +467,16 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
     const std::array<double, 3> q{a.hip_rad, a.knee_rad, a.ankle_rad};
     const std::array<E, 3> parent{"trunk", "thigh_" + side, "shank_" + side};
     const std::array<double, 3> anchor{hip_pos * trunk_len, seg_len[0], seg_len[1]};
-    x << "  <!-- " << side << (k == 0 ? " leg: support, mid-stance pose" : " leg: swing pose") << " -->\n";
+    if (k == 0) {
+      x << "  <!-- " << side << " leg: support, mid-stance pose -->\n";
+    } else {
+      char flexion[128];
+      std::snprintf(flexion, sizeof flexion, "hip %.2f, knee %.2f, ankle %.2f deg", swing_flexion[0] / kDeg,
+                    swing_flexion[1] / kDeg, swing_flexion[2] / kDeg);
+      x << "  <!-- " << side << " leg: swing pose = support angles + flexion " << flexion << ", where\n"
+        << "       each extensor's passive torque is " << X(swing_fraction)
+        << " of what its flexor holds at full activation -->\n";
+    }
     for (int j = 0; j < 3; ++j) {
       x << "  <joint name=\"" << kJoints[j] << "_" << side << "\" parent=\"" << parent[j] << "\" child=\""
         << kSegments[j] << "_" << side << "\" anchor_x_m=\"" << X(anchor[j]) << "\" anchor_y_m=\"0\" lo_rad=\""

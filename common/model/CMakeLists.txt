@@ -5,7 +5,8 @@ add_library(strider_model
   model_loader.cpp
   model_structure.cpp
   model_variant.cpp
-  start_state.cpp)
+  start_state.cpp
+  joint_spin.cpp)
 target_link_libraries(strider_model PUBLIC strider_core Eigen3::Eigen PRIVATE pugixml::pugixml)
 
 # The fuzz target is declared here, not in tests/model, because fuzz builds

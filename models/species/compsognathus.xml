@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Species input for strider build-model (docs/species-format.md). Every value carries
-     its provenance from ../shared/reference/species-data.md: SOURCED (source), DERIVED
+     its provenance: SOURCED (source), DERIVED
      (rule) or PLACEHOLDER (no source; replace when one is found). -->
 <species format_version="1" name="compsognathus" taxon="Compsognathus longipes">
   <value name="body_mass_kg" value="3" status="SOURCED" note="Sellers &amp; Manning 2007 Table 1 (species-data.md 2.1)"/>
@@ -21,11 +21,8 @@
   <value name="knee_included_angle_deg" value="89.988" status="PLACEHOLDER" note="Main &amp; Biewener 2007 emu regression 88.9 + 0.04 x 27.2 kg (species-data 4.4); emu value used for theropods (species-data 5.5)"/>
   <value name="ankle_included_angle_deg" value="128.832" status="PLACEHOLDER" note="Main &amp; Biewener 2007 emu regression 127.2 + 0.06 x 27.2 kg (species-data 4.4); emu value used for theropods (species-data 5.5)"/>
   <value name="hip_extensor_moment_arm_per_leg_length" value="0.0872652" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m; scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
-  <value name="hip_flexor_moment_arm_per_leg_length" value="0.0675009" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m; scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
   <value name="knee_extensor_moment_arm_per_leg_length" value="0.0514058" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m; scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
-  <value name="knee_flexor_moment_arm_per_leg_length" value="0.0731832" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m; scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
   <value name="ankle_extensor_moment_arm_per_leg_length" value="0.0343178" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m; scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
-  <value name="ankle_flexor_moment_arm_per_leg_length" value="0.0398937" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m; scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
   <value name="hip_range_deg" value="52.0727" status="DERIVED" note="joint range of Sellers' T. rex (species-data 3.4 'Muscle Length Data'); fibre length = moment arm x range (Sellers' excursion rule); scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
   <value name="knee_range_deg" value="59.2931" status="DERIVED" note="joint range of Sellers' T. rex (species-data 3.4 'Muscle Length Data'); fibre length = moment arm x range (Sellers' excursion rule); scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
   <value name="ankle_range_deg" value="86.9522" status="DERIVED" note="joint range of Sellers' T. rex (species-data 3.4 'Muscle Length Data'); fibre length = moment arm x range (Sellers' excursion rule); scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
@@ -41,13 +38,10 @@
   <value name="extensor_mass_percent_ankle" value="5" status="SOURCED" note="method.md: extensor muscle mass 5% of body mass per joint"/>
   <value name="flexor_share" value="0.59" status="SOURCED" note="method.md: flexors 59% of the extensor's mass (human proportion); default reading, see docs/species-format.md"/>
   <value name="hip_extensor_tendon_per_fibre" value="0.992308" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
-  <value name="hip_flexor_tendon_per_fibre" value="0.626667" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
   <value name="knee_extensor_tendon_per_fibre" value="1.68868" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
-  <value name="knee_flexor_tendon_per_fibre" value="1.53846" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
   <value name="ankle_extensor_tendon_per_fibre" value="6.70909" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
-  <value name="ankle_flexor_tendon_per_fibre" value="2.5618" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
-  <value name="knee_extensor_wrap_angle_deg" value="60" status="PLACEHOLDER" note="builder rule: wrap angle at mid-stance, chosen so the wrap stays engaged for 60 deg of extension and 120 deg of flexion"/>
-  <value name="ankle_extensor_wrap_angle_deg" value="60" status="PLACEHOLDER" note="builder rule: wrap angle at mid-stance, chosen so the wrap stays engaged for 60 deg of extension and 120 deg of flexion"/>
+  <value name="knee_extensor_wrap_angle_deg" value="60" status="PLACEHOLDER" note="builder rule: wrap angle at mid-stance, chosen so the wrap stays engaged for 60 deg of extension and 120 deg of flexion; the flexor copy wraps the other side with the same angle, engaged for 60 deg of flexion and 120 deg of extension"/>
+  <value name="ankle_extensor_wrap_angle_deg" value="60" status="PLACEHOLDER" note="builder rule: wrap angle at mid-stance, chosen so the wrap stays engaged for 60 deg of extension and 120 deg of flexion; the flexor copy wraps the other side with the same angle, engaged for 60 deg of flexion and 120 deg of extension"/>
   <value name="dt_s" value="0.0001" status="SOURCED" note="Sellers GaitSym models (species-data 3.1; physics-notes 5.2)"/>
   <value name="erp" value="0.2" status="SOURCED" note="physics-notes 5.2 (Sellers templates)"/>
   <value name="cfm" value="1e-10" status="SOURCED" note="physics-notes 5.2 (Sellers templates)"/>
@@ -63,6 +57,5 @@
   <value name="cycle_time_max_s_reference" value="0.8" status="SOURCED" note="method.md note on search difficulty: 0.4-0.8 s worked for a 71 kg biped"/>
   <value name="cycle_time_reference_leg_length_m" value="0.994" status="PLACEHOLDER" note="leg length of that 71 kg biped not given; taken as Table 1's 71 kg Homo (0.994 m); bounds scale as sqrt(h / h_ref) (dynamic similarity)"/>
   <value name="joint_limit_deg" value="170" status="PLACEHOLDER" note="method.md: joint limits extreme, the muscles limit motion; +-170 deg for every joint"/>
-  <value name="swing_hip_flexion_deg" value="30" status="PLACEHOLDER" note="builder rule: swing leg = support angles + 30 deg hip flexion"/>
-  <value name="swing_knee_flexion_deg" value="30" status="PLACEHOLDER" note="builder rule: swing leg = support angles + 30 deg knee flexion"/>
+  <value name="swing_passive_torque_fraction" value="0.5" status="PLACEHOLDER" note="builder rule: the swing hip and knee start flexed until the stretched extensor's passive torque is half what its flexor holds at full activation, leaving the flexor the other half to drive the swing (issue 7: the start state may not put more passive torque on a joint than its antagonist can hold)"/>
 </species>
