@@ -7,6 +7,7 @@
 // order, missing keys take the defaults below (so parameters stored by an
 // older build still parse). Doubles are written in the shortest form that
 // reads back to the same bits.
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -20,6 +21,8 @@ enum class BoundaryMode { reflect, clamp };
 
 std::string_view to_string(CrossoverKind kind);
 std::string_view to_string(BoundaryMode mode);
+// Parses "reflect" / "clamp" into field (a params-text setter; CMA-ES too).
+std::function<bool(std::string_view)> boundary_param(BoundaryMode& field);
 
 struct GaParams {
   int population_size = 1000;   // individuals per generation, >= 2
