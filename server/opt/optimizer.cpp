@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "server/opt/cmaes.hpp"
 #include "server/opt/genetic_algorithm.hpp"
 
 namespace strider::opt {
@@ -17,6 +18,11 @@ Result<std::unique_ptr<Optimizer>> Optimizer::restore(std::span<const std::uint8
     Result<GeneticAlgorithm> ga = GeneticAlgorithm::restore(bytes);
     if (!ga) return ga.errors();
     return std::unique_ptr<Optimizer>(std::make_unique<GeneticAlgorithm>(std::move(ga).value()));
+  }
+  if (tag == "cmaes") {
+    Result<Cmaes> es = Cmaes::restore(bytes);
+    if (!es) return es.errors();
+    return std::unique_ptr<Optimizer>(std::make_unique<Cmaes>(std::move(es).value()));
   }
   return Result<std::unique_ptr<Optimizer>>::failure(
       Diagnostic{"optimiser state", 0, "", "", "unknown optimiser type '" + tag + "'"});
