@@ -73,7 +73,8 @@ Result<int> StoreReader::schema_version() { return store::schema_version(db_); }
 
 Result<RunInfo> StoreReader::run_info(std::int64_t run) {
   ReadTransaction tx(db_);
-  auto st = db_.cached("SELECT name, model_hash, objective, state, seed, ga_params, parent_run FROM runs WHERE id = ?");
+  auto st = db_.cached(
+      "SELECT name, model_hash, objective, state, seed, ga_params, parent_run, optimiser_kind FROM runs WHERE id = ?");
   if (!st.ok()) return st.errors();
   auto row = st.value()->bind(1, run).step();
   if (!row.ok()) return row.errors();
@@ -87,6 +88,7 @@ Result<RunInfo> StoreReader::run_info(std::int64_t run) {
   info.seed = static_cast<std::uint64_t>(r.column_int64(4));
   info.ga_params = r.column_text(5);
   info.parent_run = optional_int(r, 6);
+  info.optimiser_kind = r.column_text(7);
   r.reset();
   return info;
 }

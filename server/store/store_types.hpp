@@ -21,7 +21,12 @@ struct RunInfo {
   std::optional<std::string> objective;
   RunState state = RunState::running;
   std::uint64_t seed = 0;
-  std::string ga_params;  // GaParams::to_text()
+  // The optimiser's parameters in their text form (GaParams or CmaesParams
+  // to_text(), as optimiser_kind says); the column keeps its first name.
+  std::string ga_params;
+  // "ga" or "cmaes": filled by StoreReader::run_info(); create_run stores
+  // the kind() of the optimiser it is given and ignores this field.
+  std::string optimiser_kind;
   std::optional<std::int64_t> parent_run;
 };
 

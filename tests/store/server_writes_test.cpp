@@ -148,6 +148,7 @@ TEST(StoreServerWrites, RunInfoModelXmlAndBestVerified) {
   EXPECT_FALSE(info.model_hash.has_value());
   EXPECT_EQ(info.seed, 4u);
   EXPECT_EQ(info.ga_params, params().to_text());
+  EXPECT_EQ(info.optimiser_kind, "ga");
   EXPECT_EQ(reader->run_info(999).errors()[0].str(), "database: run 999: not found");
   ASSERT_EQ(f.store->put_model("abc", "Compsognathus", "<model/>").get().value(), 1);
   EXPECT_EQ(reader->model_xml("abc").value(), std::optional<std::string>("<model/>"));
