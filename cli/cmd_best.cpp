@@ -21,7 +21,7 @@ constexpr const char* kUsage =
     "  with fitness and the gait metrics its client reported; species without a verified\n"
     "  genome show their best unverified one (verified: no)\n"
     "  --species NAME  only this species (case-insensitive; model name, objective name or hash)\n"
-    "  --json          a list of objects: species, run, fitness, speed_m_s, verified, genome, ...\n";
+    "  --json          a list of objects: species, run, optimiser, fitness, speed_m_s, verified, genome, ...\n";
 
 int fail(const std::string& message, int status = 2) {
   std::fprintf(stderr, "strider best: %s\n", message.c_str());
@@ -56,7 +56,9 @@ int run(const std::vector<std::string>& args) {
   std::vector<std::string> order;
   std::map<std::string, std::string> names;
   std::map<std::string, std::vector<std::int64_t>> runs_of;
+  std::map<std::int64_t, std::string> optimiser_of;  // run -> optimiser kind
   for (const service::RunRow& r : runs.value()) {
+    optimiser_of[r.id] = r.optimiser_kind;
     if (!names.count(r.species_key)) order.push_back(r.species_key);
     names[r.species_key] = r.species;
     runs_of[r.species_key].push_back(r.id);
@@ -117,6 +119,7 @@ int run(const std::vector<std::string>& args) {
       j.string("species", e.species);
       j.string("species_key", e.species_key);
       j.integer("run", e.best.run);
+      j.string("optimiser", optimiser_of[e.best.run]);
       j.integer("generation", e.best.generation);
       j.integer("index", e.best.index);
       j.number("fitness", e.best.fitness);
@@ -138,9 +141,9 @@ int run(const std::vector<std::string>& args) {
     if (entries.empty()) out = "no evaluated genome yet\n";
     for (const Entry& e : entries) {
       const store::EvaluationMetrics& m = e.best.metrics;
-      out += e.species + ": fitness " + service::fmt(e.best.fitness) + " (run " + std::to_string(e.best.run) +
-             ", generation " + std::to_string(e.best.generation) + ", individual " + std::to_string(e.best.index) +
-             ", " + (e.verified ? "verified" : "NOT verified") + ")\n";
+      out += e.species + ": fitness " + service::fmt(e.best.fitness) + " (run " + std::to_string(e.best.run) + ", " +
+             optimiser_of[e.best.run] + ", generation " + std::to_string(e.best.generation) + ", individual " +
+             std::to_string(e.best.index) + ", " + (e.verified ? "verified" : "NOT verified") + ")\n";
       out += "  speed " + service::fmt(m.speed_m_s, 4) + " m/s, cycle time " + service::fmt(m.cycle_time_s, 4) +
              " s, stride " + service::fmt(m.stride_length_m, 4) + " m, fell " +
              (m.fell ? (*m.fell ? "yes at " + service::fmt(m.fall_time_s, 4) + " s" : std::string("no")) : "-") +

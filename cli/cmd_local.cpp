@@ -27,7 +27,9 @@
 #include "common/objective/synthetic_objective.hpp"
 #include "common/sim/evaluation.hpp"
 #include "common/sim/ode_runtime.hpp"
-#include "server/opt/genetic_algorithm.hpp"
+#include "server/opt/cmaes_params.hpp"
+#include "server/opt/ga_params.hpp"
+#include "server/opt/optimizer_factory.hpp"
 
 namespace strider::cli {
 namespace {
@@ -36,7 +38,8 @@ constexpr const char* kDefaultBudget = "population=100,generations=100,minutes=5
 
 constexpr const char* kUsage =
     "usage: strider local (--species NAME | --model FILE | --objective NAME) [--clients N] [--threads T]\n"
-    "                     [--budget SPEC] [--seed S] [--db FILE [--resume]] [-o GENOME_FILE]\n"
+    "                     [--budget SPEC] [--seed S] [--optimiser ga|cmaes] [--db FILE [--resume]]\n"
+    "                     [-o GENOME_FILE]\n"
     "  runs strider-server on 127.0.0.1 and N strider-client processes here, optimises one run,\n"
     "  and prints the best gait (re-simulated here) and the path of its exported genome file\n"
     "  --species NAME  models/NAME.xml (source tree, installed share/strider/models, ./models)\n"
@@ -49,6 +52,8 @@ constexpr const char* kUsage =
     "                  (default population=100,generations=100,minutes=5; with a --budget,\n"
     "                  population 100 and generations 30, or 1000 if minutes or evaluations given)\n"
     "  --seed S        run seed (default 1)\n"
+    "  --optimiser K   ga (default) or cmaes; with cmaes, population=P is the first generation's\n"
+    "                  (default 4 + floor(3 ln genes)), doubled at each IPOP restart\n"
     "  --db FILE       keep the database (default: a temporary one, deleted at the end)\n"
     "  --resume        continue the newest unfinished run of this species in --db FILE\n"
     "  -o FILE         exported genome (default: a file in the temporary directory)\n"
@@ -69,6 +74,7 @@ int fail_diagnostics(const Diagnostics& errors) {
 
 struct Budget {
   int population = 100;
+  bool gave_population = false;  // CMA-ES uses its own default otherwise
   int generations = 30;
   std::optional<double> minutes;
   std::optional<long long> evaluations;
@@ -97,6 +103,7 @@ Result<Budget> parse_budget(const std::string& spec, bool defaulted) {
       if (key == "population") {
         if (v < 2 || v > 1e7) return bad("population must be in [2, 10000000]");
         b.population = static_cast<int>(v);
+        b.gave_population = true;
       } else if (key == "generations") {
         if (v > 1e8) return bad("generations must be at most 100000000");
         b.generations = static_cast<int>(v);
@@ -203,7 +210,8 @@ struct Target {
 };
 
 Result<std::int64_t> create_or_resume_run(const std::string& db, const Target& t, const Budget& budget,
-                                          std::uint64_t seed, bool resume, std::string* note) {
+                                          const std::string& kind, std::uint64_t seed, bool resume,
+                                          std::string* note) {
   if (resume) {
     auto reader = service::open_reader(db);
     if (!reader.ok()) return reader.errors();
@@ -225,16 +233,25 @@ Result<std::int64_t> create_or_resume_run(const std::string& db, const Target& t
       if (auto r = service::wait(store.value()->set_run_state(pick->id, store::RunState::running)); !r.ok())
         return r.errors();
     }
-    *note = "resuming run " + std::to_string(pick->id) + " (population " +
-            std::to_string(pick->params.population_size) + ", generations " +
-            std::to_string(pick->params.max_generations) + ")";
+    *note = "resuming run " + std::to_string(pick->id) + " (" + pick->optimiser_kind + ", population " +
+            (pick->population_size > 0 ? std::to_string(pick->population_size) : std::string("default")) +
+            ", generations " + std::to_string(pick->max_generations) + ")";
     return pick->id;
   }
-  opt::GaParams params;
-  params.population_size = budget.population;
-  params.max_generations = budget.generations;
-  auto ga = opt::GeneticAlgorithm::create(params, t.bounds, seed);
-  if (!ga.ok()) return ga.errors();
+  std::string params_text;
+  if (kind == "cmaes") {
+    opt::CmaesParams params;
+    if (budget.gave_population) params.population_size = budget.population;
+    params.max_generations = budget.generations;
+    params_text = params.to_text();
+  } else {
+    opt::GaParams params;
+    params.population_size = budget.population;
+    params.max_generations = budget.generations;
+    params_text = params.to_text();
+  }
+  auto optimiser = opt::create_optimizer(kind, params_text, t.bounds, seed);
+  if (!optimiser.ok()) return optimiser.errors();
   auto store = service::open_store(db);
   if (!store.ok()) return store.errors();
   if (auto put = service::wait(store.value()->put_model(t.model_hash, t.name, t.model_text)); !put.ok())
@@ -243,11 +260,12 @@ Result<std::int64_t> create_or_resume_run(const std::string& db, const Target& t
   info.name = t.name;
   if (t.objective) info.objective = *t.objective; else info.model_hash = t.model_hash;
   info.seed = seed;
-  info.ga_params = params.to_text();
-  auto id = service::wait(store.value()->create_run(info, ga.value()));
+  info.ga_params = params_text;
+  auto id = service::wait(store.value()->create_run(info, *optimiser.value()));
   if (id.ok())
-    *note = "run " + std::to_string(id.value()) + ": population " + std::to_string(params.population_size) +
-            ", up to " + std::to_string(params.max_generations) + " generations, seed " + std::to_string(seed);
+    *note = "run " + std::to_string(id.value()) + ": " + kind + ", population " +
+            std::to_string(optimiser.value()->ask().size()) + (kind == "cmaes" ? " (doubled at each restart)" : "") +
+            ", up to " + std::to_string(budget.generations) + " generations, seed " + std::to_string(seed);
   return id;
 }
 
@@ -311,7 +329,8 @@ void print_gait(const Target& t, const store::GenomeRecord& best, const std::str
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(
-      args, {{"--species", "--model", "--objective", "--clients", "--threads", "--budget", "--seed", "--db", "-o"},
+      args, {{"--species", "--model", "--objective", "--clients", "--threads", "--budget", "--seed", "--db", "-o",
+              "--optimiser"},
              {"--resume", "--help"}});
   if (a.has("--help")) {
     std::fputs(kUsage, stdout);
@@ -331,6 +350,8 @@ int run(const std::vector<std::string>& args) {
     if (!v) return fail("--seed '" + *s + "' is not a seed (a non-negative integer below 2^64)");
     seed = *v;
   }
+  const std::string kind = a.value("--optimiser").value_or("ga");
+  if (kind != "ga" && kind != "cmaes") return fail("--optimiser '" + kind + "' is not ga or cmaes");
   const int ncores = cores();
   int nclients = 2;  // the server verifies a candidate best on a second client
   if (const auto c = a.value("--clients")) {
@@ -405,7 +426,7 @@ int run(const std::vector<std::string>& args) {
   const std::string genome_path = a.value("-o").value_or(work + "/" + service::lower(target.name) + "-best.genome");
 
   std::string note;
-  auto run_id = create_or_resume_run(db, target, budget.value(), seed, a.has("--resume"), &note);
+  auto run_id = create_or_resume_run(db, target, budget.value(), kind, seed, a.has("--resume"), &note);
   if (!run_id.ok()) return fail_diagnostics(run_id.errors());
   const std::int64_t id = run_id.value();
   int max_generations = budget.value().generations;
@@ -414,7 +435,7 @@ int run(const std::vector<std::string>& args) {
     if (!reader.ok()) return fail_diagnostics(reader.errors());
     auto row = service::find_run(*reader.value(), id);
     if (!row.ok()) return fail_diagnostics(row.errors());
-    max_generations = row.value().params.max_generations;
+    max_generations = row.value().max_generations;
   }
   std::printf("database       %s%s\n", db.c_str(), temporary_db ? " (temporary)" : "");
   std::printf("%s\n", note.c_str());
@@ -456,8 +477,11 @@ int run(const std::vector<std::string>& args) {
     clients.push_back(std::move(c).value());
   }
   std::printf("clients        %d x %d thread(s) (logs %s/client-*.log)\n", nclients, threads, work.c_str());
-  std::string budget_text = "population " + std::to_string(budget.value().population) + ", generations " +
-                            std::to_string(budget.value().generations);
+  const bool default_population = kind == "cmaes" && !budget.value().gave_population;
+  std::string budget_text =
+      "population " +
+      (default_population ? std::string("CMA-ES default") : std::to_string(budget.value().population)) +
+      ", generations " + std::to_string(budget.value().generations);
   if (budget.value().minutes) budget_text += ", " + service::fmt(*budget.value().minutes, 4) + " min";
   if (budget.value().evaluations) budget_text += ", " + std::to_string(*budget.value().evaluations) + " evaluations";
   std::printf("budget         %s; Ctrl-C stops early\n\n", budget_text.c_str());

@@ -1,4 +1,4 @@
-// strider run create | list | pause | resume | cancel: runs in the GA
+// strider run create | list | pause | resume | cancel: runs in the
 // server's database, through the store API (the server picks changes up).
 #include <algorithm>
 #include <cerrno>
@@ -16,25 +16,33 @@
 #include "common/genome/genome_layout.hpp"
 #include "common/model/model_loader.hpp"
 #include "common/objective/synthetic_objective.hpp"
-#include "server/opt/genetic_algorithm.hpp"
+#include "server/opt/cmaes_params.hpp"
+#include "server/opt/ga_params.hpp"
+#include "server/opt/optimizer_factory.hpp"
 
 namespace strider::cli {
 namespace {
 
 constexpr const char* kUsage =
     "usage: strider run create --db FILE (--model FILE | --objective NAME) --seed S\n"
-    "                          [--population N] [--generations N] [--name NAME] [--from RUN]\n"
-    "                          [--elite K] [--tournament K] [--crossover uniform|blend]\n"
-    "                          [--mutation-probability P] [--mutation-sigma F] [--stall-generations G]\n"
+    "                          [--optimiser ga|cmaes] [--population N] [--generations N]\n"
+    "                          [--name NAME] [--from RUN]\n"
+    "                          GA: [--elite K] [--tournament K] [--crossover uniform|blend]\n"
+    "                              [--mutation-probability P] [--mutation-sigma F] [--stall-generations G]\n"
+    "                          CMA-ES: [--sigma0 F] [--restarts R]\n"
     "       strider run list --db FILE [--json]\n"
     "       strider run pause|resume|cancel --db FILE --run ID\n"
     "  create  stores the model and a new run (state running); prints its id\n"
-    "          defaults (method.md): population 1000, generations 1000, elite 2, tournament 3,\n"
+    "          --optimiser ga (default): population 1000, generations 1000, elite 2, tournament 3,\n"
     "          uniform crossover, mutation probability 0.05 and sigma 0.1 x gene range,\n"
     "          stop when the best improved < 0.1 % over 50 generations (0 disables)\n"
+    "          --optimiser cmaes: population 4 + floor(3 ln genes) (16 for 61 genes), generations\n"
+    "          1000 over all restarts, initial step --sigma0 0.3 x gene range, up to --restarts 9\n"
+    "          IPOP restarts, each doubling the population (docs/optimiser.md)\n"
     "  --from RUN  generation 0 starts from RUN's last completed generation, best first\n"
-    "          (all of it, up to the population; genes clamped into this model's bounds)\n"
-    "  list    one line per run: id, name, species, state, generation/max, evaluations, best\n"
+    "          (GA: all of it, up to the population; CMA-ES: its best is the first mean and\n"
+    "          individual 0; genes clamped into this model's bounds)\n"
+    "  list    one line per run: id, name, species, state, generation/max, evaluations, best, optimiser\n"
     "  pause   the server stops handing out the run's work (leases out are still accepted)\n"
     "  resume  a paused run becomes running again\n"
     "  cancel  the run ends for good (its results stay in the database)\n";
@@ -76,10 +84,58 @@ bool double_flag(const ParsedArgs& a, const std::string& flag, double* out, std:
   return true;
 }
 
+// The chosen optimiser's parameters, as text, from the flags. A flag error
+// (a usage error) is written to *error and the text is left empty; invalid
+// parameters are diagnostics.
+Result<std::string> optimiser_params(const ParsedArgs& a, const std::string& kind, std::string* error) {
+  auto refuse = [&](std::initializer_list<const char*> flags) {
+    for (const char* f : flags)
+      if (a.has(f)) {
+        *error = std::string(f) + " is not a parameter of --optimiser " + kind;
+        return true;
+      }
+    return false;
+  };
+  if (kind == "cmaes") {
+    if (refuse({"--elite", "--tournament", "--crossover", "--mutation-probability", "--mutation-sigma",
+                "--stall-generations"}))
+      return std::string();
+    opt::CmaesParams params;
+    if (!int_flag(a, "--population", 2, opt::kCmaesMaxPopulation, &params.population_size, error) ||
+        !int_flag(a, "--generations", 1, 100000000, &params.max_generations, error) ||
+        !int_flag(a, "--restarts", 0, 20, &params.max_restarts, error) ||
+        !double_flag(a, "--sigma0", &params.sigma0_fraction, error))
+      return std::string();
+    if (Diagnostics d = params.validate("CMA-ES parameters"); !d.empty()) return d;
+    return params.to_text();
+  }
+  if (refuse({"--sigma0", "--restarts"})) return std::string();
+  opt::GaParams params;
+  if (!int_flag(a, "--population", 2, 10000000, &params.population_size, error) ||
+      !int_flag(a, "--generations", 1, 100000000, &params.max_generations, error) ||
+      !int_flag(a, "--elite", 0, 10000000, &params.elite_count, error) ||
+      !int_flag(a, "--tournament", 1, 10000000, &params.tournament_size, error) ||
+      !int_flag(a, "--stall-generations", 0, 100000000, &params.stall_generations, error) ||
+      !double_flag(a, "--mutation-probability", &params.mutation_probability, error) ||
+      !double_flag(a, "--mutation-sigma", &params.mutation_sigma_fraction, error))
+    return std::string();
+  if (const auto c = a.value("--crossover")) {
+    if (*c == "uniform") params.crossover = opt::CrossoverKind::uniform;
+    else if (*c == "blend") params.crossover = opt::CrossoverKind::blend;
+    else {
+      *error = "--crossover '" + *c + "' is not uniform or blend";
+      return std::string();
+    }
+  }
+  if (Diagnostics d = params.validate("GA parameters"); !d.empty()) return d;
+  return params.to_text();
+}
+
 int run_create(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(
       args, {{"--db", "--model", "--objective", "--population", "--generations", "--seed", "--name", "--from", "--elite",
-              "--tournament", "--crossover", "--mutation-probability", "--mutation-sigma", "--stall-generations"},
+              "--tournament", "--crossover", "--mutation-probability", "--mutation-sigma", "--stall-generations",
+              "--optimiser", "--sigma0", "--restarts"},
              {"--help"}});
   if (auto stop = service::check_usage(a, kUsage, {"--db"}, fail)) return *stop;
   if (a.has("--model") == a.has("--objective"))
@@ -87,28 +143,22 @@ int run_create(const std::vector<std::string>& args) {
   if (!a.has("--seed")) return fail(std::string("--seed is required\n") + kUsage);
   const auto seed = parse_u64(*a.value("--seed"));
   if (!seed) return fail("--seed '" + *a.value("--seed") + "' is not a seed (a non-negative integer below 2^64)");
+  const std::string kind = a.value("--optimiser").value_or("ga");
+  if (kind != "ga" && kind != "cmaes") return fail("--optimiser '" + kind + "' is not ga or cmaes");
 
-  opt::GaParams params;
   std::string error;
-  if (!int_flag(a, "--population", 2, 10000000, &params.population_size, &error) ||
-      !int_flag(a, "--generations", 1, 100000000, &params.max_generations, &error) ||
-      !int_flag(a, "--elite", 0, 10000000, &params.elite_count, &error) ||
-      !int_flag(a, "--tournament", 1, 10000000, &params.tournament_size, &error) ||
-      !int_flag(a, "--stall-generations", 0, 100000000, &params.stall_generations, &error) ||
-      !double_flag(a, "--mutation-probability", &params.mutation_probability, &error) ||
-      !double_flag(a, "--mutation-sigma", &params.mutation_sigma_fraction, &error))
-    return fail(error);
-  if (const auto c = a.value("--crossover")) {
-    if (*c == "uniform") params.crossover = opt::CrossoverKind::uniform;
-    else if (*c == "blend") params.crossover = opt::CrossoverKind::blend;
-    else return fail("--crossover '" + *c + "' is not uniform or blend");
-  }
-  if (Diagnostics d = params.validate("GA parameters"); !d.empty()) return fail_diagnostics(d);
+  const Result<std::string> params_text = optimiser_params(a, kind, &error);
+  if (!params_text.ok()) return fail_diagnostics(params_text.errors());
+  if (!error.empty()) return fail(error);
+  // How many genomes --from may seed generation 0 with.
+  std::size_t initial_wanted = 1;
+  if (kind == "ga")
+    initial_wanted = static_cast<std::size_t>(opt::GaParams::from_text(params_text.value()).value().population_size);
 
   // The species: a model file (validated) or a synthetic objective.
   store::RunInfo info;
   info.seed = *seed;
-  info.ga_params = params.to_text();
+  info.ga_params = params_text.value();
   std::string model_hash, model_name, model_text;
   std::vector<opt::GeneBound> bounds;
   if (const auto path = a.value("--model")) {
@@ -151,21 +201,21 @@ int run_create(const std::vector<std::string>& args) {
                   (info.objective ? "objective '" + *info.objective + "'" : "model '" + model_name + "'") +
                   " needs " + std::to_string(bounds.size()));
     for (auto& [fitness, g] : genomes.value()) {
-      if (initial.size() == static_cast<std::size_t>(params.population_size)) break;
+      if (initial.size() == initial_wanted) break;
       for (std::size_t i = 0; i < g.size(); ++i) g[i] = std::clamp(g[i], bounds[i].lo, bounds[i].hi);
       initial.push_back(std::move(g));
     }
     info.parent_run = *parent_id;
   }
 
-  auto ga = opt::GeneticAlgorithm::create(params, bounds, *seed, initial);
-  if (!ga.ok()) return fail_diagnostics(ga.errors());
+  auto optimiser = opt::create_optimizer(kind, params_text.value(), bounds, *seed, initial);
+  if (!optimiser.ok()) return fail_diagnostics(optimiser.errors());
 
   auto store = service::open_store(*a.value("--db"));
   if (!store.ok()) return fail_diagnostics(store.errors());
   if (auto put = service::wait(store.value()->put_model(model_hash, model_name, model_text)); !put.ok())
     return fail_diagnostics(put.errors());
-  auto id = service::wait(store.value()->create_run(info, ga.value()));
+  auto id = service::wait(store.value()->create_run(info, *optimiser.value()));
   if (!id.ok()) return fail_diagnostics(id.errors());
   std::printf("%lld\n", static_cast<long long>(id.value()));
   return 0;
@@ -181,7 +231,7 @@ int run_list(const std::vector<std::string>& args) {
   const bool json = a.has("--json");
   std::string out = json ? "[" : "";
   if (!json)
-    out += "   id  name                  species           state       generation   evaluations  best\n";
+    out += "   id  name                  species           state       generation   evaluations  best          optimiser\n";
   bool first = true;
   for (const service::RunRow& r : runs.value()) {
     auto s = reader.value()->run_status(r.id);
@@ -195,8 +245,9 @@ int run_list(const std::vector<std::string>& args) {
       j.string("species_key", r.species_key);
       j.string("state", std::string(store::to_string(st.state)));
       j.integer("generation", st.generation);
-      j.integer("max_generations", r.params.max_generations);
-      j.integer("population", r.params.population_size);
+      j.string("optimiser", r.optimiser_kind);
+      j.integer("max_generations", r.max_generations);
+      j.integer("population", st.population);  // the current generation's (CMA-ES restarts change it)
       j.integer("evaluations", st.evaluations);
       service::json_optional(j, "best_fitness", st.best_fitness);
       j.integer("seed", static_cast<long long>(r.seed));
@@ -204,10 +255,12 @@ int run_list(const std::vector<std::string>& args) {
       out += (first ? "" : ",") + j.str();
     } else {
       char line[512];
-      const std::string gen = std::to_string(st.generation) + "/" + std::to_string(r.params.max_generations);
-      std::snprintf(line, sizeof line, "%5lld  %-20s  %-16s  %-10s  %11s  %12lld  %s\n", static_cast<long long>(r.id),
-                    r.name.c_str(), r.species.c_str(), std::string(store::to_string(st.state)).c_str(), gen.c_str(),
-                    static_cast<long long>(st.evaluations), service::fmt(st.best_fitness).c_str());
+      const std::string gen = std::to_string(st.generation) + "/" + std::to_string(r.max_generations);
+      std::snprintf(line, sizeof line, "%5lld  %-20s  %-16s  %-10s  %11s  %12lld  %-12s  %s\n",
+                    static_cast<long long>(r.id), r.name.c_str(), r.species.c_str(),
+                    std::string(store::to_string(st.state)).c_str(), gen.c_str(),
+                    static_cast<long long>(st.evaluations), service::fmt(st.best_fitness).c_str(),
+                    r.optimiser_kind.c_str());
       out += line;
     }
     first = false;

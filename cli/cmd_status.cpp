@@ -16,7 +16,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: strider status --db FILE [--json]\n"
     "  per run: state, generation, evaluations, best fitness (over the run), mean fitness\n"
-    "  (of the last completed generation), evaluations/s, clients, leases outstanding.\n"
+    "  (of the last completed generation), evaluations/s, clients, leases outstanding, optimiser.\n"
     "  Live figures come from the server's heartbeat; if it is older than 5 s the server\n"
     "  is shown as not running (0 evaluations/s, 0 clients, 0 leases).\n"
     "  --json  a list of objects, one per run\n";
@@ -53,7 +53,7 @@ int run(const std::vector<std::string>& args) {
     else
       out += "server: not running (no server has used this database)\n";
     out += "   id  name                  state       generation     done/pop   evaluations  best          mean"
-           "          eval/s  clients  leases\n";
+           "          eval/s  clients  leases  optimiser\n";
   } else {
     out += "[";
   }
@@ -77,7 +77,8 @@ int run(const std::vector<std::string>& args) {
       j.string("species", r.species);
       j.string("state", state);
       j.integer("generation", st.generation);
-      j.integer("max_generations", r.params.max_generations);
+      j.string("optimiser", r.optimiser_kind);
+      j.integer("max_generations", r.max_generations);
       j.integer("population", st.population);
       j.integer("generation_evaluated", st.generation_evaluated);
       j.integer("evaluations", st.evaluations);
@@ -92,12 +93,12 @@ int run(const std::vector<std::string>& args) {
       out += (first ? "" : ",") + j.str();
     } else {
       char line[512];
-      const std::string gen = std::to_string(st.generation) + "/" + std::to_string(r.params.max_generations);
+      const std::string gen = std::to_string(st.generation) + "/" + std::to_string(r.max_generations);
       const std::string done = std::to_string(st.generation_evaluated) + "/" + std::to_string(st.population);
-      std::snprintf(line, sizeof line, "%5lld  %-20s  %-10s  %11s  %11s  %12lld  %-12s  %-12s  %6.1f  %7lld  %6lld\n",
+      std::snprintf(line, sizeof line, "%5lld  %-20s  %-10s  %11s  %11s  %12lld  %-12s  %-12s  %6.1f  %7lld  %6lld  %s\n",
                     static_cast<long long>(r.id), r.name.c_str(), state.c_str(), gen.c_str(), done.c_str(),
                     static_cast<long long>(st.evaluations), service::fmt(st.best_fitness).c_str(),
-                    service::fmt(st.last_mean_fitness).c_str(), rate, working, leases);
+                    service::fmt(st.last_mean_fitness).c_str(), rate, working, leases, r.optimiser_kind.c_str());
       out += line;
     }
     first = false;

@@ -18,6 +18,7 @@
 #include "common/objective/synthetic_objective.hpp"
 #include "common/sim/evaluation.hpp"
 #include "common/sim/ode_runtime.hpp"
+#include "server/opt/cmaes_params.hpp"
 #include "server/opt/ga_params.hpp"
 #include "server/opt/genetic_algorithm.hpp"
 #include "server/store/store.hpp"
@@ -185,6 +186,78 @@ TEST_F(ServiceCli, CreateForObjectiveUsesMethodDefaults) {
   EXPECT_EQ(g.value().genes.size(), 61u);
 }
 
+TEST_F(ServiceCli, CreateCmaesStoresItsKindAndParams) {
+  EXPECT_EQ(create("--objective sphere --seed 4 --optimiser cmaes --sigma0 0.2 --restarts 3 --generations 50"), 1);
+  EXPECT_EQ(query_text("SELECT optimiser_kind FROM runs WHERE id = 1"), "cmaes");
+  auto params = opt::CmaesParams::from_text(query_text("SELECT ga_params FROM runs WHERE id = 1"));
+  ASSERT_TRUE(params.ok()) << to_string(params.errors());
+  opt::CmaesParams expected;
+  expected.sigma0_fraction = 0.2;
+  expected.max_restarts = 3;
+  expected.max_generations = 50;
+  EXPECT_EQ(params.value(), expected);
+  // The default population for 61 genes; --population sets the first one.
+  EXPECT_EQ(query_int("SELECT count(*) FROM individuals WHERE run = 1 AND generation = 0"), 16);
+  EXPECT_EQ(create("--objective sphere --seed 4 --optimiser cmaes --population 40"), 2);
+  EXPECT_EQ(query_int("SELECT count(*) FROM individuals WHERE run = 2 AND generation = 0"), 40);
+  // Generations are evaluated and advanced like the GA's.
+  complete_generation(1, sphere);
+  EXPECT_EQ(query_int("SELECT generation FROM runs WHERE id = 1"), 1);
+  EXPECT_EQ(query_int("SELECT count(*) FROM individuals WHERE run = 1 AND generation = 1"), 16);
+
+  CmdRun r = strider("run list " + db());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("    1  sphere                sphere            running            1/50            16  "),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("  cmaes\n    2  sphere"), std::string::npos) << r.out;
+  r = strider("run list " + db() + " --json");
+  EXPECT_NE(r.out.find("\"optimiser\":\"cmaes\",\"max_generations\":50,\"population\":16,"), std::string::npos)
+      << r.out;
+  r = strider("status " + db());
+  EXPECT_NE(r.out.find("       0  cmaes\n"), std::string::npos) << r.out;
+  r = strider("status " + db() + " --json");
+  EXPECT_NE(r.out.find("\"optimiser\":\"cmaes\",\"max_generations\":50"), std::string::npos) << r.out;
+  r = strider("best " + db());
+  EXPECT_NE(r.out.find("sphere: fitness "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" (run 1, cmaes, generation 0, individual "), std::string::npos) << r.out;
+  r = strider("best " + db() + " --json");
+  EXPECT_NE(r.out.find("\"run\":1,\"optimiser\":\"cmaes\","), std::string::npos) << r.out;
+
+  // --from: the parent's best is the first mean and individual 0.
+  auto best = reader()->best_genome(1);
+  ASSERT_TRUE(best.ok() && best.value());
+  EXPECT_EQ(create("--objective sphere --seed 5 --optimiser cmaes --from 1"), 3);
+  EXPECT_EQ(reader()->individual(3, 0, 0).value().genes, best.value()->genes);
+  EXPECT_NE(reader()->individual(3, 0, 1).value().genes, best.value()->genes);
+  EXPECT_EQ(query_int("SELECT parent_run FROM runs WHERE id = 3"), 1);
+}
+
+TEST_F(ServiceCli, CreateRefusesTheOtherOptimisersFlags) {
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : std::initializer_list<Case>{
+           {"--optimiser pso", "strider run: --optimiser 'pso' is not ga or cmaes\n"},
+           {"--optimiser cmaes --elite 3", "strider run: --elite is not a parameter of --optimiser cmaes\n"},
+           {"--optimiser cmaes --crossover blend", "strider run: --crossover is not a parameter of --optimiser cmaes\n"},
+           {"--restarts 2", "strider run: --restarts is not a parameter of --optimiser ga\n"},
+           {"--optimiser ga --sigma0 0.1", "strider run: --sigma0 is not a parameter of --optimiser ga\n"},
+           {"--optimiser cmaes --restarts 21", "strider run: --restarts '21' is not an integer in [0, 20]\n"},
+           {"--optimiser cmaes --sigma0 x", "strider run: --sigma0 'x' is not a number\n"},
+           {"--optimiser cmaes --sigma0 -1",
+            "strider run: CMA-ES parameters: attribute 'sigma0_fraction': must be finite and > 0, got -1\n"},
+           {"--optimiser cmaes --population 1024 --restarts 11",
+            "strider run: CMA-ES parameters: attribute 'max_restarts': the last restart's population 1024 x 2^11 "
+            "exceeds 1048576\n"},
+       }) {
+    const CmdRun b = strider("run create " + db() + " --objective sphere --seed 1 " + c.args);
+    EXPECT_NE(b.status, 0) << c.args;
+    EXPECT_EQ(b.err, c.message) << c.args;
+  }
+  EXPECT_FALSE(std::ifstream(db_).good()) << "a refused run must not create the database";
+}
+
 TEST_F(ServiceCli, CreateRejectsBadInput) {
   const std::string bad = ::testing::TempDir() + "/svc-bad-model.xml";
   { std::ofstream(bad) << "<strider_model format_version=\"1\" name=\"x\">\n  <segment name=\"a\"\n"; }
@@ -322,7 +395,8 @@ TEST_F(ServiceCli, ListStatusBestOnFilledDatabase) {
   ASSERT_EQ(r.status, 0);
   EXPECT_EQ(r.out.substr(0, 2), "[{");
   for (const char* key : {"\"run\":1", "\"name\":\"sph\"", "\"species\":\"sphere\"", "\"state\":\"running\"",
-                          "\"generation\":1", "\"max_generations\":9", "\"evaluations\":10", "\"best_fitness\":"})
+                          "\"generation\":1", "\"optimiser\":\"ga\"", "\"max_generations\":9", "\"evaluations\":10",
+                          "\"best_fitness\":"})
     EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
 
   r = strider("status " + db());
@@ -330,7 +404,7 @@ TEST_F(ServiceCli, ListStatusBestOnFilledDatabase) {
   EXPECT_NE(r.out.find("server: running, pid 4242, listening on 127.0.0.1:7878, 3 client(s) connected"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("  12.5        2       5\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  12.5        2       5  ga\n"), std::string::npos) << r.out;
   r = strider("status " + db() + " --json");
   ASSERT_EQ(r.status, 0);
   EXPECT_EQ(r.out.substr(0, 2), "[{");

@@ -90,6 +90,31 @@ TEST(ServiceLocal, ObjectiveRunEndsWithBitIdenticalBestAndNoProcessesLeft) {
   std::remove(genome.c_str());
 }
 
+TEST(ServiceLocal, CmaesObjectiveRunEndsWithABest) {
+  SKIP_UNLESS_BUILT();
+  const std::string db = ::testing::TempDir() + "/svc-local-cmaes-" + std::to_string(::getpid()) + ".db";
+  const std::string genome = ::testing::TempDir() + "/svc-local-cmaes-" + std::to_string(::getpid()) + ".genome";
+  for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
+  const CmdRun r = strider("local --objective sphere --optimiser cmaes --budget generations=6 --threads 1 --db " + db +
+                           " -o " + genome);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("run 1: cmaes, population 16 (doubled at each restart), up to 6 generations, seed 1"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("stopping       run done"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(bit-identical)"), std::string::npos) << r.out;
+  EXPECT_EQ(count_processes(db), 0) << "a server or client is still running";
+  const CmdRun list = strider("run list --db " + db + " --json");
+  EXPECT_NE(list.out.find("\"state\":\"done\""), std::string::npos) << list.out;
+  EXPECT_NE(list.out.find("\"optimiser\":\"cmaes\""), std::string::npos) << list.out;
+  EXPECT_NE(list.out.find("\"evaluations\":96"), std::string::npos) << list.out;
+  const CmdRun bad = strider("local --objective sphere --optimiser nope");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("strider local: --optimiser 'nope' is not ga or cmaes"), std::string::npos) << bad.out;
+  for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
+  std::remove(genome.c_str());
+}
+
 TEST(ServiceLocal, ModelRunPrintsGait) {
   SKIP_UNLESS_BUILT();
   const CmdRun r = strider(std::string("local --model ") + STRIDER_MODELS_DIR +
