@@ -3,8 +3,8 @@
 // directory, strider-server / strider-client processes (ChildProcess, killed
 // at the end whatever happens), strider commands, bounded waits, and the
 // determinism check: the run stored in the database against the same run
-// computed in-process with strider_opt (GeneticAlgorithm) and the objective
-// or the simulator.
+// computed in-process with strider_opt (the run's optimiser, GA or CMA-ES)
+// and the objective or the simulator.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -24,8 +24,7 @@
 #include "common/objective/synthetic_objective.hpp"
 #include "common/sim/evaluation.hpp"
 #include "common/sim/ode_runtime.hpp"
-#include "server/opt/ga_params.hpp"
-#include "server/opt/genetic_algorithm.hpp"
+#include "server/opt/optimizer_factory.hpp"
 #include "server/store/genome_blob.hpp"
 #include "server/store/store_reader.hpp"
 #include "tests/integration/child_process.hpp"
@@ -60,34 +59,35 @@ using FitnessFn = std::function<double(const std::vector<double>&)>;
 
 // The run as strider_opt computes it on its own: every pending individual
 // told in index order, generation after generation, until done().
-inline RunHistory reference_history(const opt::GaParams& params, std::vector<opt::GeneBound> bounds,
-                                    std::uint64_t seed, const FitnessFn& fitness) {
+inline RunHistory reference_history(const std::string& kind, const std::string& params_text,
+                                    std::vector<opt::GeneBound> bounds, std::uint64_t seed,
+                                    const FitnessFn& fitness) {
   RunHistory h;
-  auto created = opt::GeneticAlgorithm::create(params, std::move(bounds), seed);
+  auto created = opt::create_optimizer(kind, params_text, std::move(bounds), seed);
   if (!created.ok()) {
     ADD_FAILURE() << to_string(created.errors());
     return h;
   }
-  opt::GeneticAlgorithm ga = std::move(created).value();
+  opt::Optimizer& o = *created.value();
   for (;;) {
-    for (int i : ga.pending()) {
-      const auto told = ga.tell(i, fitness(ga.ask()[static_cast<std::size_t>(i)].genes));
+    for (int i : o.pending()) {
+      const auto told = o.tell(i, fitness(o.ask()[static_cast<std::size_t>(i)].genes));
       if (!told.ok()) ADD_FAILURE() << to_string(told.errors());
     }
     GenerationRecord g;
-    for (const auto& c : ga.ask()) {
+    for (const auto& c : o.ask()) {
       g.genes.push_back(c.genes);
       g.fitness.push_back(c.fitness);
     }
     h.generations.push_back(std::move(g));
-    if (ga.done()) break;
-    if (!ga.advance().ok()) {
-      ADD_FAILURE() << "reference GA cannot advance";
+    if (o.done()) break;
+    if (!o.advance().ok()) {
+      ADD_FAILURE() << "reference " << kind << " cannot advance";
       break;
     }
   }
-  h.evaluations = ga.evaluations();
-  if (auto best = ga.best()) {
+  h.evaluations = o.evaluations();
+  if (auto best = o.best()) {
     h.best_fitness = best->fitness;
     h.best_genes = best->genes;
   }
@@ -178,8 +178,8 @@ inline void expect_same_run(const RunHistory& stored, const RunHistory& referenc
   EXPECT_TRUE(same_bits(stored.best_genes, reference.best_genes)) << "best genome";
 }
 
-// The in-process reference for run `run` of `db`: same seed, GA parameters,
-// bounds and objective or model as `strider run create` stored.
+// The in-process reference for run `run` of `db`: same optimiser, seed,
+// parameters, bounds and objective or model as `strider run create` stored.
 inline RunHistory reference_for(const std::string& db, std::int64_t run) {
   auto reader = open_reader(db);
   if (!reader) return {};
@@ -188,11 +188,8 @@ inline RunHistory reference_for(const std::string& db, std::int64_t run) {
     ADD_FAILURE() << to_string(info.errors());
     return {};
   }
-  auto params = opt::GaParams::from_text(info.value().ga_params);
-  if (!params.ok()) {
-    ADD_FAILURE() << to_string(params.errors());
-    return {};
-  }
+  const std::string kind = info.value().optimiser_kind;
+  const std::string params = info.value().ga_params;
   if (info.value().objective) {
     auto f = opt::SyntheticObjective::by_name(*info.value().objective);
     if (!f.ok()) {
@@ -200,7 +197,7 @@ inline RunHistory reference_for(const std::string& db, std::int64_t run) {
       return {};
     }
     const auto objective = f.value();
-    return reference_history(params.value(), opt::synthetic_genome_bounds(), info.value().seed,
+    return reference_history(kind, params, opt::synthetic_genome_bounds(), info.value().seed,
                              [objective](const std::vector<double>& g) { return objective.fitness(g); });
   }
   auto xml = reader->model_xml(*info.value().model_hash);
@@ -218,7 +215,7 @@ inline RunHistory reference_for(const std::string& db, std::int64_t run) {
   const genome::GenomeLayout layout(*compiled);
   for (const auto& b : layout.all_bounds()) bounds.push_back({b.lo, b.hi});
   sim::prepare_ode_for_this_thread();  // as every client's simulation thread does
-  return reference_history(params.value(), std::move(bounds), info.value().seed,
+  return reference_history(kind, params, std::move(bounds), info.value().seed,
                            [compiled](const std::vector<double>& g) {
                              auto r = sim::evaluate(*compiled, g);
                              if (!r.ok()) {

@@ -1,7 +1,8 @@
 // Loopback: strider-server and three strider-client processes on 127.0.0.1
 // finish a small run, on the synthetic objective and on the bundled test
-// biped; the CLI reports it (status, best, export) and the result is the
-// in-process GeneticAlgorithm's for the same seed, bit for bit.
+// biped, with the GA and with CMA-ES; the CLI reports it (status, best,
+// export) and the result is the in-process optimiser's for the same seed,
+// bit for bit.
 #include "tests/integration/integration_fixture.hpp"
 
 namespace strider::integration {
@@ -70,6 +71,19 @@ TEST_F(Loopback, SphereRunWithThreeClientsMatchesInProcessGa) {
   }
   EXPECT_TRUE(same_bits(json_numbers(genes_only), json_numbers(json_raw(best, "genome").value_or(""))))
       << text;
+}
+
+TEST_F(Loopback, SphereCmaesRunWithThreeClientsMatchesInProcessCmaes) {
+  std::int64_t run = 0;
+  const std::string best = serve_and_check({"--objective", "sphere", "--optimiser", "cmaes", "--generations", "12",
+                                            "--seed", "11"},
+                                           "sphere", &run);
+  ASSERT_FALSE(best.empty());
+  EXPECT_EQ(json_raw(best, "optimiser").value_or("?"), "\"cmaes\"") << best;
+  // 12 generations of the default 16 for 61 genes, every one evaluated.
+  EXPECT_EQ(stored_history(path("run.db"), run).evaluations, 12 * 16);
+  const auto st = strider({"status", "--db", path("run.db"), "--json"});
+  EXPECT_EQ(json_raw(st.out, "optimiser").value_or("?"), "\"cmaes\"") << st.out;
 }
 
 TEST_F(Loopback, TestBipedRunWithThreeClientsReproducesWithSimulate) {

@@ -1,5 +1,6 @@
 // Whole runs through the server with scripted clients: the result equals the
-// GeneticAlgorithm run directly; lease expiry, restarts (in-process and a
+// GeneticAlgorithm (or CMA-ES, whose restarts change the population) run
+// directly; lease expiry, restarts (in-process and a
 // child process killed with SIGKILL), verification of a lying client, and
 // pause/resume/cancel from the database.
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <set>
 
 #include "server/coordinator/wire_ids.hpp"
+#include "server/opt/cmaes.hpp"
 #include "server/store/sqlite_db.hpp"
 #include "tests/server/server_harness.hpp"
 #include "tests/store/temp_dir.hpp"
@@ -102,6 +104,68 @@ TEST(ServerRun, TwoClientsVerifyTheBestAndMatchTheDirectRun) {
   auto species = reader->best_verified_per_species().value();
   ASSERT_EQ(species.size(), 1u);
   EXPECT_EQ(species[0].best.fitness, best->fitness);
+}
+
+TEST(ServerRun, CmaesRestartsChangeThePopulationAndMatchTheDirectRun) {
+  // tol_x so large that it holds after every update: each generation ends
+  // its restart, so the server sees generations of 16, 32 and 64 genomes.
+  opt::CmaesParams params;
+  params.max_generations = 10;
+  params.max_restarts = 2;
+  params.tol_x = 1e10;
+  TempDir dir;
+  const std::string path = dir.file("cmaes.db");
+  std::int64_t run = 0;
+  {
+    auto store = std::move(store::Store::open(path)).value();
+    auto es = opt::Cmaes::create(params, opt::synthetic_genome_bounds(), 23).value();
+    store::RunInfo info;
+    info.name = "cmaes";
+    info.objective = "sphere";
+    info.seed = 23;
+    info.ga_params = params.to_text();
+    run = store->create_run(info, es).get().value();
+  }
+  auto reference = opt::Cmaes::create(params, opt::synthetic_genome_bounds(), 23).value();
+  const auto sphere = opt::SyntheticObjective::by_name("sphere").value();
+  std::vector<std::size_t> sizes;
+  for (;;) {
+    sizes.push_back(reference.ask().size());
+    for (int i : reference.pending())
+      (void)reference.tell(i, sphere.fitness(reference.ask()[static_cast<std::size_t>(i)].genes));
+    if (reference.done()) break;
+    ASSERT_TRUE(reference.advance().ok());
+  }
+  ASSERT_EQ(sizes, (std::vector<std::size_t>{16, 32, 64}));
+
+  InProcessServer server(path);
+  ASSERT_TRUE(server.error.empty()) << server.error;
+  std::atomic<bool> stop{false};
+  FakeClient a(server.port), b(server.port);
+  ASSERT_TRUE(a.handshake("", "a")->ok);
+  ASSERT_TRUE(b.handshake("", "b")->ok);
+  std::thread ta([&] { a.work([&] { return stop.load(); }, 0.0, 5); });
+  std::thread tb([&] { b.work([&] { return stop.load(); }, 0.0, 3); });
+  EXPECT_TRUE(eventually([&] { return run_state(path, run) == store::RunState::done; }));
+  stop = true;
+  ta.join();
+  tb.join();
+  for (int g = 0; g < 3; ++g)
+    EXPECT_EQ(sql_int(path, "SELECT count(*) FROM individuals WHERE run = " + std::to_string(run) +
+                                " AND generation = " + std::to_string(g) + " AND fitness IS NOT NULL"),
+              static_cast<std::int64_t>(sizes[static_cast<std::size_t>(g)]))
+        << "generation " << g;
+  auto reader = std::move(store::StoreReader::open(path)).value();
+  auto status = reader->run_status(run).value();
+  EXPECT_EQ(status.generation, 2);
+  EXPECT_EQ(status.population, 64);
+  EXPECT_EQ(status.evaluations, 16 + 32 + 64);
+  EXPECT_TRUE(reader->resume_point(run).value().optimiser_state == reference.save_state())
+      << "final optimiser state differs";
+  auto best = reader->best_genome(run).value();
+  ASSERT_TRUE(best.has_value());
+  EXPECT_EQ(best->fitness, reference.best()->fitness);
+  EXPECT_EQ(best->genes, reference.best()->genes);
 }
 
 TEST(ServerRun, ExpiredLeaseIsReissuedToAnotherClientAndTheLateResultStillAcknowledged) {
