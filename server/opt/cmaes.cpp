@@ -505,6 +505,8 @@ Result<Cmaes> Cmaes::restore(std::span<const std::uint8_t> bytes) {
     for (int i = 0; i < j; ++i)
       if (es.c_(i, j) != es.c_(j, i)) return fail("the covariance matrix is not symmetric");
   }
+  if (Eigen::LLT<Eigen::MatrixXd> llt(es.c_); llt.info() != Eigen::Success)
+    return fail("the covariance matrix is not positive definite");
   if (!read_matrix(es.b_) || !read_vector(es.d_)) return fail("truncated in the eigendecomposition");
   if (!es.b_.allFinite() || !((es.b_.transpose() * es.b_ - Eigen::MatrixXd::Identity(ni, ni)).cwiseAbs().maxCoeff() < 1e-6))
     return fail("the eigenvector matrix is not orthonormal");

@@ -490,6 +490,10 @@ TEST(Cmaes, CorruptStateIsDiagnosedNotTrusted) {
     EXPECT_EQ(r.errors()[0].file, "cmaes state");
     EXPECT_EQ(r.errors()[0].element.rfind("byte ", 0), 0u) << r.errors()[0].element;
   }
+  auto not_definite = bytes;  // symmetric, positive diagonal, but |C_01| > sqrt(C_00 C_11)
+  put_f64(not_definite, at.cov() + 8, 1e3);
+  put_f64(not_definite, at.cov() + 24, 1e3);
+  EXPECT_EQ(Cmaes::restore(not_definite).errors()[0].message, "the covariance matrix is not positive definite");
   // Counters: generation past max, population not the restart's.
   auto past = bytes;
   past[at.counters()] = 0xff;
