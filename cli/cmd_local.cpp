@@ -19,6 +19,8 @@
 
 #include "cli/args.hpp"
 #include "cli/command_registry.hpp"
+#include "cli/gait_check.hpp"
+#include "cli/run_settings.hpp"
 #include "cli/service_db.hpp"
 #include "cli/service_process.hpp"
 #include "common/core/sha256.hpp"
@@ -54,6 +56,9 @@ constexpr const char* kUsage =
     "  --seed S        run seed (default 1)\n"
     "  --optimiser K   ga (default) or cmaes; with cmaes, population=P is the first generation's\n"
     "                  (default 4 + floor(3 ln genes)), doubled at each IPOP restart\n"
+    "  --dt S          search time step (default: the model's)\n"
+    "  --robust E      fitness = worst distance over start speeds x(1-E), x1, x(1+E)\n"
+    "  --step-robust   fitness = worst distance at the step and at half the step\n"
     "  --db FILE       keep the database (default: a temporary one, deleted at the end)\n"
     "  --resume        continue the newest unfinished run of this species in --db FILE\n"
     "  -o FILE         exported genome (default: a file in the temporary directory)\n"
@@ -321,7 +326,13 @@ void print_gait(const Target& t, const store::GenomeRecord& best, const std::str
         std::printf("fell           yes, at t = %.4g s (%s)\n", e.fall_time_s, e.fall_reason.c_str());
       else
         std::printf("fell           no (stayed up for %.4g s)\n", e.duration_s);
-      std::printf("distance       %.4g m in %.4g s\n", e.distance_m, e.duration_s);
+      std::printf("distance       %.4g m in %.4g s%s\n", e.distance_m, e.duration_s,
+                  sim::good_quality(e) ? " (good quality: no fall, at least 15 m)" : "");
+      if (e.runs > 1)
+        std::printf("robust         the worst of %zu runs (start speed x%.4g, step %.4g s)\n", e.runs,
+                    e.start_speed_factor, e.dt_s);
+      if (const auto check = check_gait(*t.model, best.genes))
+        std::printf("half step     %s", describe(*check).substr(std::string("  at half step").size()).c_str());
     }
   }
   std::printf("genome file    %s\n", genome_path.c_str());
@@ -330,8 +341,8 @@ void print_gait(const Target& t, const store::GenomeRecord& best, const std::str
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(
       args, {{"--species", "--model", "--objective", "--clients", "--threads", "--budget", "--seed", "--db", "-o",
-              "--optimiser"},
-             {"--resume", "--help"}});
+              "--optimiser", "--dt", "--robust"},
+             {"--resume", "--help", "--step-robust"}});
   if (a.has("--help")) {
     std::fputs(kUsage, stdout);
     return 0;
@@ -391,6 +402,10 @@ int run(const std::vector<std::string>& args) {
       path = *found;
     }
     auto model = load_model_file(path);
+    if (!model.ok()) return fail_diagnostics(model.errors());
+    const auto settings = run_settings(a, "strider local");
+    if (!settings.ok()) return fail_diagnostics(settings.errors());
+    if (!settings.value().empty()) model = make_model_variant(model.value(), settings.value());
     if (!model.ok()) return fail_diagnostics(model.errors());
     target.model = std::move(model).value();
     target.name = target.model->name;

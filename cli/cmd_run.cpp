@@ -11,6 +11,7 @@
 #include "cli/args.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/json_writer.hpp"
+#include "cli/run_settings.hpp"
 #include "cli/service_db.hpp"
 #include "common/core/sha256.hpp"
 #include "common/genome/genome_layout.hpp"
@@ -26,7 +27,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: strider run create --db FILE (--model FILE | --objective NAME) --seed S\n"
     "                          [--optimiser ga|cmaes] [--population N] [--generations N]\n"
-    "                          [--name NAME] [--from RUN]\n"
+    "                          [--name NAME] [--from RUN] [--dt S] [--robust E] [--step-robust]\n"
     "                          GA: [--elite K] [--tournament K] [--crossover uniform|blend]\n"
     "                              [--mutation-probability P] [--mutation-sigma F] [--stall-generations G]\n"
     "                          CMA-ES: [--sigma0 F] [--restarts R]\n"
@@ -39,6 +40,9 @@ constexpr const char* kUsage =
     "          --optimiser cmaes: population 4 + floor(3 ln genes) (16 for 61 genes), generations\n"
     "          1000 over all restarts, initial step --sigma0 0.3 x gene range, up to --restarts 9\n"
     "          IPOP restarts, each doubling the population (docs/optimiser.md)\n"
+    "  --dt S, --robust E, --step-robust  the run's evaluation settings: search step (default the\n"
+    "          model's), fitness = worst over start speeds x(1-E), x1, x(1+E), and/or worst at the\n"
+    "          step and half the step; written into a variant of the model the run then uses\n"
     "  --from RUN  generation 0 starts from RUN's last completed generation, best first\n"
     "          (GA: all of it, up to the population; CMA-ES: its best is the first mean and\n"
     "          individual 0; genes clamped into this model's bounds)\n"
@@ -135,8 +139,8 @@ int run_create(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(
       args, {{"--db", "--model", "--objective", "--population", "--generations", "--seed", "--name", "--from", "--elite",
               "--tournament", "--crossover", "--mutation-probability", "--mutation-sigma", "--stall-generations",
-              "--optimiser", "--sigma0", "--restarts"},
-             {"--help"}});
+              "--optimiser", "--sigma0", "--restarts", "--dt", "--robust"},
+             {"--help", "--step-robust"}});
   if (auto stop = service::check_usage(a, kUsage, {"--db"}, fail)) return *stop;
   if (a.has("--model") == a.has("--objective"))
     return fail(std::string("give exactly one of --model and --objective\n") + kUsage);
@@ -161,8 +165,14 @@ int run_create(const std::vector<std::string>& args) {
   info.ga_params = params_text.value();
   std::string model_hash, model_name, model_text;
   std::vector<opt::GeneBound> bounds;
+  const auto settings = run_settings(a, "strider run create");
+  if (!settings.ok()) return fail_diagnostics(settings.errors());
+  if (a.has("--objective") && !settings.value().empty())
+    return fail("--dt, --robust and --step-robust set how a model is simulated; a synthetic objective has none");
   if (const auto path = a.value("--model")) {
-    const auto model = load_model_file(*path);
+    auto model = load_model_file(*path);
+    if (!model.ok()) return fail_diagnostics(model.errors());
+    if (!settings.value().empty()) model = make_model_variant(model.value(), settings.value());
     if (!model.ok()) return fail_diagnostics(model.errors());
     const genome::GenomeLayout layout(model.value());
     for (const auto& b : layout.all_bounds()) bounds.push_back({b.lo, b.hi});
