@@ -404,7 +404,7 @@ int run(const std::vector<std::string>& args) {
     auto model = load_model_file(path);
     if (!model.ok()) return fail_diagnostics(model.errors());
     const auto settings = run_settings(a, "strider local");
-    if (!settings.ok()) return fail_diagnostics(settings.errors());
+    if (!settings.ok()) return fail(settings.errors().front().message);
     if (!settings.value().empty()) model = make_model_variant(model.value(), settings.value());
     if (!model.ok()) return fail_diagnostics(model.errors());
     target.model = std::move(model).value();

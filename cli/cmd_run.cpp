@@ -166,7 +166,7 @@ int run_create(const std::vector<std::string>& args) {
   std::string model_hash, model_name, model_text;
   std::vector<opt::GeneBound> bounds;
   const auto settings = run_settings(a, "strider run create");
-  if (!settings.ok()) return fail_diagnostics(settings.errors());
+  if (!settings.ok()) return fail(settings.errors().front().message);
   if (a.has("--objective") && !settings.value().empty())
     return fail("--dt, --robust and --step-robust set how a model is simulated; a synthetic objective has none");
   if (const auto path = a.value("--model")) {

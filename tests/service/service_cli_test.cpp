@@ -165,6 +165,41 @@ TEST_F(ServiceCli, CreateForModelStoresModelParamsAndHash) {
   EXPECT_EQ(query_text("SELECT name FROM runs WHERE id = 2"), "second");
 }
 
+TEST_F(ServiceCli, RunSettingsMakeAVariantModelThatTheRunUses) {
+  const CmdRun r = strider("run create " + db() + " --model " + kBiped +
+                           " --population 4 --seed 1 --dt 0.0005 --robust 0.01 --step-robust");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto base = load_model_file(kBiped);
+  ASSERT_TRUE(base.ok());
+  const std::string hash = query_text("SELECT model_hash FROM runs WHERE id = 1");
+  EXPECT_NE(hash, base->content_hash);
+  const auto variant = load_model_text(query_text("SELECT xml FROM models WHERE hash = '" + hash + "'"), "stored");
+  ASSERT_TRUE(variant.ok()) << to_string(variant.errors());
+  EXPECT_EQ(variant->content_hash, hash);
+  EXPECT_EQ(variant->name, base->name);
+  EXPECT_EQ(variant->world.dt_s, 0.0005);
+  EXPECT_EQ(variant->evaluation.start_speed_factors, (std::vector<double>{0.99, 1.0, 1.01}));
+  EXPECT_EQ(variant->evaluation.step_factors, (std::vector<double>{1.0, 0.5}));
+  EXPECT_EQ(variant->world.time_limit_s, base->world.time_limit_s);
+
+  // The run's best is reported with its re-simulation at half the finest step.
+  complete_generation(1, [](const std::vector<double>& g) { return g[1]; });
+  const CmdRun best = strider("best " + db() + " --json");
+  ASSERT_EQ(best.status, 0) << best.err;
+  EXPECT_NE(best.out.find("\"half_step\":{\"dt_s\":0.000125,\"fell\":"), std::string::npos) << best.out;
+  const CmdRun text = strider("best " + db());
+  EXPECT_NE(text.out.find("  at half step (0.000125 s): "), std::string::npos) << text.out;
+
+  for (const char* bad : {"--dt 0", "--dt x", "--robust 0.7", "--robust -1"}) {
+    const CmdRun b = strider("run create " + db() + " --model " + kBiped + " --seed 1 " + bad);
+    EXPECT_EQ(b.status, 2) << bad;
+    EXPECT_NE(b.err.find("must be a number in"), std::string::npos) << bad << ": " << b.err;
+  }
+  const CmdRun obj = strider("run create " + db() + " --objective sphere --seed 1 --dt 0.001");
+  EXPECT_EQ(obj.status, 2);
+  EXPECT_NE(obj.err.find("a synthetic objective has none"), std::string::npos) << obj.err;
+}
+
 TEST_F(ServiceCli, CreateForObjectiveUsesMethodDefaults) {
   EXPECT_EQ(create("--objective sphere --seed 3 --elite 4 --mutation-sigma 0.2 --stall-generations 0"), 1);
   EXPECT_EQ(query_text("SELECT objective FROM runs WHERE id = 1"), "sphere");
