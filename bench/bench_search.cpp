@@ -10,13 +10,19 @@
 //
 // usage: strider-bench-search [--optimiser cmaes|ga] [--species homo] [--seeds 1-5]
 //          [--budget 50000] [--population 0] [--robust 0] [--step-robust 0|1] [--dt 0.001]
-//          [--threads N] [--models DIR]
+//          [--widen 0] [--threads N] [--models DIR]
+//
+// --widen K: whenever a new best's cycle time sits on a bound
+// (sim::cycle_time_bound_binding), that bound is widened by the documented
+// rule (sim::kWidenFactor) and the search starts again from the best (its
+// genome is the new optimiser's first individual), at most K times a seed.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <optional>
 #include <string>
 #include <thread>
@@ -41,6 +47,7 @@ struct Options {
   int population = 0;  // 0: the optimiser's default
   double robust = 0;   // start speed factors 1 -+ robust; 0: off
   bool step_robust = false;  // also at half the step (step factors 1, 0.5)
+  int widen = 0;       // at most this many cycle-time bound widenings per seed
   double dt_s = 1e-3;
   int threads = 0;     // 0: hardware concurrency
   std::string models = STRIDER_MODELS_DIR;
@@ -49,7 +56,7 @@ struct Options {
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr,
                "strider-bench-search: %s\nusage: strider-bench-search [--optimiser cmaes|ga] [--species NAME] "
-               "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--dt S] [--threads N] "
+               "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--dt S] [--threads N] "
                "[--models DIR]\n",
                why.c_str());
   std::exit(2);
@@ -79,6 +86,7 @@ Options parse(int argc, char** argv) {
     else if (f == "--population") o.population = static_cast<int>(number(f, v));
     else if (f == "--robust") o.robust = number(f, v);
     else if (f == "--step-robust") o.step_robust = number(f, v) != 0;
+    else if (f == "--widen") o.widen = static_cast<int>(number(f, v));
     else if (f == "--dt") o.dt_s = number(f, v);
     else if (f == "--threads") o.threads = static_cast<int>(number(f, v));
     else if (f == "--models") o.models = v;
@@ -165,21 +173,26 @@ int main(int argc, char** argv) {
     if (o.population > 0) params += "population_size = " + std::to_string(o.population) + "\n";
     params += "max_generations = 100000000\n";
     if (o.optimiser == "ga") params += "stall_generations = 0\n";
+    CompiledModel seed_model = model.value();  // widened bounds apply to this seed only
     auto created = opt::create_optimizer(o.optimiser, params, bounds, static_cast<std::uint64_t>(seed));
     if (!created.ok()) {
       std::fprintf(stderr, "%s\n", to_string(created.errors()).c_str());
       return 1;
     }
-    opt::Optimizer& opt = *created.value();
+    std::unique_ptr<opt::Optimizer> optimiser = std::move(created).value();
+    int widenings = 0;
     SeedOutcome out;
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<sim::EvaluationResult> results;
     std::optional<sim::EvaluationResult> best;
+    std::vector<double> best_genes;
     while (out.evaluations < o.budget) {
+      opt::Optimizer& opt = *optimiser;
       const std::vector<int> pending = opt.pending();
       std::vector<const std::vector<double>*> genomes;
       for (int i : pending) genomes.push_back(&opt.ask()[static_cast<std::size_t>(i)].genes);
-      evaluate_all(model.value(), genomes, results, o.threads);
+      evaluate_all(seed_model, genomes, results, o.threads);
+      bool improved = false;
       for (std::size_t k = 0; k < pending.size(); ++k) {
         ++out.evaluations;
         if (!opt.tell(pending[k], results[k].fitness).ok()) return 1;
@@ -187,17 +200,41 @@ int main(int argc, char** argv) {
           out.evals_to_good_quality = out.evaluations;
           out.wall_to_good_quality_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
-        if (!best || results[k].fitness > best->fitness) best = results[k];
+        if (!best || results[k].fitness > best->fitness) {
+          best = results[k];
+          best_genes = *genomes[k];
+          improved = true;
+        }
+      }
+      const auto side = improved ? sim::cycle_time_bound_binding(seed_model, best->cycle_time_s) : std::nullopt;
+      if (side && widenings < o.widen) {
+        ModelVariant w;
+        w.reason = "strider-bench-search --widen";
+        if (*side == sim::BoundSide::kLower) w.cycle_time_min_s = seed_model.genome.cycle_time_min_s / sim::kWidenFactor;
+        else w.cycle_time_max_s = seed_model.genome.cycle_time_max_s * sim::kWidenFactor;
+        auto widened = make_model_variant(seed_model, w);
+        if (!widened.ok()) return 1;
+        std::printf("seed_%d_widened: %s -> %.4g s at evaluation %lld\n", seed,
+                    sim::describe_binding(seed_model, *side).c_str(),
+                    *side == sim::BoundSide::kLower ? *w.cycle_time_min_s : *w.cycle_time_max_s, out.evaluations);
+        seed_model = std::move(widened).value();
+        const genome::GenomeLayout widened_layout(seed_model);
+        std::vector<opt::GeneBound> wb;
+        for (const auto& b : widened_layout.all_bounds()) wb.push_back({b.lo, b.hi});
+        auto again = opt::create_optimizer(o.optimiser, params, wb, static_cast<std::uint64_t>(seed) + 1000003ull * ++widenings,
+                                           {best_genes});
+        if (!again.ok()) return 1;
+        optimiser = std::move(again).value();
+        continue;
       }
       if (opt.done() || !opt.advance().ok()) break;
     }
     total_evals += out.evaluations;
     out.best = *best;
     out.best_fitness_m = best->fitness;
-    const auto b = opt.best();
-    auto hs = sim::resimulate_at_half_step(model.value(), b->genes);
+    auto hs = sim::resimulate_at_half_step(seed_model, best_genes);
     if (hs.ok()) out.half_step = hs.value();
-    out.bound_binding = sim::cycle_time_bound_binding(model.value(), out.best.cycle_time_s).has_value();
+    out.bound_binding = sim::cycle_time_bound_binding(seed_model, out.best.cycle_time_s).has_value();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("seed_%d_evaluations: %lld\nseed_%d_evals_to_good_quality: %s\n", seed, out.evaluations, seed,
                 out.evals_to_good_quality ? std::to_string(*out.evals_to_good_quality).c_str() : "none");
@@ -205,7 +242,8 @@ int main(int argc, char** argv) {
                 "seed_%d_best_cycle_time_s: %.4f\nseed_%d_cycle_time_bound_binding: %s\n",
                 seed, out.best.distance_m, seed, out.best.speed_m_s, seed, out.best.fell ? "yes" : "no", seed,
                 out.best.cycle_time_s, seed, out.bound_binding ? "yes" : "no");
-    std::printf("seed_%d_best_energy_guard_ratio: %.4f\n", seed, out.best.energy_guard_ratio);
+    std::printf("seed_%d_best_energy_guard_ratio: %.4f\nseed_%d_cycle_time_bounds_s: %.4g-%.4g\n", seed,
+                out.best.energy_guard_ratio, seed, seed_model.genome.cycle_time_min_s, seed_model.genome.cycle_time_max_s);
     std::printf("seed_%d_half_step_distance_m: %.4f\nseed_%d_half_step_fell: %s\nseed_%d_wall_s: %.1f\n", seed,
                 out.half_step.distance_m, seed, out.half_step.fell ? "yes" : "no", seed, wall);
     std::fflush(stdout);
