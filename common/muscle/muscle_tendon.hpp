@@ -1,8 +1,10 @@
 #pragma once
 // Minetti & Alexander (1997) muscle with a linear serial (tendon) and a linear
-// parallel elastic element, solved in closed form each step as in
-// ../shared/reference/physics-notes.md section 2. Pure functions, no ODE, no
-// allocation, no exceptions.
+// parallel elastic element, solved in closed form each step: the backward-
+// difference equilibrium is one quadratic per branch (concentric, eccentric)
+// and parallel-element state, tried in a fixed order, with a static fallback
+// (docs/model-format.md names the muscle parameters). Pure functions, no ODE,
+// no allocation, no exceptions.
 //
 // Sign convention: lengths in m, velocities in m/s with lengthening positive
 // (shortening v < 0), forces in N (tension positive), power in W, energy in J.
