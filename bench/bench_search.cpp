@@ -10,7 +10,7 @@
 //
 // usage: strider-bench-search [--optimiser cmaes|ga] [--species homo] [--seeds 1-5]
 //          [--budget 50000] [--population 0] [--robust 0] [--step-robust 0|1] [--dt 0.001]
-//          [--widen 0] [--threads N] [--models DIR]
+//          [--widen 0] [--fall-penalty 0] [--threads N] [--models DIR]
 //
 // --widen K: whenever a new best's cycle time sits on a bound
 // (sim::cycle_time_bound_binding), that bound is widened by the documented
@@ -48,6 +48,7 @@ struct Options {
   double robust = 0;   // start speed factors 1 -+ robust; 0: off
   bool step_robust = false;  // also at half the step (step factors 1, 0.5)
   int widen = 0;       // at most this many cycle-time bound widenings per seed
+  double fall_penalty = 0;  // <evaluation fall_penalty_fraction>
   double dt_s = 1e-3;
   int threads = 0;     // 0: hardware concurrency
   std::string models = STRIDER_MODELS_DIR;
@@ -56,7 +57,7 @@ struct Options {
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr,
                "strider-bench-search: %s\nusage: strider-bench-search [--optimiser cmaes|ga] [--species NAME] "
-               "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--dt S] [--threads N] "
+               "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--fall-penalty F] [--dt S] [--threads N] "
                "[--models DIR]\n",
                why.c_str());
   std::exit(2);
@@ -87,6 +88,7 @@ Options parse(int argc, char** argv) {
     else if (f == "--robust") o.robust = number(f, v);
     else if (f == "--step-robust") o.step_robust = number(f, v) != 0;
     else if (f == "--widen") o.widen = static_cast<int>(number(f, v));
+    else if (f == "--fall-penalty") o.fall_penalty = number(f, v);
     else if (f == "--dt") o.dt_s = number(f, v);
     else if (f == "--threads") o.threads = static_cast<int>(number(f, v));
     else if (f == "--models") o.models = v;
@@ -151,6 +153,7 @@ int main(int argc, char** argv) {
   variant.dt_s = o.dt_s;
   if (o.robust > 0) variant.start_speed_factors = robust_start_speed_factors(o.robust);
   if (o.step_robust) variant.step_factors = std::vector<double>{1.0, 0.5};
+  if (o.fall_penalty > 0) variant.fall_penalty_fraction = o.fall_penalty;
   const auto model = make_model_variant(base.value(), variant);
   if (!model.ok()) {
     std::fprintf(stderr, "%s\n", to_string(model.errors()).c_str());
@@ -161,9 +164,9 @@ int main(int argc, char** argv) {
   for (const auto& b : layout.all_bounds()) bounds.push_back({b.lo, b.hi});
 
   std::printf("optimiser: %s\nspecies: %s\nseeds: %d-%d\nbudget_evals: %lld\npopulation: %d\nrobust: %g\n"
-              "step_robust: %d\ndt_s: %g\nthreads: %d\n",
+              "step_robust: %d\nfall_penalty: %g\nwiden: %d\ndt_s: %g\nthreads: %d\n",
               o.optimiser.c_str(), o.species.c_str(), o.seed_first, o.seed_last, o.budget, o.population, o.robust,
-              o.step_robust ? 1 : 0, o.dt_s, o.threads);
+              o.step_robust ? 1 : 0, o.fall_penalty, o.widen, o.dt_s, o.threads);
   std::fflush(stdout);
   const auto t_all = std::chrono::steady_clock::now();
   long long total_evals = 0;

@@ -59,6 +59,7 @@ constexpr const char* kUsage =
     "  --dt S          search time step (default: the model's)\n"
     "  --robust E      fitness = worst distance over start speeds x(1-E), x1, x(1+E)\n"
     "  --step-robust   fitness = worst distance at the step and at half the step\n"
+    "  --fall-penalty F  a fall scores its distance minus F x start speed x time limit\n"
     "  --db FILE       keep the database (default: a temporary one, deleted at the end)\n"
     "  --resume        continue the newest unfinished run of this species in --db FILE\n"
     "  -o FILE         exported genome (default: a file in the temporary directory)\n"
@@ -341,7 +342,7 @@ void print_gait(const Target& t, const store::GenomeRecord& best, const std::str
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(
       args, {{"--species", "--model", "--objective", "--clients", "--threads", "--budget", "--seed", "--db", "-o",
-              "--optimiser", "--dt", "--robust"},
+              "--optimiser", "--dt", "--robust", "--fall-penalty"},
              {"--resume", "--help", "--step-robust"}});
   if (a.has("--help")) {
     std::fputs(kUsage, stdout);

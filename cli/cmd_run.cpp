@@ -28,6 +28,7 @@ constexpr const char* kUsage =
     "usage: strider run create --db FILE (--model FILE | --objective NAME) --seed S\n"
     "                          [--optimiser ga|cmaes] [--population N] [--generations N]\n"
     "                          [--name NAME] [--from RUN] [--dt S] [--robust E] [--step-robust]\n"
+    "                          [--fall-penalty F]\n"
     "                          GA: [--elite K] [--tournament K] [--crossover uniform|blend]\n"
     "                              [--mutation-probability P] [--mutation-sigma F] [--stall-generations G]\n"
     "                          CMA-ES: [--sigma0 F] [--restarts R]\n"
@@ -42,7 +43,8 @@ constexpr const char* kUsage =
     "          IPOP restarts, each doubling the population (docs/optimiser.md)\n"
     "  --dt S, --robust E, --step-robust  the run's evaluation settings: search step (default the\n"
     "          model's), fitness = worst over start speeds x(1-E), x1, x(1+E), and/or worst at the\n"
-    "          step and half the step; written into a variant of the model the run then uses\n"
+    "          step and half the step; --fall-penalty F: a fall scores its distance minus F x start\n"
+    "          speed x time limit; written into a variant of the model the run then uses\n"
     "  --from RUN  generation 0 starts from RUN's last completed generation, best first\n"
     "          (GA: all of it, up to the population; CMA-ES: its best is the first mean and\n"
     "          individual 0; genes clamped into this model's bounds)\n"
@@ -139,7 +141,7 @@ int run_create(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(
       args, {{"--db", "--model", "--objective", "--population", "--generations", "--seed", "--name", "--from", "--elite",
               "--tournament", "--crossover", "--mutation-probability", "--mutation-sigma", "--stall-generations",
-              "--optimiser", "--sigma0", "--restarts", "--dt", "--robust"},
+              "--optimiser", "--sigma0", "--restarts", "--dt", "--robust", "--fall-penalty"},
              {"--help", "--step-robust"}});
   if (auto stop = service::check_usage(a, kUsage, {"--db"}, fail)) return *stop;
   if (a.has("--model") == a.has("--objective"))

@@ -1,6 +1,6 @@
 #pragma once
 // The evaluation settings a run is created with (--dt, --robust,
-// --step-robust), shared by `strider run create` and `strider local`. They
+// --step-robust, --fall-penalty), shared by `strider run create` and `strider local`. They
 // become a variant of the species model (common/model/model_variant.hpp):
 // the run's model is that variant, so every client, the verifier included,
 // evaluates under exactly these settings.
@@ -14,15 +14,6 @@
 #include "common/model/model_variant.hpp"
 
 namespace strider::cli {
-
-inline constexpr const char* kRunSettingsUsage =
-    "  --dt SECONDS    search time step (default: the model's); every reported best is also\n"
-    "                  re-simulated at half the search step\n"
-    "  --robust E      fitness = worst distance over start speeds x(1-E), x1, x(1+E) (0: off)\n"
-    "  --step-robust   fitness = worst distance at the step and at half the step\n";
-
-inline const std::initializer_list<const char*> kRunSettingValueFlags = {"--dt", "--robust"};
-inline const std::initializer_list<const char*> kRunSettingSwitches = {"--step-robust"};
 
 // The variant the flags ask for (empty when none given), or an error text
 // naming the flag.
@@ -39,14 +30,16 @@ inline Result<ModelVariant> run_settings(const ParsedArgs& a, const std::string&
     if (text->empty() || *end != '\0' || errno != 0 || !std::isfinite(d) || !in || d > hi)
       return std::string(flag) + " '" + *text + "' must be a number in " + range;
     if (std::string(flag) == "--dt") v.dt_s = d;
+    else if (std::string(flag) == "--fall-penalty") v.fall_penalty_fraction = d;
     else if (d > 0) v.start_speed_factors = robust_start_speed_factors(d);
     return std::nullopt;
   };
-  for (auto e : {number("--dt", 0.0, 0.1, true, "(0, 0.1]"), number("--robust", 0.0, 0.5, false, "[0, 0.5]")})
+  for (auto e : {number("--dt", 0.0, 0.1, true, "(0, 0.1]"), number("--robust", 0.0, 0.5, false, "[0, 0.5]"),
+                 number("--fall-penalty", 0.0, 10.0, false, "[0, 10]")})
     if (e) return Result<ModelVariant>::failure(Diagnostic{command, 0, "", "", *e});
   if (a.has("--step-robust")) v.step_factors = std::vector<double>{1.0, 0.5};
   v.reason = command;
-  for (const char* f : {"--dt", "--robust"})
+  for (const char* f : {"--dt", "--robust", "--fall-penalty"})
     if (const auto t = a.value(f)) v.reason += std::string(" ") + f + " " + *t;
   if (a.has("--step-robust")) v.reason += " --step-robust";
   return v;

@@ -137,6 +137,12 @@ struct StartConditions {
 struct EvaluationSettings {
   std::vector<double> start_speed_factors{1.0};  // 1..kMaxEvaluationFactors values in [0.5, 2]
   std::vector<double> step_factors{1.0};         // 1..kMaxEvaluationFactors values in (0, 1]
+  // A run that falls (or diverges) scores its distance minus this fraction
+  // of the distance a whole time limit at the start speed would cover: 0
+  // (default) ends the run without a penalty; 1 makes a fall cost a whole
+  // run, so fallen runs rank below nearly every run that stays up (the
+  // method: "a run in which the animal falls over scores very badly").
+  double fall_penalty_fraction = 0.0;  // [0, 10]
 
   // The smallest step any of the runs uses (s): the search step.
   double finest_dt_s(double dt_s) const { return dt_s * *std::min_element(step_factors.begin(), step_factors.end()); }

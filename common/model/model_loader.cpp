@@ -262,6 +262,9 @@ void Loader::read_evaluation(pugi::xml_node node) {
   ElementReader r(source_, node, "evaluation", draft_.diagnostics);
   if (auto f = read_factor_list(r, "start_speed_factors", 0.5, false, 2.0)) model_.evaluation.start_speed_factors = *f;
   if (auto f = read_factor_list(r, "step_factors", 0.0, true, 1.0)) model_.evaluation.step_factors = *f;
+  model_.evaluation.fall_penalty_fraction = r.number_or("fall_penalty_fraction", 0.0, Range::kNonNegative);
+  if (model_.evaluation.fall_penalty_fraction > 10)
+    r.error("fall_penalty_fraction", "must be at most 10, got " + model_detail::format_number(model_.evaluation.fall_penalty_fraction));
   r.finish();
   reject_children(node, "evaluation");
 }

@@ -67,6 +67,13 @@ Result<CompiledModel> make_model_variant(const CompiledModel& base, const ModelV
   };
   if (v.start_speed_factors) set_list("start_speed_factors", *v.start_speed_factors, "start speeds");
   if (v.step_factors) set_list("step_factors", *v.step_factors, "fractions of the time step");
+  if (v.fall_penalty_fraction) {
+    pugi::xml_node e = root.child("evaluation");
+    if (!e) e = root.insert_child_after("evaluation", root.child("start"));
+    set(e, "fall_penalty_fraction", number_text(*v.fall_penalty_fraction));
+    record(root, "evaluation fall_penalty_fraction",
+           from + ": a fall costs this fraction of a whole time limit at the start speed");
+  }
   if (v.cycle_time_min_s) {
     set(root.child("genome"), "cycle_time_min_s", number_text(*v.cycle_time_min_s));
     record(root, "genome cycle_time_min_s", from + ", whose bound is " + number_text(base.genome.cycle_time_min_s) + " s");

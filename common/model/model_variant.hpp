@@ -19,10 +19,11 @@ struct ModelVariant {
   std::optional<double> dt_s;                               // <world dt_s>
   std::optional<std::vector<double>> start_speed_factors;   // <evaluation>
   std::optional<std::vector<double>> step_factors;          // <evaluation>
+  std::optional<double> fall_penalty_fraction;              // <evaluation>
   std::optional<double> cycle_time_min_s, cycle_time_max_s; // <genome>
   std::string reason;  // e.g. "strider run create --dt 0.001", for the provenance notes
 
-  bool empty() const { return !dt_s && !start_speed_factors && !step_factors && !cycle_time_min_s && !cycle_time_max_s; }
+  bool empty() const { return !dt_s && !start_speed_factors && !step_factors && !fall_penalty_fraction && !cycle_time_min_s && !cycle_time_max_s; }
 };
 
 // The variant's model text, compiled to check it. The base must be a valid

@@ -228,7 +228,8 @@ Result<EvaluationResult> evaluate_once(const CompiledModel& model, const genome:
   r.steps = world.steps();
   r.duration_s = world.time_s();
   r.distance_m = (stopped_nan ? last_finite_x : world.com_m(trunk).x()) - x_start;
-  r.fitness = stopped_nan ? std::min(0.0, r.distance_m) : r.distance_m;
+  const double penalty = r.fell ? model.evaluation.fall_penalty_fraction * model.trunk_speed_m_s * limit : 0.0;
+  r.fitness = (stopped_nan ? std::min(0.0, r.distance_m) : r.distance_m) - penalty;
   r.start_speed_factor = start_speed_factor;
   r.dt_s = dt;
   r.whole_cycles = cycles;

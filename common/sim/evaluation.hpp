@@ -10,6 +10,9 @@
 // the trunk, a thigh or a shank below y = 0; a NaN/inf state; an ODE
 // solver message.
 //
+// With <evaluation fall_penalty_fraction f>, a run that fell scores its
+// distance minus f x (start trunk speed) x (time limit).
+//
 // Divergence (docs/model-format.md "Plausibility guard"): a NaN/inf state,
 // or bodies holding more energy than the start state plus everything the
 // muscles could have supplied, always ends the run. Such a run is marked
