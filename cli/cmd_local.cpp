@@ -36,7 +36,13 @@
 namespace strider::cli {
 namespace {
 
-constexpr const char* kDefaultBudget = "population=100,generations=100,minutes=5";
+constexpr const char* kDefaultBudget = "population=100,generations=1000,minutes=8";
+// Search settings strider local uses for a model unless told otherwise,
+// chosen by strider-bench-search on Homo (docs/optimiser.md "Search"): the
+// GA at a 1 ms step with a fall costing a whole run at the start speed found
+// gaits that stay up, and stay up at half the step.
+constexpr double kLocalDtS = 1e-3;
+constexpr double kLocalFallPenalty = 1.0;
 
 constexpr const char* kUsage =
     "usage: strider local (--species NAME | --model FILE | --objective NAME) [--clients N] [--threads T]\n"
@@ -51,15 +57,15 @@ constexpr const char* kUsage =
     "  --threads T     simulation threads per client (default: cores / clients, at least 1)\n"
     "  --budget SPEC   comma-separated key=value: population=P, generations=G, minutes=M,\n"
     "                  evaluations=E; stops at whichever comes first\n"
-    "                  (default population=100,generations=100,minutes=5; with a --budget,\n"
+    "                  (default population=100,generations=1000,minutes=8; with a --budget,\n"
     "                  population 100 and generations 30, or 1000 if minutes or evaluations given)\n"
     "  --seed S        run seed (default 1)\n"
     "  --optimiser K   ga (default) or cmaes; with cmaes, population=P is the first generation's\n"
     "                  (default 4 + floor(3 ln genes)), doubled at each IPOP restart\n"
-    "  --dt S          search time step (default: the model's)\n"
+    "  --dt S          search time step (default 0.001 s; every best is also re-simulated at half)\n"
     "  --robust E      fitness = worst distance over start speeds x(1-E), x1, x(1+E)\n"
     "  --step-robust   fitness = worst distance at the step and at half the step\n"
-    "  --fall-penalty F  a fall scores its distance minus F x start speed x time limit\n"
+    "  --fall-penalty F  a fall scores its distance minus F x start speed x time limit (default 1)\n"
     "  --db FILE       keep the database (default: a temporary one, deleted at the end)\n"
     "  --resume        continue the newest unfinished run of this species in --db FILE\n"
     "  -o FILE         exported genome (default: a file in the temporary directory)\n"
@@ -404,9 +410,18 @@ int run(const std::vector<std::string>& args) {
     }
     auto model = load_model_file(path);
     if (!model.ok()) return fail_diagnostics(model.errors());
-    const auto settings = run_settings(a, "strider local");
+    auto settings = run_settings(a, "strider local");
     if (!settings.ok()) return fail(settings.errors().front().message);
-    if (!settings.value().empty()) model = make_model_variant(model.value(), settings.value());
+    ModelVariant& v = settings.value();
+    if (!v.dt_s) {
+      v.dt_s = kLocalDtS;
+      v.reason += " (default --dt 0.001)";
+    }
+    if (!v.fall_penalty_fraction) {
+      v.fall_penalty_fraction = kLocalFallPenalty;
+      v.reason += " (default --fall-penalty 1)";
+    }
+    model = make_model_variant(model.value(), v);
     if (!model.ok()) return fail_diagnostics(model.errors());
     target.model = std::move(model).value();
     target.name = target.model->name;

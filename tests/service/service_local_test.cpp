@@ -122,7 +122,7 @@ TEST(ServiceLocal, ModelRunPrintsGait) {
   ASSERT_EQ(r.status, 0) << r.out;
   for (const char* key : {"re-simulated   fitness", "bit-identical to the stored result", "speed          ",
                           "cycle time     ", "stride length  ", "l/h            ", "Froude u^2/gh  ", "fell           ",
-                          "genome file    "})
+                          "half step      (0.0005 s): ", "genome file    "})
     EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
   const std::string genome = line_after(r.out, "genome file    ");
   EXPECT_TRUE(std::ifstream(genome).good()) << genome;
