@@ -12,8 +12,8 @@
 //          [--budget 50000] [--population 0] [--robust 0] [--step-robust 0|1] [--dt 0.001]
 //          [--widen 0] [--fall-penalty 0] [--threads N] [--models DIR]
 //
-// --widen K: whenever a new best's cycle time sits on a bound
-// (sim::cycle_time_bound_binding), that bound is widened by the documented
+// --widen K: whenever a new best of good quality has its cycle time on a
+// bound (sim::cycle_time_bound_binding), that bound is widened by the documented
 // rule (sim::kWidenFactor) and the search starts again from the best (its
 // genome is the new optimiser's first individual), at most K times a seed.
 #include <algorithm>
@@ -209,7 +209,11 @@ int main(int argc, char** argv) {
           improved = true;
         }
       }
-      const auto side = improved ? sim::cycle_time_bound_binding(seed_model, best->cycle_time_s) : std::nullopt;
+      // Only a gait worth reporting (good quality) can show that a bound
+      // limits the answer; an early random best on a bound shows nothing.
+      const auto side = improved && sim::good_quality(*best)
+                            ? sim::cycle_time_bound_binding(seed_model, best->cycle_time_s)
+                            : std::nullopt;
       if (side && widenings < o.widen) {
         ModelVariant w;
         w.reason = "strider-bench-search --widen";

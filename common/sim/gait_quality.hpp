@@ -17,8 +17,9 @@ bool good_quality(const EvaluationResult& r);
 // A best gait whose cycle time lies within this fraction of a bound's value
 // sits on that bound: the bound, not the model, may be what limits it.
 inline constexpr double kBindingFraction = 0.03;
-// The rule for widening a binding bound: move it out by this factor
-// (upper x 1.25, lower / 1.25), then search again until the best sits inside.
+// The rule for widening a binding bound: once a good-quality best sits on
+// a bound, move that bound out by this factor (upper x 1.25, lower / 1.25)
+// and search on from the best, until the best sits inside.
 inline constexpr double kWidenFactor = 1.25;
 
 enum class BoundSide { kLower, kUpper };
