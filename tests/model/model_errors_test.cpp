@@ -396,3 +396,23 @@ TEST(ModelErrors, EvaluationElement) {
 
 }  // namespace
 }  // namespace strider
+
+namespace strider {
+namespace {
+
+TEST(ModelErrors, FallPenaltyFraction) {
+  const std::string start(kStart);
+  const auto ok = load_model_text(
+      replace_once(valid_model(), start, start + "\n  <evaluation fall_penalty_fraction=\"1\" step_factors=\"1 0.5\"/>"), "m.xml");
+  ASSERT_TRUE(ok.ok()) << to_string(ok.errors());
+  EXPECT_EQ(ok.value().evaluation.fall_penalty_fraction, 1.0);
+  EXPECT_EQ(ok.value().evaluation.step_factors, (std::vector<double>{1.0, 0.5}));
+  EXPECT_EQ(ok.value().evaluation.finest_dt_s(0.001), 0.0005);
+  const std::string big = replace_once(valid_model(), start, start + "\n  <evaluation fall_penalty_fraction=\"11\"/>");
+  EXPECT_EQ(errors_of(big), Lines{at(big, "<evaluation", "evaluation attribute 'fall_penalty_fraction': must be at most 10, got 11")});
+  const std::string zero = replace_once(valid_model(), start, start + "\n  <evaluation step_factors=\"0\"/>");
+  EXPECT_EQ(errors_of(zero), Lines{at(zero, "<evaluation", "evaluation attribute 'step_factors': factor 0 is outside (0, 1]")});
+}
+
+}  // namespace
+}  // namespace strider

@@ -234,3 +234,37 @@ TEST(PlausibilityGuard, OrdinaryGaitsStayFarBelowTheBound) {
 
 }  // namespace
 }  // namespace strider::sim
+
+namespace strider::sim {
+namespace {
+
+TEST(FallPenalty, AFallCostsTheGivenShareOfAWholeRunAtTheStartSpeed) {
+  auto base = load_model_file(STRIDER_MODELS_DIR "/homo.xml");
+  ASSERT_TRUE(base.ok());
+  CompiledModel m = base.value();
+  m.evaluation.fall_penalty_fraction = 1.0;
+  int falls = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    Rng rng(seed);
+    genome::Genome g;
+    const genome::GenomeLayout layout(m);
+    for (const auto& b : layout.all_bounds()) g.push_back(rng.uniform(b.lo, b.hi));
+    EvaluationOptions o;
+    o.dt_s = 1e-3;
+    const auto plain = evaluate(base.value(), g, o);
+    const auto penalised = evaluate(m, g, o);
+    ASSERT_TRUE(plain.ok() && penalised.ok());
+    EXPECT_EQ(bits(plain.value().distance_m), bits(penalised.value().distance_m));
+    if (plain.value().fell) {
+      ++falls;
+      EXPECT_EQ(bits(penalised.value().fitness),
+                bits(plain.value().distance_m - m.trunk_speed_m_s * m.world.time_limit_s));
+    } else {
+      EXPECT_EQ(bits(penalised.value().fitness), bits(plain.value().fitness));
+    }
+  }
+  EXPECT_GT(falls, 0);  // random genomes fall: the penalty was exercised
+}
+
+}  // namespace
+}  // namespace strider::sim
