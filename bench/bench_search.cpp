@@ -8,7 +8,7 @@
 // at half the search step, and its cycle time checked against the bounds.
 // Prints "name: value" lines: one block per seed, then the summary.
 //
-// usage: strider-bench-search [--optimiser cmaes|ga] [--species homo] [--seeds 1-5]
+// usage: strider-bench-search [--optimiser ga|cmaes] [--species homo] [--seeds 1-5]
 //          [--budget 50000] [--population 0] [--robust 0] [--step-robust 0|1] [--dt 0.001]
 //          [--widen 0] [--fall-penalty 0] [--threads N] [--models DIR]
 //
@@ -40,7 +40,7 @@ namespace {
 using namespace strider;
 
 struct Options {
-  std::string optimiser = "cmaes";
+  std::string optimiser = "ga";  // the better one on Homo (docs/optimiser.md)
   std::string species = "homo";
   int seed_first = 1, seed_last = 5;
   long long budget = 50000;
@@ -56,7 +56,7 @@ struct Options {
 
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr,
-               "strider-bench-search: %s\nusage: strider-bench-search [--optimiser cmaes|ga] [--species NAME] "
+               "strider-bench-search: %s\nusage: strider-bench-search [--optimiser ga|cmaes] [--species NAME] "
                "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--fall-penalty F] [--dt S] [--threads N] "
                "[--models DIR]\n",
                why.c_str());
