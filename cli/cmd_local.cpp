@@ -38,9 +38,10 @@ namespace {
 
 constexpr const char* kDefaultBudget = "population=100,generations=1000,minutes=8";
 // Search settings strider local uses for a model unless told otherwise,
-// chosen by strider-bench-search on Homo (docs/optimiser.md "Search"): the
-// GA at a 1 ms step with a fall costing a whole run at the start speed found
-// gaits that stay up, and stay up at half the step.
+// chosen by strider-bench-search on Homo (docs/optimiser.md "Search"): only
+// the GA at a 1 ms step with a fall costing a whole run at the start speed
+// found good-quality gaits (2 of 5 seeds at 50,000 evaluations; CMA-ES and
+// runs without the penalty none).
 constexpr double kLocalDtS = 1e-3;
 constexpr double kLocalFallPenalty = 1.0;
 
