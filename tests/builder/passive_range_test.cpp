@@ -144,8 +144,9 @@ bool knee_known_to_fail(const char* name) { return std::string(name) == "homo"; 
 TEST_P(PassiveRange, HardSwingsWithMusclesOffStayClearOfTheStopsAndTheKneeBarelyHyperextends) {
   const char* name = GetParam();
   const double knee_max = swing_all_and_check_stops(name);
-  if (!knee_known_to_fail(name))
+  if (!knee_known_to_fail(name)) {
     EXPECT_LE(knee_max / kDeg, kMaxKneeHyperextensionDeg) << name << ": knee hyperextends";
+  }
 }
 
 // Fails today; run it with --gtest_also_run_disabled_tests.
