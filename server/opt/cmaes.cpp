@@ -6,21 +6,15 @@
 #include <numeric>
 
 #include "server/opt/byte_codec.hpp"
+#include "server/opt/optimizer_state.hpp"
 
 namespace strider::opt {
 namespace {
 
-constexpr std::string_view kMagic = "STROPT1";  // + NUL; then type tag
 constexpr std::uint32_t kCmaesVersion = 1;
 constexpr std::uint32_t kMaxGenes = 4096;  // C is n x n doubles
 // A step this many box widths long means sigma has diverged: restart.
 constexpr double kMaxStepBoxes = 1e8;
-
-std::string num(double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 Diagnostic cmaes_error(std::string element, std::string message) {
   return Diagnostic{"cmaes", 0, std::move(element), "", std::move(message)};
@@ -28,32 +22,6 @@ Diagnostic cmaes_error(std::string element, std::string message) {
 
 std::string where(int generation, int index) {
   return "generation " + std::to_string(generation) + " individual " + std::to_string(index);
-}
-
-// (fitness desc, generation asc, index asc), as the GA: a total order.
-bool better(double f, int gen, int idx, const BestIndividual& b) {
-  if (f != b.fitness) return f > b.fitness;
-  if (gen != b.generation) return gen < b.generation;
-  return idx < b.index;
-}
-
-Diagnostics check_bounds(const std::vector<GeneBound>& bounds) {
-  Diagnostics d;
-  if (bounds.empty()) d.push_back(cmaes_error("bounds", "at least one gene is needed"));
-  if (bounds.size() > kMaxGenes)
-    d.push_back(cmaes_error("bounds", std::to_string(bounds.size()) + " genes; at most " + std::to_string(kMaxGenes)));
-  for (std::size_t i = 0; i < bounds.size(); ++i)
-    if (!(std::isfinite(bounds[i].lo) && std::isfinite(bounds[i].hi) && bounds[i].lo < bounds[i].hi))
-      d.push_back(cmaes_error("gene " + std::to_string(i), "bounds must be finite with lo < hi, got [" +
-                                                               num(bounds[i].lo) + ", " + num(bounds[i].hi) + "]"));
-  return d;
-}
-
-bool inside(const std::vector<double>& genes, const std::vector<GeneBound>& bounds) {
-  if (genes.size() != bounds.size()) return false;
-  for (std::size_t i = 0; i < genes.size(); ++i)
-    if (!(genes[i] >= bounds[i].lo && genes[i] <= bounds[i].hi)) return false;  // also rejects NaN
-  return true;
 }
 
 // Brings a normalised coordinate into [0, 1].
@@ -157,7 +125,7 @@ void Cmaes::sample_generation(const std::vector<double>* first_genome) {
 Result<Cmaes> Cmaes::create(const CmaesParams& params, std::vector<GeneBound> bounds, std::uint64_t seed,
                             const std::vector<std::vector<double>>& initial) {
   Diagnostics d = params.validate();
-  Diagnostics b = check_bounds(bounds);
+  Diagnostics b = check_bounds(bounds, "cmaes", kMaxGenes);
   d.insert(d.end(), b.begin(), b.end());
   if (b.empty() && params.validate().empty()) {
     const int n = static_cast<int>(bounds.size());
@@ -198,13 +166,13 @@ Result<TellOutcome> Cmaes::tell(int index, double fitness) {
   if (!std::isfinite(fitness))
     return Result<TellOutcome>::failure(
         cmaes_error(where(generation_, index),
-                    "fitness " + num(fitness) + " is not finite; score a failed evaluation with a finite penalty"));
+                    "fitness " + exact_number(fitness) + " is not finite; score a failed evaluation with a finite penalty"));
   Candidate& c = population_[static_cast<std::size_t>(index)];
   if (c.fitness) {
     if (*c.fitness == fitness) return TellOutcome::duplicate;
-    return Result<TellOutcome>::failure(cmaes_error(where(generation_, index), "already has fitness " + num(*c.fitness) +
+    return Result<TellOutcome>::failure(cmaes_error(where(generation_, index), "already has fitness " + exact_number(*c.fitness) +
                                                                                    "; refusing a different value " +
-                                                                                   num(fitness)));
+                                                                                   exact_number(fitness)));
   }
   c.fitness = fitness;
   ++evaluations_;
@@ -304,7 +272,7 @@ Cmaes::Update Cmaes::next_distribution() const {
       hi = std::max(hi, recent_best_[k]);
     }
     if (hi - lo < params_.tol_fun) {
-      u.stop = "tol_fun: fitness range " + num(hi - lo) + " over " + std::to_string(s.tol_fun_generations) +
+      u.stop = "tol_fun: fitness range " + exact_number(hi - lo) + " over " + std::to_string(s.tol_fun_generations) +
                " generations";
       return u;
     }
@@ -313,12 +281,12 @@ Cmaes::Update Cmaes::next_distribution() const {
   for (int i = 0; i < n && small; ++i)
     small = u.sigma * std::max(std::abs(u.pc[i]), std::sqrt(u.c(i, i))) < params_.tol_x;
   if (small) {
-    u.stop = "tol_x: steps below " + num(params_.tol_x);
+    u.stop = "tol_x: steps below " + exact_number(params_.tol_x);
     return u;
   }
   const double ratio = u.d.maxCoeff() / u.d.minCoeff();
   if (ratio * ratio > params_.max_condition) {
-    u.stop = "condition number " + num(ratio * ratio) + " above max_condition";
+    u.stop = "condition number " + exact_number(ratio * ratio) + " above max_condition";
     return u;
   }
   if (u.sigma * u.d.maxCoeff() > kMaxStepBoxes) u.stop = "step size diverged";
@@ -375,20 +343,8 @@ Result<int> Cmaes::advance() {
 // u64 evaluations. Nothing may follow.
 std::vector<std::uint8_t> Cmaes::save_state() const {
   ByteWriter w;
-  w.raw(kMagic);
-  w.u8(0);
-  w.str(kind());
-  w.u32(kCmaesVersion);
-  w.str(params_.to_text());
-  w.u64(seed_);
-  w.u32(static_cast<std::uint32_t>(bounds_.size()));
-  for (const auto& b : bounds_) {
-    w.f64(b.lo);
-    w.f64(b.hi);
-  }
-  for (std::uint64_t word : rng_.state()) w.u64(word);
-  w.u8(rng_.has_spare_normal() ? 1 : 0);
-  w.f64(rng_.spare_normal());
+  write_state_header(w, kind(), kCmaesVersion, params_.to_text(), seed_, bounds_);
+  write_rng(w, rng_);
   w.u32(static_cast<std::uint32_t>(generation_));
   w.u32(static_cast<std::uint32_t>(restart_));
   w.u32(static_cast<std::uint32_t>(restart_generation_));
@@ -401,19 +357,8 @@ std::vector<std::uint8_t> Cmaes::save_state() const {
   for (Eigen::Index i = 0; i < d_.size(); ++i) w.f64(d_[i]);
   w.u32(static_cast<std::uint32_t>(recent_best_.size()));
   for (double f : recent_best_) w.f64(f);
-  w.u32(static_cast<std::uint32_t>(population_.size()));
-  for (const auto& c : population_) {
-    for (double g : c.genes) w.f64(g);
-    w.u8(c.fitness ? 1 : 0);
-    w.f64(c.fitness.value_or(0.0));
-  }
-  w.u8(best_ ? 1 : 0);
-  if (best_) {
-    w.u32(static_cast<std::uint32_t>(best_->generation));
-    w.u32(static_cast<std::uint32_t>(best_->index));
-    w.f64(best_->fitness);
-    for (double g : best_->genes) w.f64(g);
-  }
+  write_population(w, population_);
+  write_best(w, best_);
   w.u64(static_cast<std::uint64_t>(evaluations_));
   return w.take();
 }
@@ -425,7 +370,7 @@ Result<Cmaes> Cmaes::restore(std::span<const std::uint8_t> bytes) {
   };
   std::string magic, tag, params_text;
   std::uint8_t nul = 1;
-  if (!r.raw(kMagic.size(), magic) || magic != kMagic || !r.u8(nul) || nul != 0)
+  if (!r.raw(kStateMagic.size(), magic) || magic != kStateMagic || !r.u8(nul) || nul != 0)
     return fail("not a saved optimiser state (bad magic)");
   if (!r.str(tag, 16) || tag != "cmaes") return fail("optimiser type is '" + tag + "', expected 'cmaes'");
   std::uint32_t version = 0;
@@ -444,7 +389,7 @@ Result<Cmaes> Cmaes::restore(std::span<const std::uint8_t> bytes) {
   std::vector<GeneBound> bounds(n);
   for (auto& b : bounds)
     if (!r.f64(b.lo) || !r.f64(b.hi)) return fail("truncated in the bounds");
-  if (Diagnostics d = check_bounds(bounds); !d.empty()) return d;
+  if (Diagnostics d = check_bounds(bounds, "cmaes", kMaxGenes); !d.empty()) return d;
 
   Cmaes es(params.value(), std::move(bounds), seed);
   const CmaesParams& p = es.params_;
@@ -480,7 +425,7 @@ Result<Cmaes> Cmaes::restore(std::span<const std::uint8_t> bytes) {
   es.decomposed_at_ = static_cast<int>(decomposed_at);
 
   if (!r.f64(es.sigma_)) return fail("truncated at sigma");
-  if (!(std::isfinite(es.sigma_) && es.sigma_ > 0.0)) return fail("sigma " + num(es.sigma_) + " is not finite and > 0");
+  if (!(std::isfinite(es.sigma_) && es.sigma_ > 0.0)) return fail("sigma " + exact_number(es.sigma_) + " is not finite and > 0");
   auto read_vector = [&](Eigen::VectorXd& v) {
     v.resize(ni);
     for (int i = 0; i < ni; ++i)

@@ -7,18 +7,12 @@
 
 #include "server/opt/byte_codec.hpp"
 #include "server/opt/ga_operators.hpp"
+#include "server/opt/optimizer_state.hpp"
 
 namespace strider::opt {
 namespace {
 
-constexpr std::string_view kMagic = "STROPT1";  // + NUL; then type tag
 constexpr std::uint32_t kGaVersion = 1;
-
-std::string num(double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 Diagnostic ga_error(std::string element, std::string message) {
   return Diagnostic{"ga", 0, std::move(element), "", std::move(message)};
@@ -26,31 +20,6 @@ Diagnostic ga_error(std::string element, std::string message) {
 
 std::string where(int generation, int index) {
   return "generation " + std::to_string(generation) + " individual " + std::to_string(index);
-}
-
-// (fitness desc, generation asc, index asc): a total order, so "best" never
-// depends on arrival order.
-bool better(double f, int gen, int idx, const BestIndividual& b) {
-  if (f != b.fitness) return f > b.fitness;
-  if (gen != b.generation) return gen < b.generation;
-  return idx < b.index;
-}
-
-Diagnostics check_bounds(const std::vector<GeneBound>& bounds) {
-  Diagnostics d;
-  if (bounds.empty()) d.push_back(ga_error("bounds", "at least one gene is needed"));
-  for (std::size_t i = 0; i < bounds.size(); ++i)
-    if (!(std::isfinite(bounds[i].lo) && std::isfinite(bounds[i].hi) && bounds[i].lo < bounds[i].hi))
-      d.push_back(ga_error("gene " + std::to_string(i),
-                           "bounds must be finite with lo < hi, got [" + num(bounds[i].lo) + ", " + num(bounds[i].hi) + "]"));
-  return d;
-}
-
-bool inside(const std::vector<double>& genes, const std::vector<GeneBound>& bounds) {
-  if (genes.size() != bounds.size()) return false;
-  for (std::size_t i = 0; i < genes.size(); ++i)
-    if (!(genes[i] >= bounds[i].lo && genes[i] <= bounds[i].hi)) return false;  // also rejects NaN
-  return true;
 }
 
 }  // namespace
@@ -62,7 +31,7 @@ Result<GeneticAlgorithm> GeneticAlgorithm::create(const GaParams& params, std::v
                                                   std::uint64_t seed,
                                                   const std::vector<std::vector<double>>& initial) {
   Diagnostics d = params.validate();
-  Diagnostics b = check_bounds(bounds);
+  Diagnostics b = check_bounds(bounds, "ga");
   d.insert(d.end(), b.begin(), b.end());
   for (std::size_t i = 0; i < initial.size() && b.empty(); ++i) {
     if (initial[i].size() != bounds.size())
@@ -102,12 +71,12 @@ Result<TellOutcome> GeneticAlgorithm::tell(int index, double fitness) {
   if (!std::isfinite(fitness))
     return Result<TellOutcome>::failure(
         ga_error(where(generation_, index),
-                 "fitness " + num(fitness) + " is not finite; score a failed evaluation with a finite penalty"));
+                 "fitness " + exact_number(fitness) + " is not finite; score a failed evaluation with a finite penalty"));
   Candidate& c = population_[static_cast<std::size_t>(index)];
   if (c.fitness) {
     if (*c.fitness == fitness) return TellOutcome::duplicate;
     return Result<TellOutcome>::failure(ga_error(
-        where(generation_, index), "already has fitness " + num(*c.fitness) + "; refusing a different value " + num(fitness)));
+        where(generation_, index), "already has fitness " + exact_number(*c.fitness) + "; refusing a different value " + exact_number(fitness)));
   }
   c.fitness = fitness;
   ++evaluations_;
@@ -193,34 +162,11 @@ Result<int> GeneticAlgorithm::advance() {
 // u32 history, history x f64, u64 evaluations. Nothing may follow.
 std::vector<std::uint8_t> GeneticAlgorithm::save_state() const {
   ByteWriter w;
-  w.raw(kMagic);
-  w.u8(0);
-  w.str(kind());
-  w.u32(kGaVersion);
-  w.str(params_.to_text());
-  w.u64(seed_);
-  w.u32(static_cast<std::uint32_t>(bounds_.size()));
-  for (const auto& b : bounds_) {
-    w.f64(b.lo);
-    w.f64(b.hi);
-  }
-  for (std::uint64_t word : rng_.state()) w.u64(word);
-  w.u8(rng_.has_spare_normal() ? 1 : 0);
-  w.f64(rng_.spare_normal());
+  write_state_header(w, kind(), kGaVersion, params_.to_text(), seed_, bounds_);
+  write_rng(w, rng_);
   w.u32(static_cast<std::uint32_t>(generation_));
-  w.u32(static_cast<std::uint32_t>(population_.size()));
-  for (const auto& c : population_) {
-    for (double g : c.genes) w.f64(g);
-    w.u8(c.fitness ? 1 : 0);
-    w.f64(c.fitness.value_or(0.0));
-  }
-  w.u8(best_ ? 1 : 0);
-  if (best_) {
-    w.u32(static_cast<std::uint32_t>(best_->generation));
-    w.u32(static_cast<std::uint32_t>(best_->index));
-    w.f64(best_->fitness);
-    for (double g : best_->genes) w.f64(g);
-  }
+  write_population(w, population_);
+  write_best(w, best_);
   w.u32(static_cast<std::uint32_t>(best_history_.size()));
   for (double h : best_history_) w.f64(h);
   w.u64(static_cast<std::uint64_t>(evaluations_));
@@ -235,7 +181,7 @@ Result<GeneticAlgorithm> GeneticAlgorithm::restore(std::span<const std::uint8_t>
   };
   std::string magic, tag, params_text;
   std::uint8_t nul = 1;
-  if (!r.raw(kMagic.size(), magic) || magic != kMagic || !r.u8(nul) || nul != 0)
+  if (!r.raw(kStateMagic.size(), magic) || magic != kStateMagic || !r.u8(nul) || nul != 0)
     return fail("not a saved optimiser state (bad magic)");
   if (!r.str(tag, 16) || tag != "ga") return fail("optimiser type is '" + tag + "', expected 'ga'");
   std::uint32_t version = 0;
@@ -250,7 +196,7 @@ Result<GeneticAlgorithm> GeneticAlgorithm::restore(std::span<const std::uint8_t>
   std::vector<GeneBound> bounds(n_genes);
   for (auto& b : bounds)
     if (!r.f64(b.lo) || !r.f64(b.hi)) return fail("truncated in the bounds");
-  if (Diagnostics d = check_bounds(bounds); !d.empty()) return d;
+  if (Diagnostics d = check_bounds(bounds, "ga"); !d.empty()) return d;
 
   GeneticAlgorithm ga(params.value(), std::move(bounds), seed);
   Rng::State s{};

@@ -1,0 +1,49 @@
+#pragma once
+// What every optimiser shares: the total order that picks the best, the
+// bound checks, and the parts of saved state laid out the same way in each
+// (header, random state, population, best individual). The readers stay
+// with each optimiser, whose validation differs.
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/core/diagnostic.hpp"
+#include "common/core/rng.hpp"
+#include "common/objective/gene_bound.hpp"
+#include "server/opt/byte_codec.hpp"
+#include "server/opt/optimizer.hpp"
+
+namespace strider::opt {
+
+inline constexpr std::string_view kStateMagic = "STROPT1";  // + NUL; then the type tag
+
+// Shortest text that reads back to the same double (diagnostics).
+std::string exact_number(double v);
+
+// (fitness desc, generation asc, index asc): a total order, so "best" never
+// depends on arrival order.
+bool better(double fitness, int generation, int index, const BestIndividual& best);
+
+// Every bad bound (finite, lo < hi; at least one gene, at most max_genes),
+// as diagnostics from `source` ("ga", "cmaes").
+Diagnostics check_bounds(const std::vector<GeneBound>& bounds, std::string_view source,
+                         std::size_t max_genes = std::numeric_limits<std::size_t>::max());
+
+// Right length and every gene within its bounds (NaN is not).
+bool inside(const std::vector<double>& genes, const std::vector<GeneBound>& bounds);
+
+// Magic, NUL, tag, version, params text, seed, gene count, bounds.
+void write_state_header(ByteWriter& w, std::string_view kind, std::uint32_t version, const std::string& params_text,
+                        std::uint64_t seed, const std::vector<GeneBound>& bounds);
+// 4 state words, has-spare flag, spare normal deviate.
+void write_rng(ByteWriter& w, const Rng& rng);
+// u32 count, then per individual its genes, told flag and fitness.
+void write_population(ByteWriter& w, const std::vector<Candidate>& population);
+// has-best flag, then generation, index, fitness and genes.
+void write_best(ByteWriter& w, const std::optional<BestIndividual>& best);
+
+}  // namespace strider::opt
