@@ -340,7 +340,7 @@ void print_gait(const Target& t, const store::GenomeRecord& best, const std::str
         std::printf("robust         the worst of %zu runs (start speed x%.4g, step %.4g s)\n", e.runs,
                     e.start_speed_factor, e.dt_s);
       if (const auto check = check_gait(*t.model, best.genes))
-        std::printf("half step     %s", describe(*check).substr(std::string("  at half step").size()).c_str());
+        std::printf("half step      %s\n", describe_result(*check).c_str());
     }
   }
   std::printf("genome file    %s\n", genome_path.c_str());

@@ -78,7 +78,7 @@ int run(const std::vector<std::string>& args) {
       auto best = reader.value()->best_genome(r.id);
       if (best.ok() && best.value()) check = check_gait(*reader.value(), *r.model_hash, best.value()->genes);
     }
-    if (check && !json) checks += "run " + std::to_string(r.id) + " best" + describe(*check).substr(1);
+    if (check && !json) checks += "run " + std::to_string(r.id) + " best at half step " + describe_result(*check) + "\n";
     if (json) {
       JsonWriter j;
       j.integer("run", r.id);

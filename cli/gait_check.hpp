@@ -49,13 +49,16 @@ inline std::optional<GaitCheck> check_gait(store::StoreReader& reader, const std
   return check_gait(model.value(), genes);
 }
 
-// "  at half step (5e-04 s): stays up, 12.9 m" / "; on the upper cycle-time bound 0.8 s (binding)".
-inline std::string describe(const GaitCheck& c) {
-  std::string s = "  at half step (" + service::fmt(c.half_dt_s, 3) + " s): " +
-                  (c.half_step_fell ? "falls" : "stays up") + ", " + service::fmt(c.half_step_distance_m, 4) + " m";
+// "(0.0005 s): stays up, 12.9 m" and, when binding, "; cycle time on the ...".
+inline std::string describe_result(const GaitCheck& c) {
+  std::string s = "(" + service::fmt(c.half_dt_s, 3) + " s): " + (c.half_step_fell ? "falls" : "stays up") + ", " +
+                  service::fmt(c.half_step_distance_m, 4) + " m";
   if (c.binding) s += "; cycle time on the " + c.binding_text + " (binding: widen it and search again)";
-  return s + "\n";
+  return s;
 }
+
+// "  at half step (0.0005 s): stays up, 12.9 m[; ...]\n".
+inline std::string describe(const GaitCheck& c) { return "  at half step " + describe_result(c) + "\n"; }
 
 inline void add_json(JsonWriter& j, const std::optional<GaitCheck>& c) {
   if (!c) {
