@@ -10,7 +10,18 @@
 //
 // usage: strider-bench-search [--optimiser ga|cmaes] [--species homo] [--seeds 1-5]
 //          [--budget 50000] [--population 0] [--robust 0] [--step-robust 0|1] [--dt 0.001]
-//          [--widen 0] [--fall-penalty 0] [--threads N] [--models DIR]
+//          [--widen 0] [--fall-penalty 0] [--stall 0] [--tries 1] [--centre 0] [--threads N]
+//          [--models DIR] [--out DIR]
+//
+// --out DIR: writes DIR/seed-N.genome and DIR/seed-N.xml (the model the best
+// ran on, widened bounds included) for every seed.
+//
+// --stall G --tries K: the method's repeat rule. A GA run stops once its
+// best improved by no more than 0.1 % over G generations (GaParams stall);
+// CMA-ES stops by its own criteria. A run that stopped without a good-quality
+// gait is followed by a new, independent run (a fresh population from the
+// next seed), at most K runs a seed, all within the seed's budget. A seed's
+// evaluations count every run it made.
 //
 // --widen K: whenever a new best of good quality has its cycle time on a
 // bound (sim::cycle_time_bound_binding), that bound is widened by the documented
@@ -22,12 +33,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "common/genome/genome_file.hpp"
 #include "common/genome/genome_layout.hpp"
 #include "common/model/model_loader.hpp"
 #include "common/model/model_variant.hpp"
@@ -49,16 +62,20 @@ struct Options {
   bool step_robust = false;  // also at half the step (step factors 1, 0.5)
   int widen = 0;       // at most this many cycle-time bound widenings per seed
   double fall_penalty = 0;  // <evaluation fall_penalty_fraction>
+  int stall = 0;       // GA stall_generations; 0: never stops early
+  int tries = 1;       // independent runs a seed until one is good quality
+  bool centre = false; // first genome (CMA-ES: first mean) at the centre of the bounds, not random
   double dt_s = 1e-3;
   int threads = 0;     // 0: hardware concurrency
   std::string models = STRIDER_MODELS_DIR;
+  std::string out_dir;  // non-empty: each seed's best genome and its model written here
 };
 
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr,
                "strider-bench-search: %s\nusage: strider-bench-search [--optimiser ga|cmaes] [--species NAME] "
-               "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--fall-penalty F] [--dt S] [--threads N] "
-               "[--models DIR]\n",
+               "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--fall-penalty F] [--stall G] [--tries K] [--centre 0|1] [--dt S] [--threads N] "
+               "[--models DIR] [--out DIR]\n",
                why.c_str());
   std::exit(2);
 }
@@ -89,14 +106,20 @@ Options parse(int argc, char** argv) {
     else if (f == "--step-robust") o.step_robust = number(f, v) != 0;
     else if (f == "--widen") o.widen = static_cast<int>(number(f, v));
     else if (f == "--fall-penalty") o.fall_penalty = number(f, v);
+    else if (f == "--stall") o.stall = static_cast<int>(number(f, v));
+    else if (f == "--tries") o.tries = static_cast<int>(number(f, v));
+    else if (f == "--centre") o.centre = number(f, v) != 0;
     else if (f == "--dt") o.dt_s = number(f, v);
     else if (f == "--threads") o.threads = static_cast<int>(number(f, v));
     else if (f == "--models") o.models = v;
+    else if (f == "--out") o.out_dir = v;
     else usage("unknown flag " + f);
   }
   if (o.budget < 1) usage("--budget must be at least 1");
   if (!(o.robust >= 0 && o.robust <= 0.5)) usage("--robust must be in [0, 0.5]");
   if (!(o.dt_s > 0)) usage("--dt must be > 0");
+  if (o.stall < 0) usage("--stall must be >= 0");
+  if (o.tries < 1) usage("--tries must be at least 1");
   if (o.threads <= 0) o.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return o;
 }
@@ -122,6 +145,9 @@ void evaluate_all(const CompiledModel& model, const std::vector<const std::vecto
   work();
   for (auto& t : pool) t.join();
 }
+
+constexpr long long kProgressEvals = 5000;     // a best-so-far line this often
+constexpr std::uint64_t kTrySeedStride = 7919;  // try t of seed s runs with seed s + t x this
 
 struct SeedOutcome {
   std::optional<long long> evals_to_good_quality;
@@ -161,12 +187,17 @@ int main(int argc, char** argv) {
   }
   const genome::GenomeLayout layout(model.value());
   std::vector<opt::GeneBound> bounds;
+  std::vector<std::vector<double>> initial;  // --centre: one genome at the middle of every gene's range
   for (const auto& b : layout.all_bounds()) bounds.push_back({b.lo, b.hi});
+  if (o.centre) {
+    initial.emplace_back();
+    for (const auto& b : bounds) initial.back().push_back(0.5 * (b.lo + b.hi));
+  }
 
   std::printf("optimiser: %s\nspecies: %s\nseeds: %d-%d\nbudget_evals: %lld\npopulation: %d\nrobust: %g\n"
-              "step_robust: %d\nfall_penalty: %g\nwiden: %d\ndt_s: %g\nthreads: %d\n",
+              "step_robust: %d\nfall_penalty: %g\nwiden: %d\nstall: %d\ntries: %d\ncentre: %d\ndt_s: %g\nthreads: %d\n",
               o.optimiser.c_str(), o.species.c_str(), o.seed_first, o.seed_last, o.budget, o.population, o.robust,
-              o.step_robust ? 1 : 0, o.fall_penalty, o.widen, o.dt_s, o.threads);
+              o.step_robust ? 1 : 0, o.fall_penalty, o.widen, o.stall, o.tries, o.centre ? 1 : 0, o.dt_s, o.threads);
   std::fflush(stdout);
   const auto t_all = std::chrono::steady_clock::now();
   long long total_evals = 0;
@@ -175,15 +206,16 @@ int main(int argc, char** argv) {
     std::string params;
     if (o.population > 0) params += "population_size = " + std::to_string(o.population) + "\n";
     params += "max_generations = 100000000\n";
-    if (o.optimiser == "ga") params += "stall_generations = 0\n";
+    if (o.optimiser == "ga") params += "stall_generations = " + std::to_string(o.stall) + "\n";
     CompiledModel seed_model = model.value();  // widened bounds apply to this seed only
-    auto created = opt::create_optimizer(o.optimiser, params, bounds, static_cast<std::uint64_t>(seed));
+    auto created = opt::create_optimizer(o.optimiser, params, bounds, static_cast<std::uint64_t>(seed), initial);
     if (!created.ok()) {
       std::fprintf(stderr, "%s\n", to_string(created.errors()).c_str());
       return 1;
     }
     std::unique_ptr<opt::Optimizer> optimiser = std::move(created).value();
-    int widenings = 0;
+    int widenings = 0, tries = 1;
+    long long next_progress = kProgressEvals;
     SeedOutcome out;
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<sim::EvaluationResult> results;
@@ -207,6 +239,12 @@ int main(int argc, char** argv) {
           best = results[k];
           best_genes = *genomes[k];
           improved = true;
+        }
+        if (out.evaluations == next_progress) {
+          next_progress += kProgressEvals;
+          std::printf("seed_%d_best_at_%lld: %.4f m, %s\n", seed, out.evaluations, best->distance_m,
+                      best->fell ? "falls" : "stays up");
+          std::fflush(stdout);
         }
       }
       // Only a gait worth reporting (good quality) can show that a bound
@@ -234,14 +272,33 @@ int main(int argc, char** argv) {
         optimiser = std::move(again).value();
         continue;
       }
+      if (opt.done() && !out.evals_to_good_quality && tries < o.tries) {
+        std::printf("seed_%d_try_%d_stopped: evaluation %lld, best so far %.4f m\n", seed, tries, out.evaluations,
+                    best->distance_m);
+        std::fflush(stdout);
+        auto fresh = opt::create_optimizer(o.optimiser, params, bounds,
+                                           static_cast<std::uint64_t>(seed) + kTrySeedStride * tries++, initial);
+        if (!fresh.ok()) return 1;
+        optimiser = std::move(fresh).value();
+        continue;
+      }
       if (opt.done() || !opt.advance().ok()) break;
     }
+    std::printf("seed_%d_tries: %d\n", seed, tries);
     total_evals += out.evaluations;
     out.best = *best;
     out.best_fitness_m = best->fitness;
     auto hs = sim::resimulate_at_half_step(seed_model, best_genes);
     if (hs.ok()) out.half_step = hs.value();
     out.bound_binding = sim::cycle_time_bound_binding(seed_model, out.best.cycle_time_s).has_value();
+    if (!o.out_dir.empty()) {
+      const std::string stem = o.out_dir + "/seed-" + std::to_string(seed);
+      std::ofstream g(stem + ".genome", std::ios::binary | std::ios::trunc);
+      g << genome::format_genome(genome::GenomeLayout(seed_model), best_genes);
+      std::ofstream m(stem + ".xml", std::ios::binary | std::ios::trunc);
+      m << seed_model.text;
+      if (!g || !m) usage("cannot write " + stem + ".genome/.xml");
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("seed_%d_evaluations: %lld\nseed_%d_evals_to_good_quality: %s\n", seed, out.evaluations, seed,
                 out.evals_to_good_quality ? std::to_string(*out.evals_to_good_quality).c_str() : "none");

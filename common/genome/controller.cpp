@@ -5,7 +5,9 @@
 namespace strider::genome {
 
 Controller::Controller(const CompiledModel& model, const Genome& genome)
-    : cycle_time_s_(genome[GenomeLayout::cycle_time_gene()]), muscles_(model.muscles.size()) {
+    : cycle_time_s_(genome[GenomeLayout::cycle_time_gene()]),
+      start_phase_(model.start_state ? model.start_state->phase : 0.0),
+      muscles_(model.muscles.size()) {
   table_.resize(kPeriodsPerCycle * muscles_);
   for (std::size_t m = 0; m < muscles_; ++m) {
     const std::size_t mirror = model.muscles[m].mirror.value;
@@ -18,8 +20,7 @@ Controller::Controller(const CompiledModel& model, const Genome& genome)
 }
 
 std::size_t Controller::period(double t_s) const {
-  if (!(t_s > 0)) return 0;
-  const double cycles = t_s / cycle_time_s_;
+  const double cycles = (t_s > 0 ? t_s / cycle_time_s_ : 0.0) + start_phase_;
   double phase = (cycles - std::floor(cycles)) * static_cast<double>(kPeriodsPerCycle);
   auto p = static_cast<std::size_t>(phase);
   return p < kPeriodsPerCycle ? p : kPeriodsPerCycle - 1;

@@ -18,6 +18,8 @@ class Controller {
   Controller(const CompiledModel& model, const Genome& genome);
 
   double cycle_time_s() const { return cycle_time_s_; }
+  // Fraction of a cycle already done at t = 0 (the model's <start_state phase>).
+  double start_phase() const { return start_phase_; }
   // Period 0-9 of the cycle at time t >= 0 (s).
   std::size_t period(double t_s) const;
   // Excitation of muscle m in period p (0-9).
@@ -31,6 +33,7 @@ class Controller {
 
  private:
   double cycle_time_s_ = 0;
+  double start_phase_ = 0;
   std::size_t muscles_ = 0;
   std::vector<double> table_;  // [period][muscle], precomputed once
 };

@@ -149,6 +149,26 @@ struct EvaluationSettings {
 };
 inline constexpr std::size_t kMaxEvaluationFactors = 9;
 
+// An explicit start state (element <start_state>), e.g. a gait's state at
+// the end of a whole cycle (gait morphing). Without it the start-pose rules
+// apply (docs/model-format.md "Starting conditions").
+struct BodyStart {
+  Vec2 com_m = Vec2::Zero();  // world centre of mass
+  double angle_rad = 0;
+  Vec2 velocity_m_s = Vec2::Zero();
+  double angular_velocity_rad_s = 0;
+};
+struct MuscleStart {
+  double ce_length_m = 0;          // contractile element length
+  double path_velocity_m_s = 0;    // rate of change of the path length
+  double activation = 0;           // used with activation_kinetics
+};
+struct StartState {
+  double phase = 0;                  // fraction of a gait cycle done at t = 0, in [0, 1)
+  std::vector<BodyStart> bodies;     // parallel to segments
+  std::vector<MuscleStart> muscles;  // parallel to muscles, or empty: at rest at their start lengths
+};
+
 struct CompiledModel {
   std::string name;
   std::string source_file;
@@ -159,6 +179,7 @@ struct CompiledModel {
   GenomeBounds genome;
   StartConditions start;
   EvaluationSettings evaluation;
+  std::optional<StartState> start_state;  // <start_state>; the segments' initial_* are copied from it
   std::vector<Segment> segments;
   std::vector<Joint> joints;
   std::vector<Muscle> muscles;   // genome order

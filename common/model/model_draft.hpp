@@ -3,6 +3,7 @@
 // where each item came from in the file (for diagnostics), and whether the
 // fields the structural checks need were read correctly. Internal to
 // strider_model.
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -29,6 +30,16 @@ struct SourceItem {
   }
 };
 
+// <start_state> as read, before its names are resolved (compile_start_state).
+struct StartStateDraft {
+  int line = 0;
+  double phase = 0;
+  struct Body { SourceItem item; std::string segment; BodyStart state; };
+  struct Muscle { SourceItem item; std::string muscle; MuscleStart state; };
+  std::vector<Body> bodies;
+  std::vector<Muscle> muscles;
+};
+
 struct ModelDraft {
   CompiledModel model;
   std::string file;
@@ -37,6 +48,7 @@ struct ModelDraft {
   int fall_line = 0;
   std::vector<SourceItem> segments, joints, muscles, contacts;  // parallel to model's vectors
   std::vector<SourceItem> wraps;  // parallel to muscles; empty label when a muscle has none
+  std::optional<StartStateDraft> start_state;
   Diagnostics diagnostics;
 
   void error(const SourceItem& item, std::string_view attribute, std::string message) {
@@ -53,9 +65,10 @@ struct ModelDraft {
 void check_structure(ModelDraft& draft);
 
 // Derived values and the initial state (docs/model-format.md, "Starting
-// conditions"). Precondition: draft has no diagnostics (structure valid).
-// May report start poses that cannot run (hip not above the ground, a
-// contact below it, trunk already below the fall height).
+// conditions", or the explicit <start_state>). Precondition: draft has no
+// diagnostics (structure valid). May report start states that cannot run
+// (hip not above the ground, a contact below it, trunk already below the
+// fall height, joints pulled apart, a body or muscle missing).
 void compile_start_state(ModelDraft& draft);
 
 }  // namespace strider::model_detail

@@ -98,6 +98,7 @@ class Loader {
   void read_genome(pugi::xml_node node);
   void read_start(pugi::xml_node node);
   void read_evaluation(pugi::xml_node node);
+  void read_start_state(pugi::xml_node node);
   void read_segment(pugi::xml_node node);
   void read_joint(pugi::xml_node node);
   void read_muscle(pugi::xml_node node);
@@ -112,7 +113,7 @@ class Loader {
   CompiledModel& model_ = draft_.model;
 
   int provenance_line_ = 0, world_line_ = 0, fall_line_ = 0, genome_line_ = 0, start_line_ = 0,
-      evaluation_line_ = 0;
+      evaluation_line_ = 0, start_state_line_ = 0;
   std::map<std::string, int> segment_names_, joint_names_, muscle_names_, contact_names_, item_names_;
   std::map<std::string, SegmentIndex> segment_index_;
 
@@ -279,6 +280,49 @@ void Loader::read_start(pugi::xml_node node) {
   s.trunk_angle_rad = r.number_or("trunk_angle_rad", 0.0);
   r.finish();
   reject_children(node, "start");
+}
+
+void Loader::read_start_state(pugi::xml_node node) {
+  ElementReader r(source_, node, "start_state", draft_.diagnostics);
+  model_detail::StartStateDraft d;
+  d.line = r.line();
+  d.phase = r.number_or("phase", 0.0, Range::kNonNegative);
+  if (!(d.phase < 1)) r.error("phase", "must be in [0, 1) (a fraction of a gait cycle), got " + model_detail::format_number(d.phase));
+  r.text("note", Need::kOptional);
+  r.finish();
+  for (const pugi::xml_node child : node.children()) {
+    const std::string_view kind = child.name();
+    if (child.type() == pugi::node_element && kind == "body") {
+      ElementReader b(source_, child, "body in start_state", draft_.diagnostics);
+      model_detail::StartStateDraft::Body body;
+      body.item = {b.label(), b.line(), {}, true};
+      body.segment = b.text("segment", Need::kRequired).value_or("");
+      body.state.com_m = Vec2(b.number("x_m", Need::kRequired).value_or(0), b.number("y_m", Need::kRequired).value_or(0));
+      body.state.angle_rad = b.number("angle_rad", Need::kRequired).value_or(0);
+      body.state.velocity_m_s =
+          Vec2(b.number("vx_m_s", Need::kRequired).value_or(0), b.number("vy_m_s", Need::kRequired).value_or(0));
+      body.state.angular_velocity_rad_s = b.number("omega_rad_s", Need::kRequired).value_or(0);
+      remember_lines(body.item, b, {"segment"});
+      b.finish();
+      reject_children(child, b.label());
+      d.bodies.push_back(std::move(body));
+    } else if (child.type() == pugi::node_element && kind == "muscle") {
+      ElementReader m(source_, child, "muscle in start_state", draft_.diagnostics);
+      model_detail::StartStateDraft::Muscle muscle;
+      muscle.item = {m.label(), m.line(), {}, true};
+      muscle.muscle = m.text("name", Need::kRequired).value_or("");
+      muscle.state.ce_length_m = m.number("ce_length_m", Need::kRequired, Range::kPositive).value_or(0);
+      muscle.state.path_velocity_m_s = m.number("path_velocity_m_s", Need::kRequired).value_or(0);
+      muscle.state.activation = m.number_or("activation", 0.0, Range::kUnit);
+      remember_lines(muscle.item, m, {"name"});
+      m.finish();
+      reject_children(child, m.label());
+      d.muscles.push_back(std::move(muscle));
+    } else {
+      reject_child(child, "start_state");
+    }
+  }
+  draft_.start_state = std::move(d);
 }
 
 void Loader::read_segment(pugi::xml_node node) {
@@ -569,6 +613,8 @@ Result<CompiledModel> Loader::run() {
       if (first_of_kind(child, start_line_)) read_start(child);
     } else if (kind == "evaluation") {
       if (first_of_kind(child, evaluation_line_)) read_evaluation(child);
+    } else if (kind == "start_state") {
+      if (first_of_kind(child, start_state_line_)) read_start_state(child);
     } else if (kind == "segment") {
       read_segment(child);
     } else if (kind == "joint") {

@@ -43,12 +43,12 @@ void set(pugi::xml_node node, const char* name, const std::string& value) {
 
 std::vector<double> robust_start_speed_factors(double e) { return {1.0 - e, 1.0, 1.0 + e}; }
 
-Result<CompiledModel> make_model_variant(const CompiledModel& base, const ModelVariant& v) {
+Result<std::string> model_variant_text(const CompiledModel& base, const ModelVariant& v) {
   pugi::xml_document doc;
   const auto parsed = doc.load_buffer(base.text.data(), base.text.size(),
                                       pugi::parse_default | pugi::parse_comments | pugi::parse_declaration);
   if (!parsed) {
-    return Result<CompiledModel>::failure(
+    return Result<std::string>::failure(
         Diagnostic{base.source_file, 0, "", "", std::string("base model does not parse: ") + parsed.description()});
   }
   pugi::xml_node root = doc.child("strider_model");
@@ -82,9 +82,45 @@ Result<CompiledModel> make_model_variant(const CompiledModel& base, const ModelV
     set(root.child("genome"), "cycle_time_max_s", number_text(*v.cycle_time_max_s));
     record(root, "genome cycle_time_max_s", from + ", whose bound is " + number_text(base.genome.cycle_time_max_s) + " s");
   }
+  if (v.start_state) {
+    const StartState& st = *v.start_state;
+    if (st.bodies.size() != base.segments.size() || !(st.muscles.empty() || st.muscles.size() == base.muscles.size()))
+      return Result<std::string>::failure(Diagnostic{base.source_file, 0, "start_state", "",
+                                                       "the start state does not have one entry per segment and muscle"});
+    root.remove_child("start_state");
+    pugi::xml_node e = root.insert_child_after("start_state", root.child("evaluation") ? root.child("evaluation") : root.child("start"));
+    set(e, "phase", number_text(st.phase));
+    if (!v.start_state_note.empty()) set(e, "note", v.start_state_note);
+    for (std::size_t i = 0; i < st.bodies.size(); ++i) {
+      const BodyStart& b = st.bodies[i];
+      pugi::xml_node n = e.append_child("body");
+      set(n, "segment", base.segments[i].name);
+      set(n, "x_m", number_text(b.com_m.x()));
+      set(n, "y_m", number_text(b.com_m.y()));
+      set(n, "angle_rad", number_text(b.angle_rad));
+      set(n, "vx_m_s", number_text(b.velocity_m_s.x()));
+      set(n, "vy_m_s", number_text(b.velocity_m_s.y()));
+      set(n, "omega_rad_s", number_text(b.angular_velocity_rad_s));
+    }
+    for (std::size_t i = 0; i < st.muscles.size(); ++i) {
+      const MuscleStart& m = st.muscles[i];
+      pugi::xml_node n = e.append_child("muscle");
+      set(n, "name", base.muscles[i].name);
+      set(n, "ce_length_m", number_text(m.ce_length_m));
+      set(n, "path_velocity_m_s", number_text(m.path_velocity_m_s));
+      if (base.muscles[i].activation_kinetics) set(n, "activation", number_text(m.activation));
+    }
+    record(root, "start_state", from + ": " + (v.start_state_note.empty() ? "an explicit start state" : v.start_state_note));
+  }
   std::ostringstream out;
   doc.save(out, "  ", pugi::format_default, pugi::encoding_utf8);
-  return load_model_text(out.str(), base.source_file + " (variant: " + v.reason + ")");
+  return out.str();
+}
+
+Result<CompiledModel> make_model_variant(const CompiledModel& base, const ModelVariant& v) {
+  const auto text = model_variant_text(base, v);
+  if (!text.ok()) return Result<CompiledModel>(text.errors());
+  return load_model_text(text.value(), base.source_file + " (variant: " + v.reason + ")");
 }
 
 }  // namespace strider

@@ -28,6 +28,111 @@ std::optional<std::size_t> find_segment(const CompiledModel& m, SegmentRole role
 
 const char* side_word(Side s) { return s == Side::kLeft ? "left" : "right"; }
 
+// A joint's two ends, computed from its parent's and its child's start
+// state, may be this fraction of the leg length apart: a simulated state
+// carries the constraint solver's small error, a broken one does not.
+constexpr double kJointGapFraction = 1e-3;
+// A contact may start this many times the static sinking of the whole
+// weight on one contact (M g / k) below the ground: a foot in stance sinks
+// into the soft contact, a state below the ground does not.
+constexpr double kContactSinkFactor = 10.0;
+
+// Resolves <start_state> by names into model.start_state and the segments'
+// initial_* values; reports what is missing, unknown, non-finite or cannot run.
+void apply_explicit_start_state(ModelDraft& d) {
+  CompiledModel& m = d.model;
+  const StartStateDraft& sd = *d.start_state;
+  const std::size_t errors_before = d.diagnostics.size();
+  StartState state;
+  state.phase = sd.phase;
+  state.bodies.resize(m.segments.size());
+  std::vector<int> body_line(m.segments.size(), 0);
+  for (const auto& b : sd.bodies) {
+    std::size_t i = 0;
+    while (i < m.segments.size() && m.segments[i].name != b.segment) ++i;
+    if (i == m.segments.size()) {
+      d.error(b.item, "segment", "names no segment: '" + b.segment + "'");
+      continue;
+    }
+    if (body_line[i] != 0) {
+      d.error(b.item, "segment", "second state for segment '" + b.segment + "' (first at line " +
+                                     std::to_string(body_line[i]) + ")");
+      continue;
+    }
+    body_line[i] = b.item.line;
+    const BodyStart& s = b.state;
+    if (!(s.com_m.allFinite() && std::isfinite(s.angle_rad) && s.velocity_m_s.allFinite() &&
+          std::isfinite(s.angular_velocity_rad_s)))
+      d.error(b.item, "", "is not finite");
+    state.bodies[i] = s;
+  }
+  for (std::size_t i = 0; i < m.segments.size(); ++i)
+    if (body_line[i] == 0)
+      d.error_at(sd.line, "start_state", "", "has no body for segment '" + m.segments[i].name + "'");
+  if (!sd.muscles.empty()) {
+    state.muscles.resize(m.muscles.size());
+    std::vector<int> muscle_line(m.muscles.size(), 0);
+    for (const auto& mu : sd.muscles) {
+      std::size_t i = 0;
+      while (i < m.muscles.size() && m.muscles[i].name != mu.muscle) ++i;
+      if (i == m.muscles.size()) {
+        d.error(mu.item, "name", "names no muscle: '" + mu.muscle + "'");
+        continue;
+      }
+      if (muscle_line[i] != 0) {
+        d.error(mu.item, "name", "second state for muscle '" + mu.muscle + "' (first at line " +
+                                     std::to_string(muscle_line[i]) + ")");
+        continue;
+      }
+      muscle_line[i] = mu.item.line;
+      state.muscles[i] = mu.state;
+    }
+    for (std::size_t i = 0; i < m.muscles.size(); ++i)
+      if (muscle_line[i] == 0)
+        d.error_at(sd.line, "start_state", "",
+                   "gives muscle states but none for muscle '" + m.muscles[i].name + "' (give all or none)");
+  }
+  if (d.diagnostics.size() != errors_before) return;
+
+  for (std::size_t i = 0; i < m.segments.size(); ++i) {
+    Segment& s = m.segments[i];
+    s.initial_com_m = state.bodies[i].com_m;
+    s.initial_angle_rad = state.bodies[i].angle_rad;
+    s.initial_velocity_m_s = state.bodies[i].velocity_m_s;
+    s.initial_angular_velocity_rad_s = state.bodies[i].angular_velocity_rad_s;
+  }
+  // World position of a point given in segment i's frame.
+  auto world = [&](std::size_t i, const Vec2& p) -> Vec2 {
+    const Segment& s = m.segments[i];
+    return s.initial_com_m + rotate(s.initial_angle_rad, p - s.com_m);
+  };
+  const double max_gap_m = kJointGapFraction * m.leg_length_m;
+  for (std::size_t j = 0; j < m.joints.size(); ++j) {
+    const Joint& jt = m.joints[j];
+    const double gap = (world(jt.parent.value, jt.anchor_in_parent_m) - world(jt.child.value, Vec2::Zero())).norm();
+    if (!(gap <= max_gap_m))
+      d.error_at(sd.line, "start_state", "",
+                 "joint '" + jt.name + "' is pulled apart by " + format_number(gap) + " m (more than " +
+                     format_number(max_gap_m) + " m, " + format_number(kJointGapFraction) +
+                     " of the leg length): the bodies' states do not fit together");
+  }
+  const double k = m.world.contact_stiffness_n_m;
+  const double max_sink_m = kContactSinkFactor * m.total_mass_kg * m.world.gravity_m_s2 / k;
+  for (std::size_t c = 0; c < m.contacts.size(); ++c) {
+    const double y = world(m.contacts[c].segment.value, m.contacts[c].point_m).y();
+    if (!(y >= -max_sink_m))
+      d.error(d.contacts[c], "",
+              "starts at y = " + format_number(y) + " m in <start_state>, deeper in the ground than " +
+                  format_number(max_sink_m) + " m (" + format_number(kContactSinkFactor) + " x M g / k)");
+  }
+  const double trunk_y = m.segments[m.trunk.value].initial_com_m.y();
+  if (trunk_y < m.fall.min_trunk_com_height_m)
+    d.error_at(sd.line, "start_state", "",
+               "the trunk's centre of mass starts at y = " + format_number(trunk_y) +
+                   " m, below min_trunk_com_height_m: the run would start as a fall");
+  m.start_state = std::move(state);
+}
+
 }  // namespace
 
 void compile_start_state(ModelDraft& d) {
@@ -132,6 +237,9 @@ void compile_start_state(ModelDraft& d) {
                "the trunk's centre of mass starts at y = " + format_number(trunk.initial_com_m.y()) +
                    " m, below min_trunk_com_height_m: the run would start as a fall");
   }
+  // The start pose rules above still check the file's mid-stance pose; an
+  // explicit state then replaces what they computed.
+  if (d.start_state && d.diagnostics.empty()) apply_explicit_start_state(d);
 }
 
 }  // namespace strider::model_detail

@@ -1,5 +1,6 @@
 #include "common/sim/evaluation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -118,11 +119,20 @@ Result<EvaluationResult> evaluate_once(const CompiledModel& model, const genome:
   }
 
   const double cycle = controller.cycle_time_s();
+  const double phase0 = controller.start_phase();
+  // A run started part-way into a cycle counts whole cycles from its first boundary.
+  bool partial_first = phase0 > 0;
+  double from_x = x_start, from_t = 0;
+  const std::size_t capture_step =
+      options.capture_at_cycle > 0
+          ? static_cast<std::size_t>(std::llround((static_cast<double>(options.capture_at_cycle) - phase0) * cycle / dt))
+          : 0;
   std::vector<double> excitation(model.muscles.size(), 0.0);
   std::vector<double> loaded_s(feet.size(), 0.0), loaded_cycle_s(feet.size(), 0.0);
   double x_prev = x_start, t_prev = 0;
   double boundary_x = x_start, boundary_t = 0;
-  std::size_t cycles = 0;
+  std::size_t cycles = 0;      // whole cycles completed
+  std::size_t boundaries = 0;  // cycle boundaries crossed
   double last_finite_x = x_start;
   bool stopped_nan = false;
   const double energy0 = world.body_energy_j();
@@ -176,15 +186,22 @@ Result<EvaluationResult> evaluate_once(const CompiledModel& model, const genome:
       r.max_out_of_plane_m = std::max(r.max_out_of_plane_m, world.out_of_plane_m());
       r.max_tilt_rad = std::max(r.max_tilt_rad, world.tilt_rad());
       // Whole cycle boundaries crossed in this step (x interpolated).
-      while (t >= static_cast<double>(cycles + 1) * cycle) {
-        const double tb = static_cast<double>(cycles + 1) * cycle;
+      while (t >= (static_cast<double>(boundaries + 1) - phase0) * cycle) {
+        const double tb = (static_cast<double>(boundaries + 1) - phase0) * cycle;
         const double a = (tb - t_prev) / (t - t_prev);
         boundary_x = x_prev + a * (com.x() - x_prev);
         boundary_t = tb;
-        ++cycles;
+        ++boundaries;
         for (std::size_t f = 0; f < feet.size(); ++f) {
-          loaded_s[f] += loaded_cycle_s[f];
+          if (!partial_first) loaded_s[f] += loaded_cycle_s[f];
           loaded_cycle_s[f] = 0;
+        }
+        if (partial_first) {
+          partial_first = false;
+          from_x = boundary_x;
+          from_t = boundary_t;
+        } else {
+          ++cycles;
         }
       }
       x_prev = com.x();
@@ -207,6 +224,13 @@ Result<EvaluationResult> evaluate_once(const CompiledModel& model, const genome:
           }
         }
       }
+    }
+    if (capture_step > 0 && world.steps() == capture_step && finite && reason.empty() && !r.fell) {
+      // The phase the controller will be at for the next step, as it computes it.
+      const double c = static_cast<double>(world.steps()) * dt / cycle + phase0;
+      r.captured = world.capture_state();
+      r.captured->phase = std::clamp(c - std::floor(c), 0.0, std::nextafter(1.0, 0.0));
+      r.captured_time_s = t;
     }
     if (frame_every && (world.steps() % frame_every == 0) && finite)
       record_frame(world, probes, r.kinematics);
@@ -235,8 +259,8 @@ Result<EvaluationResult> evaluate_once(const CompiledModel& model, const genome:
   r.whole_cycles = cycles;
   r.cycle_time_s = cycle;
   r.leg_length_m = model.leg_length_m;
-  const double span_t = cycles > 0 ? boundary_t : r.duration_s;
-  const double span_x = cycles > 0 ? boundary_x - x_start : r.distance_m;
+  const double span_t = cycles > 0 ? boundary_t - from_t : r.duration_s;
+  const double span_x = cycles > 0 ? boundary_x - from_x : r.distance_m;
   r.speed_m_s = span_t > 0 ? span_x / span_t : 0;
   r.stride_length_m = r.speed_m_s * cycle;
   r.relative_stride = r.leg_length_m > 0 ? r.stride_length_m / r.leg_length_m : 0;

@@ -19,11 +19,15 @@
 // diverged and scores min(0, distance at the last plausible step): a
 // numerical blow-up is never rewarded.
 //
+// A model with <start_state phase> starts the controller that far into its
+// cycle; whole cycles are then counted from the first cycle boundary.
+//
 // Robustness: the model's <evaluation start_speed_factors step_factors>
 // (default {1} and {1}) run the genome once per combination, every start
 // velocity scaled by the speed factor and the step by the step factor; the
 // fitness is the worst distance and the reported metrics are that run's.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +43,9 @@ struct EvaluationOptions {
   bool muscles_enabled = true;     // false: bare chain (benchmark, tests)
   double time_limit_s = 0;         // 0: the model's time limit
   double kinematics_interval_s = 0;  // > 0: record a frame this often and at the end
+  // > 0: capture the whole state at the step nearest the end of this whole
+  // cycle (EvaluationResult::captured), as gait morphing's next start.
+  std::size_t capture_at_cycle = 0;
   // Empty: the model's evaluation settings. Otherwise these.
   std::vector<double> start_speed_factors;
   std::vector<double> step_factors;  // of dt_s (or the model's step)
@@ -85,6 +92,10 @@ struct EvaluationResult {
   double dt_s = 0;                // step of the reported (worst) run
   std::size_t runs = 1;           // simulations behind this result
   KinematicsTrace kinematics;     // empty unless requested
+  // With capture_at_cycle: the state there, its phase the controller's at
+  // that step; empty if the run ended (fell, diverged, time limit) first.
+  std::optional<StartState> captured;
+  double captured_time_s = 0;
 };
 
 // Validates the genome against the model's layout (diagnostics name the

@@ -176,6 +176,14 @@ SimWorld::SimWorld(const CompiledModel& model, const WorldOptions& options)
     dJointAttach(ball, w.bodies[p], w.bodies[c]);
     const Vec2 anchor = w.world_point(c, -w.com_local[c]);  // child's proximal end
     dJointSetBallAnchor(ball, anchor.x(), anchor.y(), 0);
+    if (model.start_state) {
+      // A captured state carries the solver's small joint gaps: attach the
+      // joint to each body where the model says, not where the gap puts it.
+      // (ODE's dJointSetBallAnchor2 takes body 2's anchor in its own frame.)
+      const Vec2 on_parent = w.world_point(p, j.anchor_in_parent_m - w.com_local[p]);
+      dJointSetBallAnchor(ball, on_parent.x(), on_parent.y(), 0);
+      dJointSetBallAnchor2(ball, -w.com_local[c].x(), -w.com_local[c].y(), 0);
+    }
     dJointID motor = dJointCreateAMotor(w.world, nullptr);
     dJointAttach(motor, w.bodies[p], w.bodies[c]);
     dJointSetAMotorMode(motor, dAMotorUser);
@@ -227,8 +235,17 @@ SimWorld::SimWorld(const CompiledModel& model, const WorldOptions& options)
                                   w.world_point(r.insertion_body, r.insertion_local))
                        .length_m;
     }
-    r.ce_length_m = muscle::initial_state(r.params, r.length_m, 0.0).ce_length_m;
-    r.active = r.kinetics ? 0.001 : 0.0;
+    if (model.start_state && !model.start_state->muscles.empty()) {
+      // Continue a captured motion: the first step's path velocity is the
+      // captured one (scaled with the body velocities).
+      const MuscleStart& ms = model.start_state->muscles[w.muscles.size()];
+      r.ce_length_m = ms.ce_length_m;
+      r.length_m -= options.start_speed_factor * ms.path_velocity_m_s * w.dt;
+      r.active = r.kinetics ? ms.activation : 0.0;
+    } else {
+      r.ce_length_m = muscle::initial_state(r.params, r.length_m, 0.0).ce_length_m;
+      r.active = r.kinetics ? 0.001 : 0.0;
+    }
     w.muscles.push_back(r);
   }
 }
@@ -356,6 +373,23 @@ double SimWorld::body_energy_j() const {
     e += 0.5 * m.mass * (v[0] * v[0] + v[1] * v[1]) + 0.5 * m.I[10] * w[2] * w[2] + m.mass * impl_->gravity_m_s2 * p[1];
   }
   return e;
+}
+
+StartState SimWorld::capture_state() {
+  Impl& w = *impl_;
+  w.read_poses();
+  StartState s;
+  for (std::size_t i = 0; i < w.bodies.size(); ++i) {
+    const SegmentIndex seg(i);
+    const dReal* omega = dBodyGetAngularVel(w.bodies[i]);
+    s.bodies.push_back({com_m(seg), angle_rad(seg), velocity_m_s(seg), omega[2]});
+  }
+  for (const MuscleRuntime& m : w.muscles) {
+    const path::PathGeometry g = w.path_of(m);
+    const double length = g.status == path::PathStatus::kInvalid ? m.length_m : g.length_m;
+    s.muscles.push_back({m.ce_length_m, (length - m.length_m) / w.dt, m.kinetics ? m.active : 0.0});
+  }
+  return s;
 }
 
 bool SimWorld::state_finite() const {

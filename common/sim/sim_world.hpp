@@ -78,6 +78,11 @@ class SimWorld {
   double body_energy_j() const;
   // False if any body position or velocity is NaN or infinite.
   bool state_finite() const;
+  // The whole state now, as a model's <start_state> holds it (phase 0: the
+  // controller's phase is the caller's): every body, and every muscle's
+  // contractile length, path velocity and activation. A world built from a
+  // model with this state continues the motion.
+  StartState capture_state();
 
  private:
   struct Impl;

@@ -1,0 +1,101 @@
+// strider morph: gait morphing's step. Writes the model with its start
+// state taken from a gait at the end of its last whole cycle; the next run
+// (strider run create --model OUT --from GENOME) starts there.
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "cli/command_registry.hpp"
+#include "cli/json_writer.hpp"
+#include "common/genome/genome_file.hpp"
+#include "common/model/model_loader.hpp"
+#include "common/sim/evaluation.hpp"
+#include "common/sim/gait_morph.hpp"
+
+namespace strider::cli {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: strider morph --model FILE --genome FILE -o FILE [--json]\n"
+    "  --model FILE   the model the gait ran on\n"
+    "  --genome FILE  the gait (whitespace-separated genes, '#' comments)\n"
+    "  -o FILE        the morphed model: the same file with <start_state> set to the\n"
+    "                 gait's state at the end of its last whole cycle\n"
+    "  --json         one JSON object on stdout\n";
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "strider morph: %s\n", message.c_str());
+  return 2;
+}
+
+int run(const std::vector<std::string>& args) {
+  const ParsedArgs a = parse_args(args, {{"--model", "--genome", "-o"}, {"--json", "--help"}});
+  if (a.has("--help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
+  for (const char* need : {"--model", "--genome", "-o"})
+    if (!a.has(need)) return fail(std::string(need) + " is required\n" + kUsage);
+
+  const auto model = load_model_file(*a.value("--model"));
+  if (!model.ok()) {
+    std::fprintf(stderr, "%s\n", to_string(model.errors()).c_str());
+    return 1;
+  }
+  const std::string genome_path = *a.value("--genome");
+  const auto genes = genome::load_genome_file(genome_path);
+  if (!genes.ok()) {
+    std::fprintf(stderr, "%s\n", to_string(genes.errors()).c_str());
+    return 1;
+  }
+  const auto morphed = sim::morph_model(model.value(), genes.value(), genome_path);
+  if (!morphed.ok()) {
+    std::fprintf(stderr, "%s\n", to_string(morphed.errors()).c_str());
+    return 1;
+  }
+  const sim::MorphedModel& m = morphed.value();
+  const std::string out_path = *a.value("-o");
+  std::ofstream out(out_path, std::ios::binary | std::ios::trunc);
+  out << m.model.text;
+  out.close();
+  if (!out) return fail("cannot write model file '" + out_path + "'");
+
+  // The gait re-run from its new start, for the user to compare.
+  sim::EvaluationOptions options;
+  options.start_speed_factors = {1.0};
+  options.step_factors = {1.0};
+  const auto again = sim::evaluate(m.model, genes.value(), options, genome_path);
+  if (!again.ok()) {
+    std::fprintf(stderr, "%s\n", to_string(again.errors()).c_str());
+    return 1;
+  }
+  const sim::EvaluationResult& r = again.value();
+  if (a.has("--json")) {
+    JsonWriter j;
+    j.string("model_hash", m.model.content_hash);
+    j.integer("cycle", static_cast<long long>(m.cycle));
+    j.number("time_s", m.time_s);
+    j.number("phase", m.model.start_state->phase);
+    j.number("gait_distance_m", m.distance_m);
+    j.number("from_new_start_distance_m", r.distance_m);
+    j.boolean("from_new_start_fell", r.fell);
+    std::printf("%s\n", j.str().c_str());
+    return 0;
+  }
+  std::printf("morphed model   %s (%s)\n", out_path.c_str(), m.model.content_hash.substr(0, 12).c_str());
+  std::printf("start state     end of whole cycle %zu, t = %.4f s, phase %.4g\n", m.cycle, m.time_s,
+              m.model.start_state->phase);
+  std::printf("gait            %.6g m from the model's start\n", m.distance_m);
+  std::printf("from new start  %.6g m, %s\n", r.distance_m,
+              r.fell ? ("falls at t = " + std::to_string(r.fall_time_s) + " s").c_str() : "stays up");
+  return 0;
+}
+
+const bool kRegistered = register_command(
+    {"morph", "write a model whose start state is a gait's state at the end of a whole cycle", &run});
+
+}  // namespace
+}  // namespace strider::cli

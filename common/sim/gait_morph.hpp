@@ -1,0 +1,30 @@
+#pragma once
+// Gait morphing (the method's second phase): the next run starts where a
+// gait is at the end of a whole cycle, not from the start-pose rules. The
+// morphed model is the same model file with a <start_state> taken from the
+// gait at the end of its last whole cycle within the time limit (the state
+// and phase where its cycle begins again), so it has its own hash, clients
+// fetch it like any model and `strider simulate` runs it.
+#include <string>
+
+#include "common/core/result.hpp"
+#include "common/genome/genome_layout.hpp"
+#include "common/model/model.hpp"
+
+namespace strider::sim {
+
+struct MorphedModel {
+  CompiledModel model;
+  std::size_t cycle = 0;     // the whole cycle whose end is the new start
+  double time_s = 0;         // when, in the gait's run
+  double distance_m = 0;     // the gait's distance over its whole run
+};
+
+// Fails, naming why, if the genome is invalid for the model or the gait
+// falls or diverges before the end of its last whole cycle. The state's
+// x positions are shifted so the trunk starts at x = 0 (the ground is flat).
+// genome_label names the genome in the provenance note.
+Result<MorphedModel> morph_model(const CompiledModel& model, const genome::Genome& genes,
+                                 const std::string& genome_label);
+
+}  // namespace strider::sim
