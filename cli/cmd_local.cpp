@@ -20,6 +20,7 @@
 #include "cli/args.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/gait_check.hpp"
+#include "cli/install_paths.hpp"
 #include "cli/run_settings.hpp"
 #include "cli/service_db.hpp"
 #include "cli/service_process.hpp"
@@ -132,54 +133,12 @@ Result<Budget> parse_budget(const std::string& spec, bool defaulted) {
   return b;
 }
 
-std::string dirname_of(const std::string& path) {
-  const auto slash = path.rfind('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash);
-}
-
-std::string executable_dir() {
-  char buf[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) return ".";
-  return dirname_of(std::string(buf, static_cast<std::size_t>(n)));
-}
-
 int cores() {
   cpu_set_t set;
   CPU_ZERO(&set);
   if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
   const unsigned n = std::thread::hardware_concurrency();
   return n > 0 ? static_cast<int>(n) : 1;
-}
-
-// The first existing candidate, or the list of places looked in.
-std::optional<std::string> first_existing(const std::vector<std::string>& candidates) {
-  for (const auto& c : candidates)
-    if (service::file_exists(c)) return c;
-  return std::nullopt;
-}
-
-std::string joined(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
-
-std::vector<std::string> model_candidates(const std::string& exe_dir, const std::string& species) {
-  const std::string file = service::lower(species) + ".xml";
-  std::vector<std::string> c;
-#ifdef STRIDER_MODELS_DIR
-  c.push_back(std::string(STRIDER_MODELS_DIR) + "/" + file);
-#endif
-  c.push_back(exe_dir + "/../share/strider/models/" + file);
-  // Build trees: build/<dir>/cli/strider -> the source tree's models/.
-  std::string up = exe_dir;
-  for (int i = 0; i < 4; ++i) {
-    up += "/..";
-    c.push_back(up + "/models/" + file);
-  }
-  c.push_back("models/" + file);
-  return c;
 }
 
 std::vector<std::string> tool_candidates(const std::string& exe_dir, const std::string& tool, const std::string& subdir) {

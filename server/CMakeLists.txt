@@ -1,6 +1,6 @@
 # GA server: optimisers, SQLite store, lease scheduler, coordinator, network
 # layer and the strider-server executable.
-foreach(dir opt store sched)
+foreach(dir opt store sched campaign)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
@@ -11,7 +11,7 @@ endforeach()
 add_library(strider_server
   coordinator/run_coordinator.cpp coordinator/coordinator.cpp
   net/listen_address.cpp net/token_file.cpp net/session.cpp net/server.cpp)
-target_link_libraries(strider_server PUBLIC strider_core strider_protocol strider_opt strider_sched strider_store
+target_link_libraries(strider_server PUBLIC strider_core strider_protocol strider_opt strider_sched strider_store strider_campaign
                       Boost::boost Threads::Threads)
 
 add_executable(strider-server server_main.cpp)

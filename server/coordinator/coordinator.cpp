@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <boost/asio/post.hpp>
 
+#include "server/campaign/campaign_plan.hpp"
 #include "server/coordinator/wire_ids.hpp"
 
 namespace strider::server {
@@ -45,6 +46,7 @@ RunHooks Coordinator::hooks() {
     if (!self) return;
     self->runs_.erase(run);
     self->dropped_.insert(run);
+    self->poll_campaigns();  // a campaign's next round starts without waiting for the poll
   };
   h.flag = [this](std::int64_t client, const std::string& reason) { flag(client, reason); };
   return h;
@@ -117,7 +119,55 @@ void Coordinator::tick() {
   serve_parked();
 }
 
+void Coordinator::poll_campaigns() {
+  auto campaigns = reader_->campaigns();
+  if (!campaigns.ok()) {
+    log("campaign poll failed: " + to_string(campaigns.errors()));
+    return;
+  }
+  for (const store::CampaignInfo& c : campaigns.value()) {
+    if (c.state != store::CampaignState::running || campaigns_advancing_.count(c.id)) continue;
+    auto rounds = reader_->campaign_rounds(c.id);
+    if (!rounds.ok() || rounds.value().empty()) continue;
+    const auto run = reader_->run_info(rounds.value().back().run);
+    if (!run.ok() || run.value().state != store::RunState::done) continue;
+    // The open round's run is done: plan what follows (a morph simulation
+    // at most, a fraction of a second) and write it in one transaction.
+    campaign::PlanInputs inputs;
+    inputs.best_genome = [this](std::int64_t r) { return reader_->best_genome(r); };
+    inputs.model_text = [this](const std::string& hash) -> Result<std::string> {
+      auto xml = reader_->model_xml(hash);
+      if (!xml.ok()) return xml.errors();
+      if (!xml.value()) return Result<std::string>::failure(Diagnostic{"database", 0, "model " + hash, "", "not found"});
+      return *xml.value();
+    };
+    auto plan = campaign::plan_next(c, rounds.value(), inputs);
+    if (!plan.ok()) {
+      if (campaigns_failed_.insert(c.id).second)
+        log("campaign " + std::to_string(c.id) + " cannot go on: " + to_string(plan.errors()));
+      continue;
+    }
+    campaigns_failed_.erase(c.id);
+    const store::CampaignAdvance& a = plan.value().advance;
+    log("campaign " + std::to_string(c.id) + " round " + std::to_string(a.round) + " done (" +
+        (a.good_quality ? "good quality" : "not good quality") + "): " +
+        (a.next ? "round " + std::to_string(a.round + 1) + " starts (" + a.next->run.name + ")" : "ends: " + a.outcome));
+    campaigns_advancing_.insert(c.id);
+    std::weak_ptr<Coordinator> weak = weak_from_this();
+    const std::int64_t id = c.id;
+    store_.advance_campaign(a, plan.value().optimizer.get(), [weak, id](const store::WriteResult& r) {
+      if (auto self = weak.lock())
+        self->post([self, id, ok = r.ok(), why = r.ok() ? std::string() : to_string(r.errors())] {
+          self->campaigns_advancing_.erase(id);
+          if (!ok) self->log("campaign " + std::to_string(id) + " advance failed: " + why);
+          self->poll_runs();  // load the new round's run now
+        });
+    });
+  }
+}
+
 void Coordinator::poll_runs() {
+  poll_campaigns();
   std::set<std::int64_t> active;
   for (store::RunState state : {store::RunState::running, store::RunState::pending}) {
     auto ids = reader_->runs_in_state(state);

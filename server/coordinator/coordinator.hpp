@@ -81,6 +81,9 @@ class Coordinator : public std::enable_shared_from_this<Coordinator> {
   void schedule_tick();
   void tick();
   void poll_runs();
+  // Starts the next round of every running campaign whose open round's run
+  // is done (also after a restart: the advance is idempotent).
+  void poll_campaigns();
   void load_run(std::int64_t run);
   void write_stats(Clock::time_point now);
   bool try_issue(const LinkPtr& link, std::size_t max_items, Clock::time_point now);
@@ -101,6 +104,8 @@ class Coordinator : public std::enable_shared_from_this<Coordinator> {
   std::int64_t started_ms_ = 0;
   std::map<std::int64_t, std::unique_ptr<RunCoordinator>> runs_;
   std::set<std::int64_t> dropped_;  // runs paused, cancelled or finished while this server ran
+  std::set<std::int64_t> campaigns_advancing_;  // advance written, not yet committed
+  std::set<std::int64_t> campaigns_failed_;     // plan failed (logged once)
   std::int64_t round_robin_ = 0;    // last run served
   std::unordered_map<std::int64_t, std::string> flagged_;
   std::unordered_map<const ClientLink*, std::weak_ptr<ClientLink>> links_;

@@ -104,6 +104,22 @@ std::optional<RunState> parse_run_state(std::string_view text) {
   return std::nullopt;
 }
 
+std::string_view to_string(CampaignState state) {
+  switch (state) {
+    case CampaignState::running: return "running";
+    case CampaignState::paused: return "paused";
+    case CampaignState::done: return "done";
+    case CampaignState::cancelled: return "cancelled";
+  }
+  return "running";
+}
+
+std::optional<CampaignState> parse_campaign_state(std::string_view text) {
+  for (CampaignState s : {CampaignState::running, CampaignState::paused, CampaignState::done, CampaignState::cancelled})
+    if (to_string(s) == text) return s;
+  return std::nullopt;
+}
+
 namespace {
 Status save_optimiser_state(SqliteDb& db, std::int64_t run, const std::vector<std::uint8_t>& state) {
   return exec_bound(db, "UPDATE optimiser_states SET state = ? WHERE run = ?",
@@ -177,46 +193,173 @@ std::future<WriteResult> Store::put_model(std::string hash, std::string name, st
       std::move(done));
 }
 
-std::future<WriteResult> Store::create_run(const RunInfo& info, const opt::Optimizer& optimizer, Completion done) {
-  const std::int64_t now = options_.clock_ms();
-  // Snapshot on the caller's thread: the optimiser may change once we return.
-  struct Snapshot {
-    RunInfo info;
-    std::string kind;
-    std::vector<std::uint8_t> state;
-    std::unique_ptr<opt::Optimizer> copy;
-  };
-  auto snap = std::make_shared<Snapshot>();
+namespace {
+
+// The optimiser of a new run, snapshot on the caller's thread (it may change
+// once the write is queued).
+struct NewRun {
+  RunInfo info;
+  std::string kind;
+  std::vector<std::uint8_t> state;
+  std::unique_ptr<opt::Optimizer> copy;
+};
+
+Result<std::shared_ptr<NewRun>> snapshot_new_run(const RunInfo& info, const opt::Optimizer& optimizer) {
+  auto snap = std::make_shared<NewRun>();
   snap->info = info;
   snap->kind = std::string(optimizer.kind());
   snap->state = optimizer.save_state();
   auto copy = opt::Optimizer::restore(snap->state);
-  if (!copy.ok() || optimizer.generation() != 0)
-    return ready(copy.ok() ? WriteResult::failure(store_error("run '" + info.name + "'", "optimiser is not at generation 0"))
-                           : WriteResult(copy.errors()),
-                 done);
+  if (!copy.ok()) return copy.errors();
+  if (optimizer.generation() != 0)
+    return Result<std::shared_ptr<NewRun>>::failure(store_error("run '" + info.name + "'", "optimiser is not at generation 0"));
   snap->copy = std::move(copy).value();
+  return snap;
+}
+
+// The runs row, its optimiser state and generation 0; returns the run id.
+WriteResult insert_run(SqliteDb& db, const NewRun& n, std::int64_t now) {
+  const RunInfo& r = n.info;
+  Status s = exec_bound(
+      db,
+      "INSERT INTO runs (name, model_hash, objective, state, seed, ga_params, optimiser_kind, "
+      "generation, parent_run, created_ms, updated_ms) VALUES (?, ?, ?, ?, ?, ?, ?, 0, ?, ?, ?)",
+      [&](SqliteStatement& st) {
+        st.bind(1, r.name);
+        if (r.model_hash) st.bind(2, *r.model_hash); else st.bind_null(2);
+        if (r.objective) st.bind(3, *r.objective); else st.bind_null(3);
+        st.bind(4, to_string(r.state)).bind(5, static_cast<std::int64_t>(r.seed)).bind(6, r.ga_params);
+        st.bind(7, n.kind).bind(8, r.parent_run).bind(9, now).bind(10, now);
+      });
+  if (!s.ok()) return s.errors();
+  const std::int64_t run = db.last_insert_rowid();
+  s = exec_bound(db, "INSERT INTO optimiser_states (run, state) VALUES (?, ?)",
+                 [&](SqliteStatement& st) { st.bind(1, run).bind_blob(2, n.state); });
+  if (!s.ok()) return s.errors();
+  if (Status g = insert_generation(db, run, 0, n.copy->ask(), now); !g.ok()) return g.errors();
+  return run;
+}
+
+Status insert_round(SqliteDb& db, std::int64_t campaign, int round, int phase, std::int64_t run,
+                    const std::string& model_hash) {
+  return exec_bound(db, "INSERT INTO campaign_rounds (campaign, round, phase, run, model_hash) VALUES (?, ?, ?, ?, ?)",
+                    [&](SqliteStatement& st) {
+                      st.bind(1, campaign).bind(2, static_cast<std::int64_t>(round)).bind(3, static_cast<std::int64_t>(phase));
+                      st.bind(4, run).bind(5, model_hash);
+                    });
+}
+
+}  // namespace
+
+std::future<WriteResult> Store::create_run(const RunInfo& info, const opt::Optimizer& optimizer, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  auto snap = snapshot_new_run(info, optimizer);
+  if (!snap.ok()) return ready(WriteResult(snap.errors()), done);
+  return writer_->submit([snap = snap.value(), now](SqliteDb& db) -> WriteResult { return insert_run(db, *snap, now); },
+                         std::move(done));
+}
+
+std::future<WriteResult> Store::create_campaign(const CampaignInfo& campaign, const RunInfo& first_run,
+                                                const opt::Optimizer& optimizer, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  auto snap = snapshot_new_run(first_run, optimizer);
+  if (!snap.ok()) return ready(WriteResult(snap.errors()), done);
+  if (!first_run.model_hash || *first_run.model_hash != campaign.model_hash)
+    return ready(WriteResult::failure(store_error("campaign '" + campaign.name + "'", "its first run is not on its model")),
+                 done);
   return writer_->submit(
-      [snap, now](SqliteDb& db) -> WriteResult {
-        const RunInfo& r = snap->info;
+      [c = campaign, snap = snap.value(), now](SqliteDb& db) -> WriteResult {
         Status s = exec_bound(
             db,
-            "INSERT INTO runs (name, model_hash, objective, state, seed, ga_params, optimiser_kind, "
-            "generation, parent_run, created_ms, updated_ms) VALUES (?, ?, ?, ?, ?, ?, ?, 0, ?, ?, ?)",
+            "INSERT INTO campaigns (name, model_hash, state, phase, seed, optimiser_kind, optimiser_params, max_tries, "
+            "min_rounds, max_rounds, plateau, created_ms, updated_ms) VALUES (?, ?, 'running', 1, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
             [&](SqliteStatement& st) {
-              st.bind(1, r.name);
-              if (r.model_hash) st.bind(2, *r.model_hash); else st.bind_null(2);
-              if (r.objective) st.bind(3, *r.objective); else st.bind_null(3);
-              st.bind(4, to_string(r.state)).bind(5, static_cast<std::int64_t>(r.seed)).bind(6, r.ga_params);
-              st.bind(7, snap->kind).bind(8, r.parent_run).bind(9, now).bind(10, now);
+              st.bind(1, c.name).bind(2, c.model_hash).bind(3, static_cast<std::int64_t>(c.seed));
+              st.bind(4, snap->kind).bind(5, c.optimiser_params).bind(6, static_cast<std::int64_t>(c.max_tries));
+              st.bind(7, static_cast<std::int64_t>(c.min_rounds)).bind(8, static_cast<std::int64_t>(c.max_rounds));
+              st.bind(9, c.plateau).bind(10, now).bind(11, now);
             });
         if (!s.ok()) return s.errors();
-        const std::int64_t run = db.last_insert_rowid();
-        s = exec_bound(db, "INSERT INTO optimiser_states (run, state) VALUES (?, ?)",
-                       [&](SqliteStatement& st) { st.bind(1, run).bind_blob(2, snap->state); });
+        const std::int64_t id = db.last_insert_rowid();
+        const WriteResult run = insert_run(db, *snap, now);
+        if (!run.ok()) return run;
+        if (Status r = insert_round(db, id, 0, 1, run.value(), c.model_hash); !r.ok()) return r.errors();
+        return id;
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::advance_campaign(const CampaignAdvance& advance, const opt::Optimizer* next_optimizer,
+                                                 Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  std::shared_ptr<NewRun> snap;
+  if (advance.next) {
+    if (!next_optimizer)
+      return ready(WriteResult::failure(store_error("campaign " + std::to_string(advance.campaign), "next round has no optimiser")),
+                   done);
+    auto s = snapshot_new_run(advance.next->run, *next_optimizer);
+    if (!s.ok()) return ready(WriteResult(s.errors()), done);
+    snap = s.value();
+  }
+  return writer_->submit(
+      [a = advance, snap, now](SqliteDb& db) -> WriteResult {
+        // Only a running campaign whose last round is `a.round`, still open:
+        // a retried advance (after a crash, or twice) changes nothing.
+        Status s = exec_bound(
+            db,
+            "UPDATE campaign_rounds SET best_speed_m_s = ?, best_distance_m = ?, good_quality = ?, completed_ms = ? "
+            "WHERE campaign = ? AND round = ? AND completed_ms IS NULL "
+            "AND round = (SELECT MAX(round) FROM campaign_rounds WHERE campaign = ?) "
+            "AND (SELECT state FROM campaigns WHERE id = ?) = 'running'",
+            [&](SqliteStatement& st) {
+              st.bind(1, a.best_speed_m_s).bind(2, a.best_distance_m).bind(3, static_cast<std::int64_t>(a.good_quality ? 1 : 0));
+              st.bind(4, now).bind(5, a.campaign).bind(6, static_cast<std::int64_t>(a.round)).bind(7, a.campaign);
+              st.bind(8, a.campaign);
+            });
         if (!s.ok()) return s.errors();
-        if (Status g = insert_generation(db, run, 0, snap->copy->ask(), now); !g.ok()) return g.errors();
-        return run;
+        if (db.changes() == 0) return std::int64_t{0};
+        if (a.next) {
+          s = exec_bound(db, "INSERT OR IGNORE INTO models (hash, name, xml, created_ms) VALUES (?, ?, ?, ?)",
+                         [&](SqliteStatement& st) {
+                           st.bind(1, a.next->model_hash).bind(2, a.next->model_name).bind(3, a.next->model_xml).bind(4, now);
+                         });
+          if (!s.ok()) return s.errors();
+          const WriteResult run = insert_run(db, *snap, now);
+          if (!run.ok()) return run;
+          if (Status r = insert_round(db, a.campaign, a.round + 1, a.phase, run.value(), a.next->model_hash); !r.ok())
+            return r.errors();
+        }
+        s = exec_bound(db, "UPDATE campaigns SET phase = ?, state = ?, outcome = ?, updated_ms = ? WHERE id = ?",
+                       [&](SqliteStatement& st) {
+                         st.bind(1, static_cast<std::int64_t>(a.phase)).bind(2, std::string(a.next ? "running" : "done"));
+                         if (a.outcome.empty()) st.bind_null(3); else st.bind(3, a.outcome);
+                         st.bind(4, now).bind(5, a.campaign);
+                       });
+        if (!s.ok()) return s.errors();
+        return std::int64_t{1};
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::set_campaign_state(std::int64_t campaign, CampaignState state, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  return writer_->submit(
+      [campaign, state, now](SqliteDb& db) -> WriteResult {
+        // The campaign and the run of its open round change together.
+        const std::string run_state = state == CampaignState::running ? "running"
+                                      : state == CampaignState::paused ? "paused"
+                                                                       : "cancelled";
+        Status s = exec_bound(db,
+                              "UPDATE runs SET state = ?, updated_ms = ? WHERE id = (SELECT run FROM campaign_rounds "
+                              "WHERE campaign = ? AND completed_ms IS NULL) AND state IN ('pending', 'running', 'paused')",
+                              [&](SqliteStatement& st) { st.bind(1, run_state).bind(2, now).bind(3, campaign); });
+        if (!s.ok()) return s.errors();
+        return changes_or(db, exec_bound(db,
+                                         "UPDATE campaigns SET state = ?, updated_ms = ? WHERE id = ? AND state IN "
+                                         "('running', 'paused')",
+                                         [&](SqliteStatement& st) {
+                                           st.bind(1, std::string(to_string(state))).bind(2, now).bind(3, campaign);
+                                         }));
       },
       std::move(done));
 }

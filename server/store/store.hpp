@@ -85,6 +85,19 @@ class Store {
                                       const opt::Optimizer& optimizer, RunState state = RunState::done,
                                       Completion done = {});
   std::future<WriteResult> set_run_state(std::int64_t run, RunState state, Completion done = {});
+  // A campaign, its first run (on the campaign's model) and round 0, in one
+  // transaction; returns the campaign id.
+  std::future<WriteResult> create_campaign(const CampaignInfo& campaign, const RunInfo& first_run,
+                                           const opt::Optimizer& optimizer, Completion done = {});
+  // Closes round `advance.round` with its outcome and, in the same
+  // transaction, starts the next round (model, run, round row) or ends the
+  // campaign. Returns 1, or 0 if that round was already closed or the
+  // campaign is not running (a retried advance).
+  std::future<WriteResult> advance_campaign(const CampaignAdvance& advance, const opt::Optimizer* next_optimizer,
+                                            Completion done = {});
+  // Pause, resume or cancel a campaign (with the run of its open round).
+  // Returns 1, or 0 if the campaign had already ended.
+  std::future<WriteResult> set_campaign_state(std::int64_t campaign, CampaignState state, Completion done = {});
   // Returns the client's id (existing one for the same name and fingerprint).
   std::future<WriteResult> register_client(std::string name, std::string build_fingerprint, Completion done = {});
   std::future<WriteResult> flag_client(std::int64_t client, std::string reason, Completion done = {});

@@ -374,4 +374,82 @@ std::string export_genome_text(const GenomeRecord& g) {
   return t;
 }
 
+namespace {
+constexpr const char* kCampaignColumns =
+    "SELECT id, name, model_hash, state, phase, seed, optimiser_kind, optimiser_params, max_tries, min_rounds, "
+    "max_rounds, plateau, outcome FROM campaigns";
+
+CampaignInfo campaign_row(const SqliteStatement& r) {
+  CampaignInfo c;
+  c.id = r.column_int64(0);
+  c.name = r.column_text(1);
+  c.model_hash = r.column_text(2);
+  c.state = parse_campaign_state(r.column_text(3)).value_or(CampaignState::running);
+  c.phase = static_cast<int>(r.column_int64(4));
+  c.seed = static_cast<std::uint64_t>(r.column_int64(5));
+  c.optimiser_kind = r.column_text(6);
+  c.optimiser_params = r.column_text(7);
+  c.max_tries = static_cast<int>(r.column_int64(8));
+  c.min_rounds = static_cast<int>(r.column_int64(9));
+  c.max_rounds = static_cast<int>(r.column_int64(10));
+  c.plateau = r.column_double(11);
+  if (!r.is_null(12)) c.outcome = r.column_text(12);
+  return c;
+}
+}  // namespace
+
+Result<std::vector<CampaignInfo>> StoreReader::campaigns() {
+  ReadTransaction tx(db_);
+  auto st = db_.cached(std::string(kCampaignColumns) + " ORDER BY id");
+  if (!st.ok()) return st.errors();
+  std::vector<CampaignInfo> out;
+  for (;;) {
+    auto row = st.value()->step();
+    if (!row.ok()) return row.errors();
+    if (!row.value()) break;
+    out.push_back(campaign_row(*st.value()));
+  }
+  st.value()->reset();
+  return out;
+}
+
+Result<CampaignInfo> StoreReader::campaign(std::int64_t campaign) {
+  ReadTransaction tx(db_);
+  auto st = db_.cached(std::string(kCampaignColumns) + " WHERE id = ?");
+  if (!st.ok()) return st.errors();
+  auto row = st.value()->bind(1, campaign).step();
+  if (!row.ok()) return row.errors();
+  if (!row.value()) return Result<CampaignInfo>::failure(not_found("campaign " + std::to_string(campaign)));
+  CampaignInfo c = campaign_row(*st.value());
+  st.value()->reset();
+  return c;
+}
+
+Result<std::vector<CampaignRound>> StoreReader::campaign_rounds(std::int64_t campaign) {
+  ReadTransaction tx(db_);
+  auto st = db_.cached(
+      "SELECT round, phase, run, model_hash, best_speed_m_s, best_distance_m, good_quality FROM campaign_rounds "
+      "WHERE campaign = ? ORDER BY round");
+  if (!st.ok()) return st.errors();
+  st.value()->bind(1, campaign);
+  std::vector<CampaignRound> out;
+  for (;;) {
+    auto row = st.value()->step();
+    if (!row.ok()) return row.errors();
+    if (!row.value()) break;
+    const SqliteStatement& r = *st.value();
+    CampaignRound c;
+    c.round = static_cast<int>(r.column_int64(0));
+    c.phase = static_cast<int>(r.column_int64(1));
+    c.run = r.column_int64(2);
+    c.model_hash = r.column_text(3);
+    c.best_speed_m_s = r.column_optional_double(4);
+    c.best_distance_m = r.column_optional_double(5);
+    if (!r.is_null(6)) c.good_quality = r.column_int64(6) != 0;
+    out.push_back(std::move(c));
+  }
+  st.value()->reset();
+  return out;
+}
+
 }  // namespace strider::store

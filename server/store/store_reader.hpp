@@ -44,6 +44,11 @@ class StoreReader {
   // nothing if no server ever ran on this database.
   Result<std::optional<ServerHeartbeat>> server_heartbeat();
 
+  // Every campaign, in id order, and one campaign's rounds in round order.
+  Result<std::vector<CampaignInfo>> campaigns();
+  Result<CampaignInfo> campaign(std::int64_t campaign);
+  Result<std::vector<CampaignRound>> campaign_rounds(std::int64_t campaign);
+
   SqliteDb& db() { return db_; }
 
  private:

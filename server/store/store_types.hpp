@@ -134,6 +134,55 @@ struct RecoveryReport {
   std::vector<LeaseRecord> leases;
 };
 
+enum class CampaignState { running, paused, done, cancelled };
+std::string_view to_string(CampaignState state);
+std::optional<CampaignState> parse_campaign_state(std::string_view text);
+
+// A campaign's settings and where it stands (db/005_campaigns.sql).
+struct CampaignInfo {
+  std::int64_t id = 0;
+  std::string name;
+  std::string model_hash;  // phase 1's model
+  CampaignState state = CampaignState::running;
+  int phase = 1;
+  std::uint64_t seed = 0;
+  std::string optimiser_kind;
+  std::string optimiser_params;
+  int max_tries = 5;
+  int min_rounds = 20;
+  int max_rounds = 100;
+  double plateau = 0.01;
+  std::optional<std::string> outcome;
+};
+
+struct CampaignRound {
+  int round = 0;
+  int phase = 1;
+  std::int64_t run = 0;
+  std::string model_hash;
+  std::optional<double> best_speed_m_s;   // set once the run is done
+  std::optional<double> best_distance_m;
+  std::optional<bool> good_quality;
+};
+
+// What follows a finished round, written in one transaction
+// (Store::advance_campaign).
+struct CampaignAdvance {
+  std::int64_t campaign = 0;
+  int round = 0;  // the round that finished
+  std::optional<double> best_speed_m_s, best_distance_m;
+  bool good_quality = false;
+  int phase = 1;  // the campaign's phase after this
+  // A next round: its model (inserted if new) and run. Absent: the campaign
+  // ends with `outcome`.
+  struct Next {
+    std::string model_hash, model_name, model_xml;
+    RunInfo run;
+  };
+  std::optional<Next> next;
+  std::string outcome;
+};
+
 struct FlaggedClient {
   std::int64_t id = 0;
   std::string name;

@@ -1,0 +1,153 @@
+#include "server/campaign/campaign_plan.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "common/genome/genome_layout.hpp"
+#include "common/model/model_loader.hpp"
+#include "common/sim/gait_morph.hpp"
+#include "common/sim/gait_quality.hpp"
+#include "server/opt/optimizer_factory.hpp"
+
+namespace strider::campaign {
+namespace {
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+Diagnostic error(const store::CampaignInfo& c, std::string message) {
+  return Diagnostic{"campaign " + std::to_string(c.id), 0, "", "", std::move(message)};
+}
+
+// The best top speed of the good-quality rounds among the first n.
+std::optional<double> top_speed(const std::vector<store::CampaignRound>& rounds, std::size_t n) {
+  std::optional<double> top;
+  for (std::size_t i = 0; i < n && i < rounds.size(); ++i)
+    if (rounds[i].good_quality.value_or(false) && rounds[i].best_speed_m_s)
+      top = std::max(top.value_or(*rounds[i].best_speed_m_s), *rounds[i].best_speed_m_s);
+  return top;
+}
+
+}  // namespace
+
+std::optional<double> distance_m(const store::GenomeRecord& best) {
+  if (best.metrics.distance_m) return best.metrics.distance_m;
+  // Clients report fitness, not distance: a run that did not fall scores
+  // exactly its (worst) distance, with no penalty.
+  if (best.metrics.fell && !*best.metrics.fell) return best.fitness;
+  return std::nullopt;
+}
+
+bool good_quality(const std::optional<store::GenomeRecord>& best) {
+  if (!best || !best->metrics.fell || *best->metrics.fell) return false;
+  const auto d = distance_m(*best);
+  return d && *d >= sim::kGoodQualityDistanceM;
+}
+
+Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::CampaignRound>& in_rounds,
+                       const PlanInputs& inputs) {
+  if (in_rounds.empty()) return Result<Plan>::failure(error(c, "has no rounds"));
+  std::vector<store::CampaignRound> rounds = in_rounds;
+  store::CampaignRound& last = rounds.back();
+  const auto best = inputs.best_genome(last.run);
+  if (!best.ok()) return best.errors();
+  last.good_quality = good_quality(best.value());
+  if (best.value()) {
+    last.best_speed_m_s = best.value()->metrics.speed_m_s;
+    last.best_distance_m = distance_m(*best.value());
+  }
+
+  Plan plan;
+  store::CampaignAdvance& a = plan.advance;
+  a.campaign = c.id;
+  a.round = last.round;
+  a.best_speed_m_s = last.best_speed_m_s;
+  a.best_distance_m = last.best_distance_m;
+  a.good_quality = *last.good_quality;
+  a.phase = c.phase;
+  const int tries = static_cast<int>(std::count_if(rounds.begin(), rounds.end(), [](const auto& r) { return r.phase == 1; }));
+  const int morph_rounds = static_cast<int>(rounds.size()) - tries;
+
+  std::string model_hash = c.model_hash;
+  std::vector<std::vector<double>> initial;
+  std::optional<std::int64_t> parent;
+  if (c.phase == 1 && !a.good_quality) {
+    if (tries >= c.max_tries) {
+      const auto& b = best.value();
+      a.outcome = "no good-quality gait (no fall, at least 15 m) in " + std::to_string(tries) + " tries; the last try's best " +
+                  (!b ? std::string("is missing")
+                   : a.best_distance_m ? "went " + fmt("%.2f m", *a.best_distance_m) + " without falling"
+                                       : "fell at t = " + fmt("%.3f s", b->metrics.fall_time_s.value_or(0)));
+      return plan;
+    }
+  } else {
+    a.phase = 2;
+    if (c.phase == 2 && morph_rounds >= c.min_rounds) {
+      const auto now = top_speed(rounds, rounds.size());
+      const auto before = top_speed(rounds, rounds.size() - std::min<std::size_t>(kPlateauRounds, rounds.size()));
+      if (now && before && *now - *before < c.plateau * *before) {
+        a.outcome = "plateau: top speed " + fmt("%.3f m/s", *now) + " gained " + fmt("%.2f %%", 100 * (*now - *before) / *before) +
+                    " over the last " + std::to_string(kPlateauRounds) + " rounds (threshold " + fmt("%.2f %%", 100 * c.plateau) + ")";
+        return plan;
+      }
+    }
+    if (morph_rounds >= c.max_rounds) {
+      a.outcome = "round limit: " + std::to_string(morph_rounds) + " morphing rounds (max_rounds)";
+      return plan;
+    }
+    // Morph from the latest good-quality round (this one, unless it fell).
+    auto source = std::find_if(rounds.rbegin(), rounds.rend(), [](const auto& r) { return r.good_quality.value_or(false); });
+    const auto source_best = source->run == last.run ? best : inputs.best_genome(source->run);
+    if (!source_best.ok()) return source_best.errors();
+    if (!source_best.value()) return Result<Plan>::failure(error(c, "round " + std::to_string(source->round) + " has no best"));
+    const auto text = inputs.model_text(source->model_hash);
+    if (!text.ok()) return text.errors();
+    const auto model = load_model_text(text.value(), "model " + source->model_hash);
+    if (!model.ok()) return model.errors();
+    const std::string label = "run " + std::to_string(source->run) + " best (generation " +
+                              std::to_string(source_best.value()->generation) + ", individual " +
+                              std::to_string(source_best.value()->index) + ")";
+    auto morphed = sim::morph_model(model.value(), source_best.value()->genes, label);
+    if (!morphed.ok()) return morphed.errors();
+    model_hash = morphed.value().model.content_hash;
+    a.next.emplace();
+    a.next->model_hash = model_hash;
+    a.next->model_name = morphed.value().model.name;
+    a.next->model_xml = morphed.value().model.text;
+    initial.push_back(source_best.value()->genes);
+    parent = source->run;
+  }
+
+  // The next round's run.
+  const int round = last.round + 1;
+  if (!a.next) {
+    a.next.emplace();
+    a.next->model_hash = model_hash;
+    const auto text = inputs.model_text(model_hash);
+    if (!text.ok()) return text.errors();
+    a.next->model_xml = text.value();
+  }
+  const auto model = load_model_text(a.next->model_xml, "model " + model_hash);
+  if (!model.ok()) return model.errors();
+  a.next->model_name = model.value().name;
+  const genome::GenomeLayout layout(model.value());
+  std::vector<opt::GeneBound> bounds;
+  for (const auto& b : layout.all_bounds()) bounds.push_back({b.lo, b.hi});
+  const std::uint64_t seed = c.seed + kRoundSeedStride * static_cast<std::uint64_t>(round);
+  auto optimizer = opt::create_optimizer(c.optimiser_kind, c.optimiser_params, bounds, seed, initial);
+  if (!optimizer.ok()) return optimizer.errors();
+  plan.optimizer = std::move(optimizer).value();
+  store::RunInfo& run = a.next->run;
+  run.name = c.name + " round " + std::to_string(round) + (a.phase == 1 ? " (try " + std::to_string(tries + 1) + ")" : " (morph)");
+  run.model_hash = model_hash;
+  run.state = store::RunState::pending;
+  run.seed = seed;
+  run.ga_params = c.optimiser_params;
+  run.parent_run = parent;
+  return plan;
+}
+
+}  // namespace strider::campaign

@@ -1,0 +1,56 @@
+#pragma once
+// What a campaign does once its open round's run is done (the method's
+// procedure, docs/campaigns.md):
+// - phase 1: the round's best is good quality -> phase 2 starts; otherwise
+//   another independent run on the same model with the next seed, up to
+//   max_tries runs; after that the campaign ends, saying so;
+// - phase 2 (gait morphing): the next round's model is the last
+//   good-quality round's model with its start state taken from that round's
+//   best at the end of its last whole cycle (sim::morph_model), and its first
+//   genome is that best; the campaign ends once it has min_rounds phase-2
+//   rounds and its top speed gained less than `plateau` (a fraction) over
+//   the last 3 rounds, or at max_rounds.
+// Pure decision plus the morph simulation: no store, no network, so it is
+// the same on every server and in tests. Deterministic: round r runs with
+// seed campaign seed + kRoundSeedStride x r.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/core/result.hpp"
+#include "server/opt/optimizer.hpp"
+#include "server/store/store_types.hpp"
+
+namespace strider::campaign {
+
+inline constexpr std::uint64_t kRoundSeedStride = 7919;
+inline constexpr int kPlateauRounds = 3;
+
+struct Plan {
+  store::CampaignAdvance advance;
+  std::unique_ptr<opt::Optimizer> optimizer;  // of the next round, if any
+};
+
+// Lookups the plan needs: the best genome of a run, a model's text by hash.
+struct PlanInputs {
+  std::function<Result<std::optional<store::GenomeRecord>>(std::int64_t run)> best_genome;
+  std::function<Result<std::string>(const std::string& hash)> model_text;
+};
+
+// A best's distance: the recorded one, or its fitness if it did not fall
+// (clients report fitness; unpenalised, it is the distance). Nothing for a
+// fallen best without a recorded distance.
+std::optional<double> distance_m(const store::GenomeRecord& best);
+// Whether a run's best is good quality (no fall, >= 15 m).
+bool good_quality(const std::optional<store::GenomeRecord>& best);
+
+// Precondition: rounds is the campaign's rounds in order, the last one open
+// and its run done. An error only if a lookup, the morph or the optimiser
+// fails (the campaign then waits; the server logs it).
+Result<Plan> plan_next(const store::CampaignInfo& campaign, const std::vector<store::CampaignRound>& rounds,
+                       const PlanInputs& inputs);
+
+}  // namespace strider::campaign

@@ -1,0 +1,205 @@
+// The campaign's decisions: repeat until good quality (at most max_tries),
+// then morph from the last good-quality best, stop at the plateau or the
+// round limit. Lookups are fakes; the morph runs the real simulator on the
+// fixture Homo gait.
+#include "server/campaign/campaign_plan.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "common/genome/genome_file.hpp"
+#include "common/model/model_loader.hpp"
+#include "common/model/model_variant.hpp"
+#include "server/opt/ga_params.hpp"
+
+namespace strider::campaign {
+namespace {
+
+struct Fixture {
+  CompiledModel model;  // homo at dt 1e-3, the fixture gait's step
+  std::vector<double> gait;
+};
+
+const Fixture& fixture() {
+  static const Fixture f = [] {
+    Fixture x;
+    auto base = load_model_file(STRIDER_MODELS_DIR "/homo.xml");
+    ModelVariant v;
+    v.reason = "test";
+    v.dt_s = 1e-3;
+    x.model = make_model_variant(base.value(), v).value();
+    x.gait = genome::load_genome_file(STRIDER_TESTS_DIR "/sim/data/homo-gait.genome").value();
+    return x;
+  }();
+  return f;
+}
+
+store::CampaignInfo campaign(int phase) {
+  store::CampaignInfo c;
+  c.id = 3;
+  c.name = "homo campaign";
+  c.model_hash = fixture().model.content_hash;
+  c.phase = phase;
+  c.seed = 11;
+  c.optimiser_kind = "ga";
+  opt::GaParams p;
+  p.population_size = 8;
+  p.max_generations = 2;
+  c.optimiser_params = p.to_text();
+  c.max_tries = 3;
+  c.min_rounds = 2;
+  c.max_rounds = 5;
+  c.plateau = 0.01;
+  return c;
+}
+
+store::GenomeRecord record(bool fell, double distance_m, double speed_m_s, std::vector<double> genes = {}) {
+  store::GenomeRecord g;
+  g.metrics.fell = fell;
+  g.metrics.distance_m = distance_m;
+  g.metrics.speed_m_s = speed_m_s;
+  g.genes = std::move(genes);
+  return g;
+}
+
+// Fakes: run id -> its best; the fixture model (and any morphed one) by hash.
+struct Fakes {
+  std::map<std::int64_t, store::GenomeRecord> best;
+  std::map<std::string, std::string> models{{fixture().model.content_hash, fixture().model.text}};
+  PlanInputs inputs() {
+    PlanInputs in;
+    in.best_genome = [this](std::int64_t run) -> Result<std::optional<store::GenomeRecord>> {
+      if (!best.count(run)) return std::optional<store::GenomeRecord>();
+      return std::optional<store::GenomeRecord>(best.at(run));
+    };
+    in.model_text = [this](const std::string& hash) -> Result<std::string> {
+      if (!models.count(hash)) return Result<std::string>::failure(Diagnostic{"fake", 0, "", "", "no model " + hash});
+      return models.at(hash);
+    };
+    return in;
+  }
+};
+
+store::CampaignRound round(int r, int phase, std::int64_t run, const std::string& hash,
+                           std::optional<bool> gq = std::nullopt, std::optional<double> speed = std::nullopt) {
+  store::CampaignRound x;
+  x.round = r;
+  x.phase = phase;
+  x.run = run;
+  x.model_hash = hash;
+  x.good_quality = gq;
+  x.best_speed_m_s = speed;
+  return x;
+}
+
+TEST(CampaignPlan, GoodQualityNeedsNoFallAndFifteenMetres) {
+  EXPECT_TRUE(good_quality(record(false, 15.0, 5)));
+  EXPECT_FALSE(good_quality(record(false, 14.99, 5)));
+  EXPECT_FALSE(good_quality(record(true, 20, 7)));
+  EXPECT_FALSE(good_quality(std::nullopt));
+  // As clients report it: fitness, no distance. Unpenalised when it stays up.
+  store::GenomeRecord reported = record(false, 0, 5);
+  reported.metrics.distance_m.reset();
+  reported.fitness = 15.5;
+  EXPECT_TRUE(good_quality(reported));
+  reported.metrics.fell = true;  // a fall's fitness carries its penalty: not a distance
+  EXPECT_FALSE(good_quality(reported));
+  EXPECT_FALSE(distance_m(reported).has_value());
+}
+
+TEST(CampaignPlan, PhaseOneTriesAgainWithTheNextSeedOnTheSameModel) {
+  Fakes f;
+  f.best[100] = record(true, 9.5, 3.2);
+  const auto plan = plan_next(campaign(1), {round(0, 1, 100, fixture().model.content_hash)}, f.inputs());
+  ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
+  const auto& a = plan.value().advance;
+  EXPECT_EQ(a.round, 0);
+  EXPECT_FALSE(a.good_quality);
+  EXPECT_EQ(a.phase, 1);
+  ASSERT_TRUE(a.next.has_value());
+  EXPECT_EQ(a.next->model_hash, fixture().model.content_hash);
+  EXPECT_EQ(a.next->run.seed, 11u + kRoundSeedStride);
+  EXPECT_EQ(a.next->run.name, "homo campaign round 1 (try 2)");
+  EXPECT_FALSE(a.next->run.parent_run.has_value());
+  ASSERT_NE(plan.value().optimizer, nullptr);
+  EXPECT_EQ(plan.value().optimizer->generation(), 0);
+}
+
+TEST(CampaignPlan, PhaseOneEndsAfterMaxTriesSayingSo) {
+  Fakes f;
+  f.best[102] = record(true, 9.5, 3.2);
+  f.best[102].metrics.distance_m.reset();  // as clients report it
+  f.best[102].metrics.fall_time_s = 2.5;
+  const std::string h = fixture().model.content_hash;
+  const auto plan = plan_next(campaign(1), {round(0, 1, 100, h, false), round(1, 1, 101, h, false), round(2, 1, 102, h)},
+                              f.inputs());
+  ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
+  EXPECT_FALSE(plan.value().advance.next.has_value());
+  EXPECT_EQ(plan.value().advance.outcome,
+            "no good-quality gait (no fall, at least 15 m) in 3 tries; the last try's best fell at t = 2.500 s");
+  EXPECT_EQ(plan.value().optimizer, nullptr);
+}
+
+TEST(CampaignPlan, AGoodQualityBestStartsMorphingFromItsEndOfCycleState) {
+  Fakes f;
+  f.best[100] = record(false, 15.26, 5.04, fixture().gait);
+  const auto plan = plan_next(campaign(1), {round(0, 1, 100, fixture().model.content_hash)}, f.inputs());
+  ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
+  const auto& a = plan.value().advance;
+  EXPECT_TRUE(a.good_quality);
+  EXPECT_EQ(a.phase, 2);
+  ASSERT_TRUE(a.next.has_value());
+  EXPECT_NE(a.next->model_hash, fixture().model.content_hash);
+  EXPECT_EQ(a.next->run.parent_run, 100);
+  EXPECT_EQ(a.next->run.name, "homo campaign round 1 (morph)");
+  const auto morphed = load_model_text(a.next->model_xml, "morphed");
+  ASSERT_TRUE(morphed.ok()) << to_string(morphed.errors());
+  EXPECT_EQ(morphed.value().content_hash, a.next->model_hash);
+  ASSERT_TRUE(morphed.value().start_state.has_value());
+  // The round's first genome is the best it morphed from.
+  EXPECT_EQ(plan.value().optimizer->ask().front().genes, fixture().gait);
+}
+
+TEST(CampaignPlan, AFallenMorphRoundMorphsAgainFromTheLastGoodQualityBest) {
+  Fakes f;
+  f.best[100] = record(false, 15.26, 5.04, fixture().gait);
+  f.best[101] = record(true, 12, 4.0);
+  const std::string h = fixture().model.content_hash;
+  const auto plan = plan_next(campaign(2), {round(0, 1, 100, h, true, 5.04), round(1, 2, 101, "other")}, f.inputs());
+  ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
+  EXPECT_FALSE(plan.value().advance.good_quality);
+  ASSERT_TRUE(plan.value().advance.next.has_value());
+  EXPECT_EQ(plan.value().advance.next->run.parent_run, 100);
+}
+
+TEST(CampaignPlan, StopsAtThePlateauOnceItHasMinRounds) {
+  Fakes f;
+  f.best[104] = record(false, 16.0, 5.05);
+  const std::string h = fixture().model.content_hash;
+  // Top speed 5.04 three rounds ago, 5.05 now: +0.2 % < 1 %.
+  const auto plan = plan_next(campaign(2),
+                              {round(0, 1, 100, h, true, 5.00), round(1, 2, 101, h, true, 5.04), round(2, 2, 102, h, true, 5.02),
+                               round(3, 2, 103, h, false, 6.0), round(4, 2, 104, h)},
+                              f.inputs());
+  ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
+  EXPECT_FALSE(plan.value().advance.next.has_value());
+  EXPECT_NE(plan.value().advance.outcome.find("plateau: top speed 5.050 m/s gained 0.20 % over the last 3 rounds"),
+            std::string::npos)
+      << plan.value().advance.outcome;
+}
+
+TEST(CampaignPlan, StopsAtTheRoundLimit) {
+  Fakes f;
+  f.best[105] = record(false, 20, 7.0);
+  const std::string h = fixture().model.content_hash;
+  std::vector<store::CampaignRound> rounds{round(0, 1, 100, h, true, 5.0)};
+  for (int r = 1; r <= 5; ++r) rounds.push_back(round(r, 2, 100 + r, h, r < 5 ? std::optional<bool>(true) : std::nullopt, 5.0 + r));
+  const auto plan = plan_next(campaign(2), rounds, f.inputs());
+  ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
+  EXPECT_FALSE(plan.value().advance.next.has_value());
+  EXPECT_EQ(plan.value().advance.outcome, "round limit: 5 morphing rounds (max_rounds)");
+}
+
+}  // namespace
+}  // namespace strider::campaign

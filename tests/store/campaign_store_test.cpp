@@ -1,0 +1,156 @@
+// Campaign rows: created with their first run in one transaction; a round
+// closes and the next starts in one transaction, exactly once; pause,
+// resume and cancel carry the open round's run along.
+#include <gtest/gtest.h>
+
+#include "server/opt/genetic_algorithm.hpp"
+#include "server/store/store.hpp"
+#include "common/objective/synthetic_objective.hpp"
+#include "tests/store/temp_dir.hpp"
+
+namespace strider::store {
+namespace {
+
+opt::GaParams params() {
+  opt::GaParams p;
+  p.population_size = 6;
+  p.max_generations = 3;
+  return p;
+}
+
+std::unique_ptr<opt::Optimizer> ga(std::uint64_t seed) {
+  return std::make_unique<opt::GeneticAlgorithm>(
+      std::move(opt::GeneticAlgorithm::create(params(), opt::synthetic_genome_bounds(), seed)).value());
+}
+
+struct Campaign {
+  std::unique_ptr<Store> store;
+  std::unique_ptr<StoreReader> reader;
+  std::int64_t id = 0;
+};
+
+Campaign make(const std::string& db) {
+  Campaign c;
+  c.store = std::move(Store::open(db)).value();
+  EXPECT_TRUE(c.store->put_model("h0", "homo", "<model/>").get().ok());
+  CampaignInfo info;
+  info.name = "homo campaign";
+  info.model_hash = "h0";
+  info.seed = 5;
+  info.optimiser_kind = "ga";
+  info.optimiser_params = params().to_text();
+  RunInfo run;
+  run.name = "homo campaign round 0";
+  run.model_hash = "h0";
+  run.state = RunState::pending;
+  run.seed = 5;
+  run.ga_params = info.optimiser_params;
+  auto id = c.store->create_campaign(info, run, *ga(5)).get();
+  EXPECT_TRUE(id.ok()) << to_string(id.errors());
+  c.id = id.value();
+  c.reader = std::move(StoreReader::open(db)).value();
+  return c;
+}
+
+CampaignAdvance next_round(std::int64_t campaign, int round) {
+  CampaignAdvance a;
+  a.campaign = campaign;
+  a.round = round;
+  a.best_speed_m_s = 5.5;
+  a.best_distance_m = 16.5;
+  a.good_quality = true;
+  a.phase = 2;
+  a.next.emplace();
+  a.next->model_hash = "h1";
+  a.next->model_name = "homo";
+  a.next->model_xml = "<morphed/>";
+  a.next->run.name = "homo campaign round 1 (morph)";
+  a.next->run.model_hash = "h1";
+  a.next->run.state = RunState::pending;
+  a.next->run.seed = 5 + 7919;
+  a.next->run.ga_params = params().to_text();
+  return a;
+}
+
+TEST(CampaignStore, CreatesTheCampaignWithItsFirstRound) {
+  testing::TempDir dir;
+  Campaign c = make(dir.file("c.db"));
+  const auto info = c.reader->campaign(c.id);
+  ASSERT_TRUE(info.ok()) << to_string(info.errors());
+  EXPECT_EQ(info.value().state, CampaignState::running);
+  EXPECT_EQ(info.value().phase, 1);
+  EXPECT_EQ(info.value().max_tries, 5);
+  const auto rounds = c.reader->campaign_rounds(c.id).value();
+  ASSERT_EQ(rounds.size(), 1u);
+  EXPECT_EQ(rounds[0].phase, 1);
+  EXPECT_FALSE(rounds[0].good_quality.has_value());
+  EXPECT_EQ(c.reader->run_info(rounds[0].run).value().state, RunState::pending);
+}
+
+TEST(CampaignStore, AdvanceClosesTheRoundAndStartsTheNextExactlyOnce) {
+  testing::TempDir dir;
+  Campaign c = make(dir.file("c.db"));
+  const auto a = next_round(c.id, 0);
+  const auto optimizer = ga(5 + 7919);
+  auto first = c.store->advance_campaign(a, optimizer.get()).get();
+  ASSERT_TRUE(first.ok()) << to_string(first.errors());
+  EXPECT_EQ(first.value(), 1);
+  // The same advance again (a restarted server) changes nothing.
+  auto again = c.store->advance_campaign(a, optimizer.get()).get();
+  ASSERT_TRUE(again.ok()) << to_string(again.errors());
+  EXPECT_EQ(again.value(), 0);
+  const auto rounds = c.reader->campaign_rounds(c.id).value();
+  ASSERT_EQ(rounds.size(), 2u);
+  EXPECT_EQ(rounds[0].good_quality, true);
+  EXPECT_EQ(rounds[0].best_speed_m_s, 5.5);
+  EXPECT_EQ(rounds[1].phase, 2);
+  EXPECT_EQ(rounds[1].model_hash, "h1");
+  EXPECT_EQ(c.reader->model_xml("h1").value(), std::optional<std::string>("<morphed/>"));
+  EXPECT_EQ(c.reader->run_info(rounds[1].run).value().seed, 5u + 7919u);
+  EXPECT_EQ(c.reader->campaign(c.id).value().phase, 2);
+
+  // The last round ends the campaign with its outcome.
+  CampaignAdvance end;
+  end.campaign = c.id;
+  end.round = 1;
+  end.phase = 2;
+  end.outcome = "plateau";
+  ASSERT_EQ(c.store->advance_campaign(end, nullptr).get().value(), 1);
+  const auto done = c.reader->campaign(c.id).value();
+  EXPECT_EQ(done.state, CampaignState::done);
+  EXPECT_EQ(done.outcome, std::optional<std::string>("plateau"));
+  EXPECT_EQ(c.reader->campaign_rounds(c.id).value().size(), 2u);
+}
+
+TEST(CampaignStore, PauseResumeCancelCarryTheOpenRunAlong) {
+  testing::TempDir dir;
+  Campaign c = make(dir.file("c.db"));
+  const std::int64_t run = c.reader->campaign_rounds(c.id).value()[0].run;
+  ASSERT_EQ(c.store->set_campaign_state(c.id, CampaignState::paused).get().value(), 1);
+  EXPECT_EQ(c.reader->run_info(run).value().state, RunState::paused);
+  // A paused campaign does not advance.
+  const auto optimizer = ga(1);
+  EXPECT_EQ(c.store->advance_campaign(next_round(c.id, 0), optimizer.get()).get().value(), 0);
+  ASSERT_EQ(c.store->set_campaign_state(c.id, CampaignState::running).get().value(), 1);
+  EXPECT_EQ(c.reader->run_info(run).value().state, RunState::running);
+  ASSERT_EQ(c.store->set_campaign_state(c.id, CampaignState::cancelled).get().value(), 1);
+  EXPECT_EQ(c.reader->run_info(run).value().state, RunState::cancelled);
+  EXPECT_EQ(c.store->set_campaign_state(c.id, CampaignState::running).get().value(), 0);  // ended for good
+}
+
+TEST(CampaignStore, ACampaignsFirstRunMustBeOnItsModel) {
+  testing::TempDir dir;
+  auto store = std::move(Store::open(dir.file("c.db"))).value();
+  CampaignInfo info;
+  info.name = "x";
+  info.model_hash = "h0";
+  RunInfo run;
+  run.name = "x";
+  run.model_hash = "other";
+  const auto r = store->create_campaign(info, run, *ga(1)).get();
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(to_string(r.errors()).find("its first run is not on its model"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace strider::store
