@@ -1,5 +1,5 @@
 #pragma once
-// Segment shapes for moments of inertia (method.md "Model"): a limb segment
+// Segment shapes for moments of inertia (docs/method.md "Model"): a limb segment
 // is a truncated cone (frustum) whose centre of mass matches the input; the
 // trunk is two circular cones base to base, the split point set by the
 // centre of mass. Uniform density; the radius follows from mass, length and

@@ -44,7 +44,7 @@ std::vector<std::string> make_known_names() {
       "cycle_time_min_s_reference", "cycle_time_max_s_reference",
       "cycle_time_reference_leg_length_m"};
   // Flexors have no inputs of their own: each is a copy of its joint's
-  // extensor (method.md: "the same properties", 59% of the mass).
+  // extensor (docs/method.md: "the same properties", 59% of the mass).
   for (const char* j : kJoints) {
     const std::string m = std::string(j) + "_extensor";
     n.push_back(m + "_moment_arm_per_leg_length");
@@ -338,7 +338,7 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
   }
   // Joint limits: +-joint_limit_deg about the support leg's mid-stance angle,
   // clipped to +-3.14 rad, inside the hinge range [-pi, pi] after printing
-  // (extreme on purpose: the muscles limit motion, method.md).
+  // (extreme on purpose: the muscles limit motion, docs/method.md).
   const double pi = 3.14;
   const std::array<double, 3> limit_centre{stance->support.hip_rad, stance->support.knee_rad,
                                            stance->support.ankle_rad};

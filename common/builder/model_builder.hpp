@@ -1,6 +1,6 @@
 #pragma once
 // Species input -> model XML text in the simulator's format
-// (docs/model-format.md), following method.md and the rules documented in
+// (docs/model-format.md), following docs/method.md and the rules documented in
 // docs/species-format.md. Deterministic: the same input and options give the
 // same bytes.
 #include <array>

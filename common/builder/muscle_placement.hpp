@@ -1,7 +1,7 @@
 #pragma once
 // Attachment points for a one-joint muscle, placed so that in the given pose
 // the muscle-tendon unit has exactly its rest length (fibre + tendon) and its
-// moment arm about the joint is the target (method.md "Paths").
+// moment arm about the joint is the target (docs/method.md "Paths").
 //
 // Construction (world frame, joint J, s = required sign of dL/dq where q is
 // the joint angle, perp = rotation by +90 degrees):

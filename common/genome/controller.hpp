@@ -1,5 +1,5 @@
 #pragma once
-// The open-loop controller the genome encodes (method.md): the gait cycle is
+// The open-loop controller the genome encodes (docs/method.md): the gait cycle is
 // 10 equal periods; in periods 0-4 muscle m is excited at its own levels
 // 0-4, in periods 5-9 at its mirror muscle's levels 0-4 (left/right swap).
 // Excitation is piecewise constant; a period boundary belongs to the period

@@ -1,5 +1,5 @@
 #pragma once
-// The gene layout derived from a model (method.md "Controller and genome"):
+// The gene layout derived from a model (docs/method.md "Controller and genome"):
 // gene 0 is the gait cycle time (s); gene 1 + 5 m + k is muscle m's
 // activation level in period k (0-4) of the first half-cycle, muscles in
 // model order. The gene count is therefore 1 + 5 x muscles (61 for 12).

@@ -70,7 +70,7 @@ struct WrapCylinder {
   Vec2 centre_m = Vec2::Zero();  // in the segment frame
   double radius_m = 0;
   // +1: the path runs counter-clockwise about +z from origin to insertion;
-  // -1: clockwise (the axis flipped). See physics-notes.md section 3.
+  // -1: clockwise (the axis flipped). See docs/physics.md section 3.
   int direction = +1;
 };
 

@@ -98,7 +98,7 @@ inline bool eccentric_root(double e, double kt, double ecc, double four_ecc, dou
   return true;
 }
 
-// Forces for a candidate u and its consistency checks (physics-notes 2.4):
+// Forces for a candidate u and its consistency checks (docs/physics.md 2.4):
 // the sign of v, x >= s_pe (pe_taut) or x <= s_pe, and F_ce >= 0, each with
 // tolerance kTol. Written as !(ok) so that a NaN fails.
 inline bool accept(const MuscleParams& p, const StepInputs& in, double u, bool concentric,
@@ -160,7 +160,7 @@ MuscleStep step_impl(const MuscleParams& p, const MuscleDerived& d, double x_pre
     out.branch = Branch::kSlackEccentric;
   } else {
     // (5) Fallback: static balance at a fixed CE velocity, always with the
-    // concentric g (so g(+vmax) = 2K/(K-1) < 0: the quirk of physics-notes).
+    // concentric g (so g(+vmax) = 2K/(K-1) < 0: the quirk of docs/physics.md 2.4).
     double v_f = 0.0, g = 1.0;
     if (l_dot > p.vmax_m_s) {
       v_f = p.vmax_m_s;

@@ -15,7 +15,7 @@
 // tendon_slack_m > 0, k_se_n_m > 0, fibre_slack_m > 0, k_pe_n_m >= 0. These
 // are validated once by the model loader, not here.
 //
-// Where this file deliberately differs from physics-notes (all differences are
+// Where this file deliberately differs from docs/physics.md (all differences are
 // at rounding level or outside what the reference defines):
 //  * Consistency tolerance 1e-10 is absolute, in SI units, on each check:
 //    v <= 1e-10 m/s (concentric) or v >= -1e-10 m/s (eccentric),
@@ -40,7 +40,7 @@
 //    (kept as in the reference; 6 of 200000 random test states).
 //  * Start-up with s_se < 0 (3.0's "tendon takes up the slack") is not
 //    supported; InitialFibreLength is the caller's business.
-//  * Stored energies are 0 for a slack element (the notes' 1/2 k (l - s)^2
+//  * Stored energies are 0 for a slack element (docs/physics.md 2.4's 1/2 k (l - s)^2
 //    would count a compressed tendon or PE as storing energy).
 //  * activation_step clips the excitation to [0, 1] before use.
 
@@ -97,7 +97,7 @@ MuscleParams make_params(double f0_n, double fibre_length_m, double tendon_lengt
 double force_velocity(double v_m_s, double vmax_m_s, double curvature_k) noexcept;
 
 // Which solution a step used: closed-form candidates 1-4 in the order of
-// physics-notes 2.4, 5 = fallback, 0 = start-up isometric solve.
+// docs/physics.md 2.4, 5 = fallback, 0 = start-up isometric solve.
 enum class Branch { kStartup = 0, kTautConcentric = 1, kTautEccentric = 2,
                     kSlackConcentric = 3, kSlackEccentric = 4, kFallback = 5 };
 
@@ -110,7 +110,7 @@ struct MuscleStep {
   Branch branch = Branch::kStartup;
 };
 
-// Start-up: isometric balance at path length L (physics-notes 2.4, last part):
+// Start-up: isometric balance at path length L (docs/physics.md 2.4, "Start-up"):
 // F_ce = a F0 exactly, v = 0. With a = 0 this is the passive equilibrium.
 // Precondition: activation in [0, 1].
 MuscleStep initial_state(const MuscleParams& p, double path_length_m, double activation) noexcept;
@@ -123,7 +123,7 @@ MuscleStep initial_state(const MuscleParams& p, double path_length_m, double act
 MuscleStep step(const MuscleParams& p, double prev_ce_length_m, double path_length_m,
                 double path_velocity_m_s, double activation, double dt_s) noexcept;
 
-// First-order activation kinetics (physics-notes 2.5): explicit Euler of
+// First-order activation kinetics (docs/physics.md 2.5): explicit Euler of
 // da/dt = (u - a)(c1 u + c2), c2 = 1/tau_deact, c1 = 1/tau_act - 1/tau_deact,
 // floor 0.001. Excitation u is clipped to [0, 1]. Precondition: 0 < dt_s <
 // both time constants (then a stays <= 1).
@@ -137,7 +137,7 @@ double activation_step(double active_state, double excitation, double dt_s,
 // Without kinetics the active state is the excitation clipped to [0, 1].
 double activation_direct(double excitation) noexcept;
 
-// Metabolic power (physics-notes 2.6), W: a F0 vmax sigma(r) with
+// Metabolic power (docs/physics.md 2.6), W: a F0 vmax sigma(r) with
 // r = -v/vmax clipped to [-1, 1].
 double metabolic_power_w(const MuscleParams& p, double activation, double ce_velocity_m_s) noexcept;
 

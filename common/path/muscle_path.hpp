@@ -1,6 +1,6 @@
 #pragma once
 // Muscle paths in the sagittal plane: a straight line, or a one-sided wrap
-// over a cylinder (tangent-arc-tangent) as in physics-notes.md section 3 with
+// over a cylinder (tangent-arc-tangent) as in docs/physics.md section 3 with
 // the out-of-plane offset zero. Pure geometry, no ODE. Points are world
 // coordinates (m). Both functions are cheap enough to call for every muscle
 // every step: no allocation, at most three square roots and one atan2.
@@ -19,7 +19,7 @@ enum class PathStatus {
 struct PathGeometry {
   PathStatus status = PathStatus::kStraight;
   // Path length (m). 0 when kInvalid: the caller keeps its previous length
-  // (physics-notes.md section 3: L is left unchanged, so dL/dt = 0).
+  // (docs/physics.md section 3: L is left unchanged, so dL/dt = 0).
   double length_m = 0;
   // Unit directions of the tension: the force on the origin body is
   // T * origin_dir at the origin point, on the insertion body

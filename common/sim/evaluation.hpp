@@ -3,8 +3,8 @@
 // controller for the model's time limit, stop at the first fall (unless
 // early termination is off) and derive the gait metrics.
 //
-// Fitness = x_end - x_start of the trunk's centre of mass (physics-notes
-// 5.4/5.5: a fall ends the run, no penalty). A fall is, checked after each
+// Fitness = x_end - x_start of the trunk's centre of mass (docs/physics.md
+// sections 5.4/5.5: a fall ends the run, no penalty). A fall is, checked after each
 // step: trunk centre of mass below fall.min_trunk_com_height_m; trunk
 // rotated more than fall.max_trunk_pitch_rad from its start angle; an end of
 // the trunk, a thigh or a shank below y = 0; a NaN/inf state; an ODE

@@ -245,7 +245,7 @@ StepReport SimWorld::step(const std::vector<double>& excitations) {
       MuscleRuntime& m = w.muscles[i];
       const path::PathGeometry g = w.path_of(m);
       if (g.status == path::PathStatus::kInvalid) {
-        m.tension_n = 0;  // physics-notes 3: no force, length unchanged
+        m.tension_n = 0;  // docs/physics.md section 3: no force, length unchanged
         continue;
       }
       const double u = std::clamp(excitations[i], 0.0, 1.0);

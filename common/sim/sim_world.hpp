@@ -16,7 +16,7 @@
 // the path length at t_{n-1}), the muscles are solved for t_n, their forces
 // applied, ground contacts created for points below y = 0 at t_n, and then
 // dWorldStep advances to t_{n+1}. The path is thus updated before the muscle
-// solve (no one-step lag; physics-notes 2.4 "Timing").
+// solve (no one-step lag; docs/physics.md section 5.1).
 #include <cstddef>
 #include <memory>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Generational GA (method.md): tournament selection, uniform or BLX-alpha
+// Generational GA (docs/method.md): tournament selection, uniform or BLX-alpha
 // crossover, Gaussian mutation within per-gene bounds, elitism. Generation 0
 // is uniform random inside the bounds (optionally seeded with given genomes,
 // e.g. the parent run's best for gait morphing).

@@ -43,7 +43,7 @@ TEST(FlexorTorque, FlexorIsometricTorqueIsTheFlexorShareOfTheExtensors) {
       const double te = tension_n(m, ext, 1) * std::abs(moment_arm_m(m, ext));
       const double tf = tension_n(m, flex, 1) * std::abs(moment_arm_m(m, flex));
       std::printf("%-14s %-6s %12.1f %11.1f %6.3f\n", name, joint, te, tf, tf / te);
-      // Every species' flexor_share is 0.59 (method.md's human proportion).
+      // Every species' flexor_share is 0.59 (docs/method.md's human proportion).
       EXPECT_NEAR(tf / te, 0.59, 0.59 * 0.02) << name << " " << joint;
     }
   }

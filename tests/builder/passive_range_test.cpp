@@ -1,4 +1,4 @@
-// Joint excursion is limited by the muscles (method.md: joint limits are set
+// Joint excursion is limited by the muscles (docs/method.md: joint limits are set
 // to extreme values; muscle and tendon lengths limit the range). Every
 // committed model, trunk held, all activations 0, is swung hard at one joint
 // of both legs at a time, each way, and must stay clear of the wide limit

@@ -84,7 +84,7 @@ FallbackRef fallback_reference(const MuscleParams& p, double l, double l_dot, do
   return {x, std::max(f_se, ld(0)), std::max(f_se - f_pe, ld(0)), vf};
 }
 
-// physics-notes 2.4 taken literally: all four candidates in order, no skips,
+// docs/physics.md 2.4 taken literally: all four candidates in order, no skips,
 // in long double; returns the accepted branch (5 = none consistent).
 int literal_branch(const MuscleParams& p, double x_prev, double l, double a, double dt) {
   const ld tol = 1e-10L, q = ld(p.curvature_k) * ld(p.vmax_m_s) * ld(dt);

@@ -170,7 +170,7 @@ TEST(Step, ParamsWithoutDerivedCacheGiveSameResult) {
   EXPECT_EQ(metabolic_power_w(p, 0.7, -0.2), metabolic_power_w(raw, 0.7, -0.2));
 }
 
-// physics-notes 2.4 (5), written literally.
+// docs/physics.md 2.4 (5), written literally.
 struct Fallback {
   double x, f_se, f_ce;
 };

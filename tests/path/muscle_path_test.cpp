@@ -1,5 +1,5 @@
 // Muscle path geometry: hand-computed wraps, a random sample checked against
-// the polar-angle formulas of physics-notes.md section 3, and moment arms
+// the polar-angle formulas of docs/physics.md section 3, and moment arms
 // from finite differences of length against the moment of the forces.
 #include "common/path/muscle_path.hpp"
 
@@ -202,7 +202,7 @@ TEST(CylinderWrap, InsideOrOnTheCylinderIsInvalid) {
   }
 }
 
-// The planar part of physics-notes.md section 3 written with polar angles
+// The planar part of docs/physics.md section 3 written with polar angles
 // (atan2/acos), the clockwise case by mirroring y: an independent check of
 // the closed-form tangent points used in cylinder_wrap.
 struct PolarReference {

@@ -209,7 +209,7 @@ TEST_F(ServiceCli, CreateForObjectiveUsesMethodDefaults) {
   EXPECT_EQ(query_text("SELECT name FROM models WHERE hash = '" + hash + "'"), "sphere");
   auto params = opt::GaParams::from_text(query_text("SELECT ga_params FROM runs WHERE id = 1"));
   ASSERT_TRUE(params.ok());
-  opt::GaParams expected;  // population 1000, 1000 generations (method.md)
+  opt::GaParams expected;  // population 1000, 1000 generations (docs/method.md)
   expected.elite_count = 4;
   expected.mutation_sigma_fraction = 0.2;
   expected.stall_generations = 0;
