@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Strider test biped: a hand-built human-like 2-D model (7 segments, 12 muscles)
-     from the 74.8 kg GaitSym human (species-data.md 3.5(b)), converted to Strider frames
+     from the 74.8 kg GaitSym human (GaitSym_Wii_Kinect GaitSymODE/xml/human.xml), converted to Strider frames
      (docs/model-format.md): GaitSym body-local points are relative to the centre of mass
      with x distal (caudal for the torso) and z ventral; here x runs from the proximal
      joint (trunk: from the hip upwards) and y is x rotated +90 degrees, so for the leg
@@ -10,43 +10,43 @@
      segment so that each path length equals fibre + tendon length in the start pose. -->
 <strider_model format_version="1" name="test-biped">
   <provenance generated_by="by hand (common/sim engineer), pose and origin shifts computed with a path-length script">
-    <item what="segment trunk mass_kg inertia_kg_m2 length_m com_x_m" status="SOURCED" note="species-data.md 3.5(b), GaitSym_Wii_Kinect GaitSymODE/xml/human.xml (pitch MOI = Iyy)"/>
-    <item what="segment thigh mass_kg inertia_kg_m2 length_m com_x_m" status="SOURCED" note="species-data.md 3.5(b), GaitSym_Wii_Kinect GaitSymODE/xml/human.xml (pitch MOI = Iyy)"/>
-    <item what="segment shank mass_kg inertia_kg_m2 length_m com_x_m" status="SOURCED" note="species-data.md 3.5(b), GaitSym_Wii_Kinect GaitSymODE/xml/human.xml (pitch MOI = Iyy)"/>
-    <item what="segment foot mass_kg inertia_kg_m2 length_m com_x_m" status="SOURCED" note="species-data.md 3.5(b), GaitSym_Wii_Kinect GaitSymODE/xml/human.xml (pitch MOI = Iyy)"/>
+    <item what="segment trunk mass_kg inertia_kg_m2 length_m com_x_m" status="SOURCED" note="Sellers' 74.8 kg GaitSym human, GaitSym_Wii_Kinect GaitSymODE/xml/human.xml (pitch MOI = Iyy)"/>
+    <item what="segment thigh mass_kg inertia_kg_m2 length_m com_x_m" status="SOURCED" note="Sellers' 74.8 kg GaitSym human, GaitSym_Wii_Kinect GaitSymODE/xml/human.xml (pitch MOI = Iyy)"/>
+    <item what="segment shank mass_kg inertia_kg_m2 length_m com_x_m" status="SOURCED" note="Sellers' 74.8 kg GaitSym human, GaitSym_Wii_Kinect GaitSymODE/xml/human.xml (pitch MOI = Iyy)"/>
+    <item what="segment foot mass_kg inertia_kg_m2 length_m com_x_m" status="SOURCED" note="Sellers' 74.8 kg GaitSym human, GaitSym_Wii_Kinect GaitSymODE/xml/human.xml (pitch MOI = Iyy)"/>
     <item what="trunk length and com measured from the hip" status="DERIVED" note="Torso length 0.549 and CM 0.34367 from the proximal joint (3.5(b)); hip joints at the trunk frame origin"/>
-    <item what="contact toe_*" status="DERIVED" note="one contact per foot at its distal end (metatarsal head), as method.md: the only ground contact is at the distal end of the metatarsus"/>
+    <item what="contact toe_*" status="DERIVED" note="one contact per foot at its distal end (metatarsal head), as in docs/method.md 'Model': the only ground contact is at the distal end of the metatarsus"/>
     <item what="joint hip_* lo_rad hi_rad" status="DERIVED" note="hip flexion -0.175..2.094 rad (3.5(b)) shifted by -pi (thigh down, trunk up is -pi here); lo = -0.175 - pi = -3.3166, hi = 2.094 - pi = -1.0476"/>
     <item what="joint knee_* lo_rad hi_rad" status="SOURCED" note="knee -1.571..0 rad (3.5(b))"/>
     <item what="joint ankle_* lo_rad hi_rad" status="SOURCED" note="ankle 0.698..1.972 rad (3.5(b), Sellers foot axis; same sense here)"/>
-    <item what="joint *_* initial_angle_rad, start trunk_angle_rad" status="PLACEHOLDER" note="running mid-stance pose (species-data 5.5: hip 10 deg flexion, knee 40 deg flexion; support toe on the ground), unverified; swing leg knee 86 deg flexion, foot hanging"/>
-    <item what="muscle hip_extensor_* pcsa_m2 fibre_length_m tendon_length_m" status="SOURCED" note="species-data.md 3.5(b)"/>
-    <item what="muscle hip_extensor_* attachment y offsets and insertion" status="SOURCED" note="species-data.md 3.5(b), converted to Strider frames"/>
+    <item what="joint *_* initial_angle_rad, start trunk_angle_rad" status="PLACEHOLDER" note="running mid-stance pose (hip 10 deg flexion, knee 40 deg flexion; support toe on the ground), unverified; swing leg knee 86 deg flexion, foot hanging"/>
+    <item what="muscle hip_extensor_* pcsa_m2 fibre_length_m tendon_length_m" status="SOURCED" note="GaitSym_Wii_Kinect GaitSymODE/xml/human.xml"/>
+    <item what="muscle hip_extensor_* attachment y offsets and insertion" status="SOURCED" note="GaitSym_Wii_Kinect GaitSymODE/xml/human.xml, converted to Strider frames"/>
     <item what="muscle hip_extensor_* origin_x_m" status="DERIVED" note="slid along the segment so that path length = fibre + tendon in the start pose"/>
-    <item what="muscle hip_flexor_* pcsa_m2 fibre_length_m tendon_length_m" status="SOURCED" note="species-data.md 3.5(b)"/>
-    <item what="muscle hip_flexor_* attachment y offsets and insertion" status="SOURCED" note="species-data.md 3.5(b), converted to Strider frames"/>
+    <item what="muscle hip_flexor_* pcsa_m2 fibre_length_m tendon_length_m" status="SOURCED" note="GaitSym_Wii_Kinect GaitSymODE/xml/human.xml"/>
+    <item what="muscle hip_flexor_* attachment y offsets and insertion" status="SOURCED" note="GaitSym_Wii_Kinect GaitSymODE/xml/human.xml, converted to Strider frames"/>
     <item what="muscle hip_flexor_* origin_x_m" status="DERIVED" note="slid along the segment so that path length = fibre + tendon in the start pose"/>
-    <item what="muscle knee_extensor_* pcsa_m2 fibre_length_m tendon_length_m" status="SOURCED" note="species-data.md 3.5(b)"/>
-    <item what="muscle knee_extensor_* attachment y offsets and insertion" status="SOURCED" note="species-data.md 3.5(b), converted to Strider frames"/>
+    <item what="muscle knee_extensor_* pcsa_m2 fibre_length_m tendon_length_m" status="SOURCED" note="GaitSym_Wii_Kinect GaitSymODE/xml/human.xml"/>
+    <item what="muscle knee_extensor_* attachment y offsets and insertion" status="SOURCED" note="GaitSym_Wii_Kinect GaitSymODE/xml/human.xml, converted to Strider frames"/>
     <item what="muscle knee_extensor_* origin_x_m" status="DERIVED" note="slid along the segment so that path length = fibre + tendon in the start pose"/>
-    <item what="muscle knee_flexor_* pcsa_m2 fibre_length_m tendon_length_m" status="SOURCED" note="species-data.md 3.5(b)"/>
-    <item what="muscle knee_flexor_* attachment y offsets and insertion" status="SOURCED" note="species-data.md 3.5(b), converted to Strider frames"/>
+    <item what="muscle knee_flexor_* pcsa_m2 fibre_length_m tendon_length_m" status="SOURCED" note="GaitSym_Wii_Kinect GaitSymODE/xml/human.xml"/>
+    <item what="muscle knee_flexor_* attachment y offsets and insertion" status="SOURCED" note="GaitSym_Wii_Kinect GaitSymODE/xml/human.xml, converted to Strider frames"/>
     <item what="muscle knee_flexor_* origin_x_m" status="DERIVED" note="slid along the segment so that path length = fibre + tendon in the start pose"/>
-    <item what="muscle ankle_extensor_* pcsa_m2 fibre_length_m tendon_length_m" status="SOURCED" note="species-data.md 3.5(b)"/>
-    <item what="muscle ankle_extensor_* attachment y offsets and insertion" status="SOURCED" note="species-data.md 3.5(b), converted to Strider frames"/>
+    <item what="muscle ankle_extensor_* pcsa_m2 fibre_length_m tendon_length_m" status="SOURCED" note="GaitSym_Wii_Kinect GaitSymODE/xml/human.xml"/>
+    <item what="muscle ankle_extensor_* attachment y offsets and insertion" status="SOURCED" note="GaitSym_Wii_Kinect GaitSymODE/xml/human.xml, converted to Strider frames"/>
     <item what="muscle ankle_extensor_* origin_x_m" status="DERIVED" note="slid along the segment so that path length = fibre + tendon in the start pose"/>
-    <item what="muscle ankle_flexor_* pcsa_m2 fibre_length_m tendon_length_m" status="SOURCED" note="species-data.md 3.5(b)"/>
-    <item what="muscle ankle_flexor_* attachment y offsets and insertion" status="SOURCED" note="species-data.md 3.5(b), converted to Strider frames"/>
+    <item what="muscle ankle_flexor_* pcsa_m2 fibre_length_m tendon_length_m" status="SOURCED" note="GaitSym_Wii_Kinect GaitSymODE/xml/human.xml"/>
+    <item what="muscle ankle_flexor_* attachment y offsets and insertion" status="SOURCED" note="GaitSym_Wii_Kinect GaitSymODE/xml/human.xml, converted to Strider frames"/>
     <item what="muscle ankle_flexor_* origin_x_m" status="DERIVED" note="slid along the segment so that path length = fibre + tendon in the start pose"/>
     <item what="muscle knee_extensor_* wrap" status="SOURCED" note="cylinder at the knee (shank proximal end), radius 0.06 m (3.5(b))"/>
     <item what="muscle ankle_extensor_* wrap" status="PLACEHOLDER" note="cylinder at the ankle (foot proximal end), radius 0.04 m; no source"/>
-    <item what="muscle * stress_pa vmax_fibre_lengths_per_s" status="SOURCED" note="method.md: 300 kPa, 8 fibre lengths/s"/>
-    <item what="muscle * serial_strain_at_fmax parallel_strain_at_fmax curvature_k" status="SOURCED" note="method.md: 0.06, 0.6; K 0.17 (species-data 5.5)"/>
-    <item what="world contact_stiffness_n_m contact_damping_n_s_m friction" status="PLACEHOLDER" note="k 1e5 N/m as the GaitSym human walker (physics-notes 5.3), damping 1000 N s/m, mu 1"/>
-    <item what="world dt_s erp cfm" status="SOURCED" note="physics-notes 5.2: 1e-4 s, 0.2, 1e-10"/>
+    <item what="muscle * stress_pa vmax_fibre_lengths_per_s" status="SOURCED" note="Sellers &amp; Manning 2007 (docs/method.md): 300 kPa, 8 fibre lengths/s"/>
+    <item what="muscle * serial_strain_at_fmax parallel_strain_at_fmax curvature_k" status="SOURCED" note="Sellers &amp; Manning 2007 (docs/method.md): 0.06, 0.6; K 0.17 as the GaitSym models (docs/physics.md 2.1)"/>
+    <item what="world contact_stiffness_n_m contact_damping_n_s_m friction" status="PLACEHOLDER" note="k 1e5 N/m as the GaitSym human walker (docs/physics.md 5.3), damping 1000 N s/m, mu 1"/>
+    <item what="world dt_s erp cfm" status="SOURCED" note="GaitSym templates (docs/physics.md 5.2): 1e-4 s, 0.2, 1e-10"/>
     <item what="fall min_trunk_com_height_m max_trunk_pitch_rad" status="PLACEHOLDER" note="trunk com starts at 1.26 m; 0.7 m and 1 rad chosen as clearly fallen"/>
-    <item what="genome cycle_time_min_s cycle_time_max_s" status="SOURCED" note="method.md search-difficulty note: 0.4-0.8 s"/>
-    <item what="start froude" status="SOURCED" note="method.md: Froude 1.5"/>
+    <item what="genome cycle_time_min_s cycle_time_max_s" status="SOURCED" note="Strider's own measurement (docs/method.md 'Search difficulty'): 0.4-0.8 s"/>
+    <item what="start froude" status="SOURCED" note="Sellers &amp; Manning 2007: Froude 1.5 (docs/method.md 'Starting conditions')"/>
   </provenance>
   <world dt_s="1e-4" erp="0.2" cfm="1e-10" gravity_m_s2="9.81" time_limit_s="3"
          contact_stiffness_n_m="1e5" contact_damping_n_s_m="1000" friction="1"/>

@@ -6,60 +6,60 @@
      with PLACEHOLDER values are not reproductions of Sellers & Manning 2007. -->
 <strider_model format_version="1" name="velociraptor">
   <provenance generated_by="strider build-model models/species/velociraptor.xml -o models/velociraptor.xml (strider_builder format 1)">
-    <item what="input body_mass_kg = 20" status="SOURCED" note="Sellers &amp; Manning 2007 Table 1 (species-data.md 2.1)"/>
-    <item what="input leg_length_m = 0.489" status="SOURCED" note="Sellers &amp; Manning 2007 Table 1 (species-data.md 2.1); thigh + shank + metatarsus"/>
-    <item what="input tib_mt_over_femur = 1.55" status="PLACEHOLDER" note="species-data 5.2: no Velociraptor limb data found"/>
-    <item what="input tibia_fraction_of_tib_mt = 0.68" status="PLACEHOLDER" note="species-data 5.2: no Velociraptor limb data found"/>
-    <item what="input thigh_mass_fraction = 0.08259" status="DERIVED" note="15% of body mass per leg (Sellers' T. rex 30% recipe, species-data 3.4/5.3) x T. rex split 0.5506/0.2685/0.1809"/>
-    <item what="input shank_mass_fraction = 0.040275" status="DERIVED" note="15% of body mass per leg (Sellers' T. rex 30% recipe, species-data 3.4/5.3) x T. rex split 0.5506/0.2685/0.1809"/>
-    <item what="input foot_mass_fraction = 0.027135" status="DERIVED" note="15% of body mass per leg (Sellers' T. rex 30% recipe, species-data 3.4/5.3) x T. rex split 0.5506/0.2685/0.1809"/>
-    <item what="input thigh_com_fraction = 0.428454" status="DERIVED" note="Sellers' T. rex thigh CM 0.474418 / length 1.10728 (species-data 3.4)"/>
-    <item what="input shank_com_fraction = 0.493484" status="DERIVED" note="Sellers' T. rex leg CM 0.595541 / length 1.20681 (species-data 3.4)"/>
-    <item what="input foot_com_fraction = 0.556166" status="DERIVED" note="Sellers' T. rex foot CM 0.654302 / length 1.17645 (species-data 3.4)"/>
+    <item what="input body_mass_kg = 20" status="SOURCED" note="Sellers &amp; Manning 2007 Table 1"/>
+    <item what="input leg_length_m = 0.489" status="SOURCED" note="Sellers &amp; Manning 2007 Table 1; thigh + shank + metatarsus"/>
+    <item what="input tib_mt_over_femur = 1.55" status="PLACEHOLDER" note="no Velociraptor limb data found"/>
+    <item what="input tibia_fraction_of_tib_mt = 0.68" status="PLACEHOLDER" note="no Velociraptor limb data found"/>
+    <item what="input thigh_mass_fraction = 0.08259" status="DERIVED" note="15% of body mass per leg (Sellers' T. rex 30% recipe, T rex Model Data.xls) x T. rex split 0.5506/0.2685/0.1809"/>
+    <item what="input shank_mass_fraction = 0.040275" status="DERIVED" note="15% of body mass per leg (Sellers' T. rex 30% recipe, T rex Model Data.xls) x T. rex split 0.5506/0.2685/0.1809"/>
+    <item what="input foot_mass_fraction = 0.027135" status="DERIVED" note="15% of body mass per leg (Sellers' T. rex 30% recipe, T rex Model Data.xls) x T. rex split 0.5506/0.2685/0.1809"/>
+    <item what="input thigh_com_fraction = 0.428454" status="DERIVED" note="Sellers' T. rex thigh CM 0.474418 / length 1.10728 (T rex Model Data.xls)"/>
+    <item what="input shank_com_fraction = 0.493484" status="DERIVED" note="Sellers' T. rex leg CM 0.595541 / length 1.20681 (T rex Model Data.xls)"/>
+    <item what="input foot_com_fraction = 0.556166" status="DERIVED" note="Sellers' T. rex foot CM 0.654302 / length 1.17645 (T rex Model Data.xls)"/>
     <item what="input trunk_angle_deg = 0" status="PLACEHOLDER" note="no source: trunk horizontal at mid-stance"/>
-    <item what="input trunk_length_per_leg_length = 3.11613" status="PLACEHOLDER" note="Sellers' T. rex torso radius of gyration 1.71980 m per leg length 3.49054 (species-data 3.4) x sqrt(40) (symmetric double cone, radius term neglected); T. rex value used, no source for this taxon"/>
+    <item what="input trunk_length_per_leg_length = 3.11613" status="PLACEHOLDER" note="Sellers' T. rex torso radius of gyration 1.71980 m per leg length 3.49054 (T rex Model Data.xls) x sqrt(40) (symmetric double cone, radius term neglected); T. rex value used, no source for this taxon"/>
     <item what="input trunk_com_fraction = 0.5" status="PLACEHOLDER" note="no source: trunk centre of mass midway along the trunk (two equal cones)"/>
-    <item what="input hip_position_fraction = 0.449357" status="PLACEHOLDER" note="hip 0.550844 m / 3.49054 m leg lengths behind the trunk centre of mass (Sellers' T. rex, species-data 3.4); T. rex value used"/>
+    <item what="input hip_position_fraction = 0.449357" status="PLACEHOLDER" note="hip 0.550844 m / 3.49054 m leg lengths behind the trunk centre of mass (Sellers' T. rex, T rex Model Data.xls); T. rex value used"/>
     <item what="input segment_density_kg_m3 = 1000" status="PLACEHOLDER" note="no source: cone radius rule uses water density"/>
-    <item what="input knee_included_angle_deg = 89.988" status="PLACEHOLDER" note="Main &amp; Biewener 2007 emu regression 88.9 + 0.04 x 27.2 kg (species-data 4.4); emu value used for theropods (species-data 5.5)"/>
-    <item what="input ankle_included_angle_deg = 128.832" status="PLACEHOLDER" note="Main &amp; Biewener 2007 emu regression 127.2 + 0.06 x 27.2 kg (species-data 4.4); emu value used for theropods (species-data 5.5)"/>
-    <item what="input hip_extensor_moment_arm_per_leg_length = 0.0872652" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m; scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
-    <item what="input knee_extensor_moment_arm_per_leg_length = 0.0514058" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m; scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
-    <item what="input ankle_extensor_moment_arm_per_leg_length = 0.0343178" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (species-data 3.4), per its leg length 3.49054 m; scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
-    <item what="input hip_range_deg = 52.0727" status="DERIVED" note="joint range of Sellers' T. rex (species-data 3.4 'Muscle Length Data'); fibre length = moment arm x range (Sellers' excursion rule); scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
-    <item what="input knee_range_deg = 59.2931" status="DERIVED" note="joint range of Sellers' T. rex (species-data 3.4 'Muscle Length Data'); fibre length = moment arm x range (Sellers' excursion rule); scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
-    <item what="input ankle_range_deg = 86.9522" status="DERIVED" note="joint range of Sellers' T. rex (species-data 3.4 'Muscle Length Data'); fibre length = moment arm x range (Sellers' excursion rule); scaled to this taxon by leg length (species-data 5.5 recipe for theropods)"/>
-    <item what="input muscle_density_kg_m3 = 1056" status="SOURCED" note="method.md Muscle sizing (Sellers &amp; Manning 2007)"/>
-    <item what="input muscle_stress_pa = 300000" status="SOURCED" note="method.md Muscle sizing: 300 000 N/m^2 (literature 250-400 kPa)"/>
-    <item what="input vmax_fibre_lengths_per_s = 8" status="SOURCED" note="method.md: Vmax 8 fibre lengths/s (mixed-fibre muscle)"/>
-    <item what="input serial_strain_at_fmax = 0.06" status="SOURCED" note="method.md Muscle model: serial element strain 6% at Fmax"/>
-    <item what="input parallel_strain_at_fmax = 0.6" status="SOURCED" note="method.md Muscle model: parallel element strain 60% at Fmax"/>
-    <item what="input curvature_k = 0.17" status="SOURCED" note="physics-notes.md 2.1: Minetti-Alexander K = 0.17 in all later Sellers files"/>
-    <item what="input activation_kinetics = 0" status="PLACEHOLDER" note="paper silent; 0 = activation equals the controller level (physics-notes 2.5 default false)"/>
-    <item what="input extensor_mass_percent_hip = 5" status="SOURCED" note="method.md: extensor muscle mass 5% of body mass per joint"/>
-    <item what="input extensor_mass_percent_knee = 5" status="SOURCED" note="method.md: extensor muscle mass 5% of body mass per joint"/>
-    <item what="input extensor_mass_percent_ankle = 5" status="SOURCED" note="method.md: extensor muscle mass 5% of body mass per joint"/>
-    <item what="input flexor_share = 0.59" status="SOURCED" note="method.md: flexors 59% of the extensor's mass (human proportion); default reading, see docs/species-format.md"/>
-    <item what="input hip_extensor_tendon_per_fibre = 0.992308" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
-    <item what="input knee_extensor_tendon_per_fibre = 1.68868" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
-    <item what="input ankle_extensor_tendon_per_fibre = 6.70909" status="DERIVED" note="method.md: tendon lengths scaled from human proportions; tendon/fibre of Sellers' 74.8 kg human model (species-data 3.5b; ankle extensor = plantarflexor)"/>
+    <item what="input knee_included_angle_deg = 89.988" status="PLACEHOLDER" note="Main &amp; Biewener 2007 emu regression 88.9 + 0.04 x 27.2 kg (J. Exp. Biol. 210:2676, Fig. 2); emu value used for theropods (no theropod data)"/>
+    <item what="input ankle_included_angle_deg = 128.832" status="PLACEHOLDER" note="Main &amp; Biewener 2007 emu regression 127.2 + 0.06 x 27.2 kg (J. Exp. Biol. 210:2676, Fig. 2); emu value used for theropods (no theropod data)"/>
+    <item what="input hip_extensor_moment_arm_per_leg_length = 0.0872652" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (T rex Model Data.xls), per its leg length 3.49054 m; scaled to this taxon by leg length (the fallback for theropods without data, models/README.md)"/>
+    <item what="input knee_extensor_moment_arm_per_leg_length = 0.0514058" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (T rex Model Data.xls), per its leg length 3.49054 m; scaled to this taxon by leg length (the fallback for theropods without data, models/README.md)"/>
+    <item what="input ankle_extensor_moment_arm_per_leg_length = 0.0343178" status="DERIVED" note="mean moment arm = MTU excursion / joint range of Sellers' T. rex (T rex Model Data.xls), per its leg length 3.49054 m; scaled to this taxon by leg length (the fallback for theropods without data, models/README.md)"/>
+    <item what="input hip_range_deg = 52.0727" status="DERIVED" note="joint range of Sellers' T. rex (T rex Model Data.xls, sheet 'Muscle Length Data'); fibre length = moment arm x range (Sellers' excursion rule); scaled to this taxon by leg length (the fallback for theropods without data, models/README.md)"/>
+    <item what="input knee_range_deg = 59.2931" status="DERIVED" note="joint range of Sellers' T. rex (T rex Model Data.xls, sheet 'Muscle Length Data'); fibre length = moment arm x range (Sellers' excursion rule); scaled to this taxon by leg length (the fallback for theropods without data, models/README.md)"/>
+    <item what="input ankle_range_deg = 86.9522" status="DERIVED" note="joint range of Sellers' T. rex (T rex Model Data.xls, sheet 'Muscle Length Data'); fibre length = moment arm x range (Sellers' excursion rule); scaled to this taxon by leg length (the fallback for theropods without data, models/README.md)"/>
+    <item what="input muscle_density_kg_m3 = 1056" status="SOURCED" note="Sellers &amp; Manning 2007 (docs/method.md 'Physiological constants')"/>
+    <item what="input muscle_stress_pa = 300000" status="SOURCED" note="Sellers &amp; Manning 2007: 300 000 N/m^2, literature 250-400 kPa (docs/method.md 'Physiological constants')"/>
+    <item what="input vmax_fibre_lengths_per_s = 8" status="SOURCED" note="Sellers &amp; Manning 2007: Vmax 8 fibre lengths/s, mixed-fibre muscle (docs/method.md 'Physiological constants')"/>
+    <item what="input serial_strain_at_fmax = 0.06" status="SOURCED" note="Sellers &amp; Manning 2007: serial element strain 6% at Fmax (docs/method.md 'Physiological constants')"/>
+    <item what="input parallel_strain_at_fmax = 0.6" status="SOURCED" note="Sellers &amp; Manning 2007: parallel element strain 60% at Fmax (docs/method.md 'Physiological constants')"/>
+    <item what="input curvature_k = 0.17" status="SOURCED" note="Minetti-Alexander K = 0.17 in all later GaitSym models (docs/physics.md 2.1)"/>
+    <item what="input activation_kinetics = 0" status="PLACEHOLDER" note="paper silent; 0 = activation equals the controller level (docs/physics.md 2.5; the GaitSym default)"/>
+    <item what="input extensor_mass_percent_hip = 5" status="SOURCED" note="Sellers &amp; Manning 2007: extensor muscle mass 5% of body mass per joint (docs/method.md 'Muscle sizing')"/>
+    <item what="input extensor_mass_percent_knee = 5" status="SOURCED" note="Sellers &amp; Manning 2007: extensor muscle mass 5% of body mass per joint (docs/method.md 'Muscle sizing')"/>
+    <item what="input extensor_mass_percent_ankle = 5" status="SOURCED" note="Sellers &amp; Manning 2007: extensor muscle mass 5% of body mass per joint (docs/method.md 'Muscle sizing')"/>
+    <item what="input flexor_share = 0.59" status="SOURCED" note="Sellers &amp; Manning 2007: flexors 59% of the extensor's mass, a human proportion (docs/method.md 'Muscle sizing'); default reading, see docs/species-format.md"/>
+    <item what="input hip_extensor_tendon_per_fibre = 0.992308" status="DERIVED" note="Sellers &amp; Manning 2007: tendon lengths scaled from human proportions (docs/method.md 'Physiological constants'); tendon/fibre of Sellers' 74.8 kg human model (GaitSym_Wii_Kinect GaitSymODE/xml/human.xml; ankle extensor = plantarflexor)"/>
+    <item what="input knee_extensor_tendon_per_fibre = 1.68868" status="DERIVED" note="Sellers &amp; Manning 2007: tendon lengths scaled from human proportions (docs/method.md 'Physiological constants'); tendon/fibre of Sellers' 74.8 kg human model (GaitSym_Wii_Kinect GaitSymODE/xml/human.xml; ankle extensor = plantarflexor)"/>
+    <item what="input ankle_extensor_tendon_per_fibre = 6.70909" status="DERIVED" note="Sellers &amp; Manning 2007: tendon lengths scaled from human proportions (docs/method.md 'Physiological constants'); tendon/fibre of Sellers' 74.8 kg human model (GaitSym_Wii_Kinect GaitSymODE/xml/human.xml; ankle extensor = plantarflexor)"/>
     <item what="input knee_extensor_wrap_angle_deg = 60" status="PLACEHOLDER" note="builder rule: wrap angle at mid-stance, chosen so the wrap stays engaged for 60 deg of extension and 120 deg of flexion; the flexor copy wraps the other side with the same angle, engaged for 60 deg of flexion and 120 deg of extension"/>
     <item what="input ankle_extensor_wrap_angle_deg = 60" status="PLACEHOLDER" note="builder rule: wrap angle at mid-stance, chosen so the wrap stays engaged for 60 deg of extension and 120 deg of flexion; the flexor copy wraps the other side with the same angle, engaged for 60 deg of flexion and 120 deg of extension"/>
-    <item what="input dt_s = 0.0001" status="SOURCED" note="Sellers GaitSym models (species-data 3.1; physics-notes 5.2)"/>
-    <item what="input erp = 0.2" status="SOURCED" note="physics-notes 5.2 (Sellers templates)"/>
-    <item what="input cfm = 1e-10" status="SOURCED" note="physics-notes 5.2 (Sellers templates)"/>
-    <item what="input gravity_m_s2 = 9.81" status="SOURCED" note="method.md Physics"/>
-    <item what="input friction = 1" status="SOURCED" note="physics-notes 5.3: mu = 1 in Sellers' human walker and tutorial models"/>
+    <item what="input dt_s = 0.0001" status="SOURCED" note="Sellers GaitSym models (GaitSym_Wii_Kinect trex.xml; docs/physics.md 5.2)"/>
+    <item what="input erp = 0.2" status="SOURCED" note="GaitSym templates and models (docs/physics.md 5.2)"/>
+    <item what="input cfm = 1e-10" status="SOURCED" note="GaitSym templates and models (docs/physics.md 5.2)"/>
+    <item what="input gravity_m_s2 = 9.81" status="SOURCED" note="Sellers &amp; Manning 2007 (docs/method.md 'Physics')"/>
+    <item what="input friction = 1" status="SOURCED" note="mu = 1 in the GaitSym human walker and tutorial models (docs/physics.md 5.3)"/>
     <item what="input contact_deflection_per_leg_length = 0.005" status="PLACEHOLDER" note="no source: contact stiffness k = m g / (0.005 h), static sink 0.5% of leg length, the same for every species (dynamic similarity)"/>
     <item what="input contact_damping_ratio = 0.5" status="PLACEHOLDER" note="no source: contact damping c = 2 x 0.5 x sqrt(k m)"/>
-    <item what="input time_limit_s = 3" status="SOURCED" note="method.md Fitness: 3 s, 5 s for Allosaurus and Tyrannosaurus"/>
+    <item what="input time_limit_s = 3" status="SOURCED" note="Sellers &amp; Manning 2007: 3 s, 5 s for Allosaurus and Tyrannosaurus (docs/method.md 'Fitness and good quality')"/>
     <item what="input fall_min_trunk_com_height_per_leg_length = 0.5" status="PLACEHOLDER" note="no source: a fall when the trunk centre of mass is below half the leg length"/>
     <item what="input fall_max_trunk_pitch_deg = 60" status="PLACEHOLDER" note="no source: a fall when the trunk pitches 60 deg from its start angle"/>
-    <item what="input froude = 1.5" status="SOURCED" note="method.md Starting conditions: Froude number 1.5"/>
-    <item what="input cycle_time_min_s_reference = 0.4" status="SOURCED" note="method.md note on search difficulty: 0.4-0.8 s worked for a 71 kg biped"/>
-    <item what="input cycle_time_max_s_reference = 0.8" status="SOURCED" note="method.md note on search difficulty: 0.4-0.8 s worked for a 71 kg biped"/>
+    <item what="input froude = 1.5" status="SOURCED" note="Sellers &amp; Manning 2007: Froude number 1.5 (docs/method.md 'Starting conditions')"/>
+    <item what="input cycle_time_min_s_reference = 0.4" status="SOURCED" note="Strider's own measurement (docs/method.md 'Search difficulty'): 0.4-0.8 s worked for a 71 kg biped"/>
+    <item what="input cycle_time_max_s_reference = 0.8" status="SOURCED" note="Strider's own measurement (docs/method.md 'Search difficulty'): 0.4-0.8 s worked for a 71 kg biped"/>
     <item what="input cycle_time_reference_leg_length_m = 0.994" status="PLACEHOLDER" note="leg length of that 71 kg biped not given; taken as Table 1's 71 kg Homo (0.994 m); bounds scale as sqrt(h / h_ref) (dynamic similarity)"/>
-    <item what="input joint_limit_deg = 170" status="PLACEHOLDER" note="method.md: joint limits extreme, the muscles limit motion; +-170 deg for every joint"/>
+    <item what="input joint_limit_deg = 170" status="PLACEHOLDER" note="Sellers &amp; Manning 2007: joint limits extreme, the muscles limit motion (docs/method.md 'Model'); +-170 deg for every joint"/>
     <item what="input swing_passive_torque_fraction = 0.5" status="PLACEHOLDER" note="builder rule: the swing hip and knee start flexed until the stretched extensor's passive torque is half what its flexor holds at full activation, leaving the flexor the other half to drive the swing (issue 7: the start state may not put more passive torque on a joint than its antagonist can hold)"/>
   </provenance>
   <!-- Velociraptor mongoliensis: body mass 20 kg, leg length 0.489 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
