@@ -23,8 +23,8 @@
 // next seed), at most K runs a seed, all within the seed's budget. A seed's
 // evaluations count every run it made.
 //
-// --widen K: whenever a new best of good quality has its cycle time on a
-// bound (sim::cycle_time_bound_binding), that bound is widened by the documented
+// --widen K: whenever a new best of good quality (--widen-upright 1: a new
+// best that stays up) has its cycle time on a bound (sim::cycle_time_bound_binding), that bound is widened by the documented
 // rule (sim::kWidenFactor) and the search starts again from the best (its
 // genome is the new optimiser's first individual), at most K times a seed.
 #include <algorithm>
@@ -61,6 +61,7 @@ struct Options {
   double robust = 0;   // start speed factors 1 -+ robust; 0: off
   bool step_robust = false;  // also at half the step (step factors 1, 0.5)
   int widen = 0;       // at most this many cycle-time bound widenings per seed
+  bool widen_upright = false;  // widen for a best that stays up, not only for a good-quality one
   double fall_penalty = 0;  // <evaluation fall_penalty_fraction>
   int stall = 0;       // GA stall_generations; 0: never stops early
   int tries = 1;       // independent runs a seed until one is good quality
@@ -74,7 +75,7 @@ struct Options {
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr,
                "strider-bench-search: %s\nusage: strider-bench-search [--optimiser ga|cmaes] [--species NAME] "
-               "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--fall-penalty F] [--stall G] [--tries K] [--centre 0|1] [--dt S] [--threads N] "
+               "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--widen-upright 0|1] [--fall-penalty F] [--stall G] [--tries K] [--centre 0|1] [--dt S] [--threads N] "
                "[--models DIR] [--out DIR]\n",
                why.c_str());
   std::exit(2);
@@ -105,6 +106,7 @@ Options parse(int argc, char** argv) {
     else if (f == "--robust") o.robust = number(f, v);
     else if (f == "--step-robust") o.step_robust = number(f, v) != 0;
     else if (f == "--widen") o.widen = static_cast<int>(number(f, v));
+    else if (f == "--widen-upright") o.widen_upright = number(f, v) != 0;
     else if (f == "--fall-penalty") o.fall_penalty = number(f, v);
     else if (f == "--stall") o.stall = static_cast<int>(number(f, v));
     else if (f == "--tries") o.tries = static_cast<int>(number(f, v));
@@ -195,9 +197,9 @@ int main(int argc, char** argv) {
   }
 
   std::printf("optimiser: %s\nspecies: %s\nseeds: %d-%d\nbudget_evals: %lld\npopulation: %d\nrobust: %g\n"
-              "step_robust: %d\nfall_penalty: %g\nwiden: %d\nstall: %d\ntries: %d\ncentre: %d\ndt_s: %g\nthreads: %d\n",
+              "step_robust: %d\nfall_penalty: %g\nwiden: %d\nwiden_upright: %d\nstall: %d\ntries: %d\ncentre: %d\ndt_s: %g\nthreads: %d\n",
               o.optimiser.c_str(), o.species.c_str(), o.seed_first, o.seed_last, o.budget, o.population, o.robust,
-              o.step_robust ? 1 : 0, o.fall_penalty, o.widen, o.stall, o.tries, o.centre ? 1 : 0, o.dt_s, o.threads);
+              o.step_robust ? 1 : 0, o.fall_penalty, o.widen, o.widen_upright ? 1 : 0, o.stall, o.tries, o.centre ? 1 : 0, o.dt_s, o.threads);
   std::fflush(stdout);
   const auto t_all = std::chrono::steady_clock::now();
   long long total_evals = 0;
@@ -249,7 +251,8 @@ int main(int argc, char** argv) {
       }
       // Only a gait worth reporting (good quality) can show that a bound
       // limits the answer; an early random best on a bound shows nothing.
-      const auto side = improved && sim::good_quality(*best)
+      const bool counts = o.widen_upright ? !best->fell && !best->diverged : sim::good_quality(*best);
+      const auto side = improved && counts
                             ? sim::cycle_time_bound_binding(seed_model, best->cycle_time_s)
                             : std::nullopt;
       if (side && widenings < o.widen) {

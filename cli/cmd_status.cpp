@@ -1,7 +1,9 @@
 // strider status: progress of every run in a server database, with the
 // running server's live figures (clients, evaluations/s, leases) from its
 // heartbeat row; a heartbeat older than 5 s means no server is running.
+#include <algorithm>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -58,6 +60,30 @@ int run(const std::vector<std::string>& args) {
   } else {
     out += "[";
   }
+  // Which campaign round each run is (campaigns run their rounds as runs).
+  struct RoundOf { std::int64_t campaign; int round; };
+  std::map<std::int64_t, RoundOf> round_of;
+  std::string campaign_lines;
+  auto campaigns = reader.value()->campaigns();
+  if (!campaigns.ok()) {
+    service::print_errors("status", campaigns.errors());
+    return 1;
+  }
+  for (const store::CampaignInfo& c : campaigns.value()) {
+    auto rounds = reader.value()->campaign_rounds(c.id);
+    if (!rounds.ok()) {
+      service::print_errors("status", rounds.errors());
+      return 1;
+    }
+    std::optional<double> top;
+    for (const auto& r : rounds.value()) {
+      round_of[r.run] = {c.id, r.round};
+      if (r.good_quality.value_or(false) && r.best_speed_m_s) top = std::max(top.value_or(*r.best_speed_m_s), *r.best_speed_m_s);
+    }
+    campaign_lines += "campaign " + std::to_string(c.id) + " '" + c.name + "': " + std::string(store::to_string(c.state)) +
+                      ", phase " + std::to_string(c.phase) + ", " + std::to_string(rounds.value().size()) +
+                      " round(s), top speed " + service::fmt(top) + " m/s" + (c.outcome ? "; " + *c.outcome : "") + "\n";
+  }
   bool first = true;
   std::string checks;
   for (const service::RunRow& r : runs.value()) {
@@ -100,6 +126,13 @@ int run(const std::vector<std::string>& args) {
       j.integer("leases_outstanding", leases);
       j.boolean("server_running", lv.server_running);
       add_json(j, check);
+      if (const auto it = round_of.find(r.id); it != round_of.end()) {
+        j.integer("campaign", it->second.campaign);
+        j.integer("campaign_round", it->second.round);
+      } else {
+        j.null("campaign");
+        j.null("campaign_round");
+      }
       out += (first ? "" : ",") + j.str();
     } else {
       char line[512];
@@ -114,7 +147,7 @@ int run(const std::vector<std::string>& args) {
     first = false;
   }
   if (json) out += "]\n";
-  else out += checks;
+  else out += checks + campaign_lines;
   std::fputs(out.c_str(), stdout);
   return 0;
 }

@@ -5,6 +5,7 @@
 
 #include "common/genome/genome_layout.hpp"
 #include "common/model/model_loader.hpp"
+#include "common/model/model_variant.hpp"
 #include "common/sim/gait_morph.hpp"
 #include "common/sim/gait_quality.hpp"
 #include "server/opt/optimizer_factory.hpp"
@@ -112,6 +113,20 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
                               std::to_string(source_best.value()->index) + ")";
     auto morphed = sim::morph_model(model.value(), source_best.value()->genes, label);
     if (!morphed.ok()) return morphed.errors();
+    // A good-quality best on a cycle-time bound: the bound, not the body,
+    // may limit it, so the next round's bound moves out by the widening rule.
+    const double cycle_s = source_best.value()->genes.front();
+    if (const auto side = sim::cycle_time_bound_binding(morphed.value().model, cycle_s)) {
+      ModelVariant w;
+      w.reason = "campaign " + std::to_string(c.id) + " round " + std::to_string(last.round + 1) + ": " +
+                 sim::describe_binding(morphed.value().model, *side) + " was binding";
+      const GenomeBounds& g = morphed.value().model.genome;
+      if (*side == sim::BoundSide::kLower) w.cycle_time_min_s = g.cycle_time_min_s / sim::kWidenFactor;
+      else w.cycle_time_max_s = g.cycle_time_max_s * sim::kWidenFactor;
+      auto widened = make_model_variant(morphed.value().model, w);
+      if (!widened.ok()) return widened.errors();
+      morphed.value().model = std::move(widened).value();
+    }
     model_hash = morphed.value().model.content_hash;
     a.next.emplace();
     a.next->model_hash = model_hash;

@@ -7,7 +7,8 @@
 // - phase 2 (gait morphing): the next round's model is the last
 //   good-quality round's model with its start state taken from that round's
 //   best at the end of its last whole cycle (sim::morph_model), and its first
-//   genome is that best; the campaign ends once it has min_rounds phase-2
+//   genome is that best; when that best's cycle time sits on a bound, the
+//   bound moves out by the widening rule (sim::kWidenFactor); the campaign ends once it has min_rounds phase-2
 //   rounds and its top speed gained less than `plateau` (a fraction) over
 //   the last 3 rounds, or at max_rounds.
 // Pure decision plus the morph simulation: no store, no network, so it is

@@ -54,5 +54,49 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
   EXPECT_NE(pause.err.find("campaign 1 is done; only a running campaign can be paused"), std::string::npos) << pause.err;
 }
 
+// kill -9 the server in the middle of a campaign's second round and start it
+// again: the campaign ends as an uninterrupted one would, every round the
+// reference run of its seed.
+TEST_F(CampaignLoopback, ServerKilledMidCampaignAndRestartedEndsTheSame) {
+  const std::string db = path("c.db");
+  const auto created = strider({"campaign", "create", "--db", db, "--model", kModelsDir + "/test-biped.xml", "--population",
+                                "10", "--generations", "4", "--stall-generations", "0", "--max-tries", "3", "--seed", "8"});
+  ASSERT_EQ(created.status, 0) << created.err;
+  ServerProcess server = start_server(db, "127.0.0.1:0", {"--lease-seconds", "2"});
+  ASSERT_TRUE(server.process);
+  for (const char* id : {"alpha", "beta"}) start_client(server.address, id, {"--eval-delay-ms", "20"});
+  auto reader = open_reader(db);
+  ASSERT_TRUE(reader);
+  ASSERT_TRUE(wait_until(
+      [&] {
+        const auto rounds = reader->campaign_rounds(1);
+        if (!rounds.ok() || rounds.value().size() < 2) return false;
+        const auto s = status(db, rounds.value()[1].run);
+        return s && s->evaluations > 5;
+      },
+      seconds(60), {server.process}));
+  server.process->kill_now();
+  server = start_server(db, "127.0.0.1:" + std::to_string(server.port), {"--lease-seconds", "2"});
+  ASSERT_TRUE(server.process);
+  std::string status_json;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        status_json = strider({"campaign", "status", "--db", db, "--campaign", "1", "--json"}).out;
+        return json_raw(status_json, "state").value_or("") == "\"done\"";
+      },
+      seconds(90), {server.process}))
+      << status_json;
+  EXPECT_NE(status_json.find("in 3 tries"), std::string::npos) << status_json;
+  const auto rounds = reader->campaign_rounds(1);
+  ASSERT_TRUE(rounds.ok());
+  ASSERT_EQ(rounds.value().size(), 3u);
+  for (std::size_t r = 0; r < 3; ++r) {
+    const auto info = reader->run_info(rounds.value()[r].run);
+    ASSERT_TRUE(info.ok());
+    EXPECT_EQ(info.value().seed, 8u + 7919u * r);
+    expect_same_run(stored_history(db, rounds.value()[r].run), reference_for(db, rounds.value()[r].run));
+  }
+}
+
 }  // namespace
 }  // namespace strider::integration
