@@ -2,17 +2,23 @@
 // method's whole procedure (repeat until good quality, then gait morphing)
 // as one job the server runs round after round (docs/campaigns.md).
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/gait_check.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/json_writer.hpp"
 #include "cli/optimiser_flags.hpp"
 #include "cli/run_settings.hpp"
 #include "cli/service_db.hpp"
+#include "common/genome/genome_file.hpp"
 #include "common/genome/genome_layout.hpp"
+#include "common/sim/evaluation.hpp"
 #include "common/model/model_loader.hpp"
 #include "server/opt/optimizer_factory.hpp"
 
@@ -28,6 +34,7 @@ constexpr const char* kUsage =
     "       strider campaign list --db FILE [--json]\n"
     "       strider campaign status --db FILE --campaign ID [--json]\n"
     "       strider campaign pause|resume|cancel --db FILE --campaign ID\n"
+    "       strider campaign export --db FILE --campaign ID -o DIR\n"
     "  create  stores the model and the campaign with its first run; prints the campaign id.\n"
     "          Phase 1: independent runs (seed S, S + 7919, ...) until one's best is good\n"
     "          quality (no fall, >= 15 m), at most --max-tries; phase 2: each round starts\n"
@@ -36,7 +43,11 @@ constexpr const char* kUsage =
     "          over the last 3 rounds, or --max-rounds. A running server runs the rounds.\n"
     "  list    one line per campaign: id, name, state, phase, rounds, top speed\n"
     "  status  the campaign and every round: run, phase, model, best speed and distance\n"
-    "  pause, resume, cancel  the campaign together with the run of its open round\n";
+    "  pause, resume, cancel  the campaign together with the run of its open round\n"
+    "  export  the campaign record in DIR: campaign.json (settings, outcome, every round's seed,\n"
+    "          evaluations, wall time, best genome and its re-simulated metrics and checks, the\n"
+    "          clients' build fingerprints), rounds/round-NN.xml|.genome (each round's model and\n"
+    "          best), top.xml, top.genome and top-kinematics.csv (the top-speed round's)\n";
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "strider campaign: %s\n", message.c_str());
@@ -258,6 +269,177 @@ int campaign_set_state(const std::vector<std::string>& args, const std::string& 
   return 0;
 }
 
+bool write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  return static_cast<bool>(out);
+}
+
+// The gait's metrics re-simulated on its model (what a reader can check
+// with strider simulate) and its half-step and bound checks.
+void gait_json(JsonWriter& j, const CompiledModel& model, const std::vector<double>& genes) {
+  const auto r = sim::evaluate(model, genes);
+  if (!r.ok()) {
+    j.string("resimulation_error", to_string(r.errors()));
+    return;
+  }
+  const sim::EvaluationResult& e = r.value();
+  JsonWriter m;
+  m.number("fitness", e.fitness);
+  m.boolean("fell", e.fell);
+  m.number("distance_m", e.distance_m);
+  m.number("speed_m_s", e.speed_m_s);
+  m.number("cycle_time_s", e.cycle_time_s);
+  m.number("stride_length_m", e.stride_length_m);
+  m.number("leg_length_m", e.leg_length_m);
+  m.number("relative_stride", e.relative_stride);
+  m.number("froude", e.froude);
+  m.number("duty_factor", e.duty_factor);
+  m.number("metabolic_energy_j", e.metabolic_energy_j);
+  m.number("mechanical_energy_j", e.mechanical_energy_j);
+  m.number("energy_guard_ratio", e.energy_guard_ratio);
+  m.integer("whole_cycles", static_cast<long long>(e.whole_cycles));
+  m.number("dt_s", e.dt_s);
+  add_json(m, check_gait(model, genes));
+  j.raw("resimulated", m.str());
+}
+
+std::string numbers_json(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + genome::format_number(v[i]);
+  return s + "]";
+}
+
+int campaign_export(const std::vector<std::string>& args) {
+  const ParsedArgs a = parse_args(args, {{"--db", "--campaign", "-o"}, {"--help"}});
+  if (auto stop = service::check_usage(a, kUsage, {"--db", "--campaign", "-o"}, fail)) return *stop;
+  const auto id = parse_id(*a.value("--campaign"));
+  if (!id) return fail("--campaign '" + *a.value("--campaign") + "' is not a campaign id (a positive integer)");
+  auto reader = service::open_reader(*a.value("--db"));
+  if (!reader.ok()) return fail_diagnostics(reader.errors());
+  store::StoreReader& rd = *reader.value();
+  auto c = rd.campaign(*id);
+  if (!c.ok()) return fail_diagnostics(c.errors());
+  auto rounds = rd.campaign_rounds(*id);
+  if (!rounds.ok()) return fail_diagnostics(rounds.errors());
+  const std::string dir = *a.value("-o");
+  std::error_code ec;
+  std::filesystem::create_directories(dir + "/rounds", ec);
+  if (ec) return fail("cannot create '" + dir + "/rounds': " + ec.message());
+
+  JsonWriter j;
+  campaign_json(j, c.value(), rounds.value());
+  j.integer("max_tries", c.value().max_tries);
+  j.integer("min_rounds", c.value().min_rounds);
+  j.integer("max_rounds", c.value().max_rounds);
+  j.number("plateau", c.value().plateau);
+  j.string("optimiser_params", c.value().optimiser_params);
+  std::string list = "[";
+  std::optional<std::size_t> top;
+  long long evaluations = 0;
+  double wall_s = 0;
+  std::map<std::string, int> fingerprints;
+  auto times = rd.db().prepare("SELECT created_ms, updated_ms, evaluations FROM runs WHERE id = ?1");
+  auto clients = rd.db().prepare(
+      "SELECT DISTINCT c.build_fingerprint FROM individuals i JOIN clients c ON c.id = i.evaluated_by WHERE i.run = ?1");
+  if (!times.ok() || !clients.ok()) return fail_diagnostics(times.ok() ? clients.errors() : times.errors());
+  for (std::size_t k = 0; k < rounds.value().size(); ++k) {
+    const store::CampaignRound& r = rounds.value()[k];
+    auto info = rd.run_info(r.run);
+    if (!info.ok()) return fail_diagnostics(info.errors());
+    auto xml = rd.model_xml(r.model_hash);
+    if (!xml.ok()) return fail_diagnostics(xml.errors());
+    if (!xml.value()) return fail("round " + std::to_string(r.round) + "'s model " + r.model_hash + " is not stored");
+    const auto model = load_model_text(*xml.value(), "model " + r.model_hash);
+    if (!model.ok()) return fail_diagnostics(model.errors());
+    JsonWriter rj;
+    rj.integer("round", r.round);
+    rj.integer("phase", r.phase);
+    rj.integer("run", r.run);
+    rj.integer("seed", static_cast<long long>(info.value().seed));
+    rj.string("optimiser", info.value().optimiser_kind);
+    rj.string("model_hash", r.model_hash);
+    rj.number("dt_s", model.value().world.dt_s);
+    rj.boolean("explicit_start_state", model.value().start_state.has_value());
+    times.value().reset();
+    times.value().bind(1, r.run);
+    if (auto row = times.value().step(); row.ok() && row.value()) {
+      const double w = static_cast<double>(times.value().column_int64(1) - times.value().column_int64(0)) / 1000.0;
+      rj.number("wall_s", w);
+      rj.integer("evaluations", times.value().column_int64(2));
+      wall_s += w;
+      evaluations += times.value().column_int64(2);
+    }
+    clients.value().reset();
+    clients.value().bind(1, r.run);
+    while (true) {
+      auto row = clients.value().step();
+      if (!row.ok() || !row.value()) break;
+      ++fingerprints[clients.value().column_text(0)];
+    }
+    if (r.good_quality) rj.boolean("good_quality", *r.good_quality); else rj.null("good_quality");
+    service::json_optional(rj, "best_speed_m_s", r.best_speed_m_s);
+    const std::string stem = dir + "/rounds/round-" + (r.round < 10 ? "0" : "") + std::to_string(r.round);
+    if (!write_file(stem + ".xml", *xml.value())) return fail("cannot write " + stem + ".xml");
+    auto best = rd.best_genome(r.run);
+    if (!best.ok()) return fail_diagnostics(best.errors());
+    if (best.value()) {
+      rj.number("best_fitness", best.value()->fitness);
+      rj.string("best_status", best.value()->status);
+      rj.raw("best_genome", numbers_json(best.value()->genes));
+      gait_json(rj, model.value(), best.value()->genes);
+      const genome::GenomeLayout layout(model.value());
+      if (!write_file(stem + ".genome", genome::format_genome(layout, best.value()->genes)))
+        return fail("cannot write " + stem + ".genome");
+      if (r.good_quality.value_or(false) && r.best_speed_m_s &&
+          (!top || *r.best_speed_m_s > *rounds.value()[*top].best_speed_m_s))
+        top = k;
+    }
+    list += (list.size() > 1 ? "," : "") + rj.str();
+  }
+  j.raw("rounds", list + "]");
+  j.integer("evaluations", evaluations);
+  j.number("wall_s", wall_s);
+  std::string fp = "[";
+  for (const auto& [f, n] : fingerprints) {
+    JsonWriter fj;
+    fj.string("build_fingerprint", f);
+    fj.integer("rounds", n);
+    fp += (fp.size() > 1 ? "," : "") + fj.str();
+  }
+  j.raw("client_builds", fp + "]");
+  if (top) {
+    const store::CampaignRound& r = rounds.value()[*top];
+    j.integer("top_round", r.round);
+    const auto xml = rd.model_xml(r.model_hash);
+    const auto model = load_model_text(*xml.value(), "model " + r.model_hash);
+    const auto best = rd.best_genome(r.run);
+    if (!model.ok() || !best.ok() || !best.value()) return fail("the top round's model or best cannot be read");
+    std::map<std::string, int> provenance{{"SOURCED", 0}, {"DERIVED", 0}, {"PLACEHOLDER", 0}};
+    for (const auto& p : model.value().provenance) ++provenance[p.status];
+    JsonWriter pj;
+    for (const auto& [status, count] : provenance) pj.integer(status, count);
+    j.raw("top_model_provenance", pj.str());
+    sim::EvaluationOptions o;
+    o.kinematics_interval_s = 0.01;
+    const auto run = sim::evaluate(model.value(), best.value()->genes, o);
+    if (!run.ok()) return fail_diagnostics(run.errors());
+    const genome::GenomeLayout layout(model.value());
+    if (!write_file(dir + "/top.xml", *xml.value()) ||
+        !write_file(dir + "/top.genome", genome::format_genome(layout, best.value()->genes)) ||
+        !write_file(dir + "/top-kinematics.csv", sim::kinematics_csv(run.value().kinematics)))
+      return fail("cannot write the top round's files in " + dir);
+  } else {
+    j.null("top_round");
+  }
+  if (!write_file(dir + "/campaign.json", j.str() + "\n")) return fail("cannot write " + dir + "/campaign.json");
+  std::printf("campaign %lld exported to %s: %zu rounds, %lld evaluations, top speed %s m/s\n",
+              static_cast<long long>(*id), dir.c_str(), rounds.value().size(), evaluations,
+              service::fmt(top_speed(rounds.value())).c_str());
+  return 0;
+}
+
 int run(const std::vector<std::string>& args) {
   if (args.size() < 2 || args[1] == "--help" || args[1] == "-h") {
     std::fputs(kUsage, args.size() < 2 ? stderr : stdout);
@@ -269,8 +451,9 @@ int run(const std::vector<std::string>& args) {
   if (action == "create") return campaign_create(rest);
   if (action == "list") return campaign_list(rest);
   if (action == "status") return campaign_status(rest);
+  if (action == "export") return campaign_export(rest);
   if (action == "pause" || action == "resume" || action == "cancel") return campaign_set_state(rest, action);
-  return fail("unknown action '" + action + "' (create, list, status, pause, resume, cancel)\n" + kUsage);
+  return fail("unknown action '" + action + "' (create, list, status, pause, resume, cancel, export)\n" + kUsage);
 }
 
 const bool kRegistered = register_command(
