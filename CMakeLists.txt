@@ -50,6 +50,7 @@ find_package(pugixml REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 include_directories(${PROJECT_SOURCE_DIR})

@@ -7,6 +7,7 @@ foreach(lib strider_core strider_model strider_genome strider_sim strider_builde
     target_link_libraries(strider PRIVATE ${lib})
   endif()
 endforeach()
+target_link_libraries(strider PRIVATE nlohmann_json::nlohmann_json)
 install(TARGETS strider RUNTIME DESTINATION bin)
 # `strider local` and the tests find the bundled models here when run from
 # the build tree; an installed strider looks in ../share/strider/models.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/campaign_record.hpp"
 #include "cli/gait_check.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/install_paths.hpp"
@@ -35,6 +36,7 @@ constexpr const char* kUsage =
     "       strider campaign status --db FILE --campaign ID [--json]\n"
     "       strider campaign pause|resume|cancel --db FILE --campaign ID\n"
     "       strider campaign export --db FILE --campaign ID -o DIR\n"
+    "       strider campaign import DIR --db FILE\n"
     "  create  stores the model and the campaign with its first run; prints the campaign id.\n"
     "          Phase 1: independent runs (seed S, S + 7919, ...) until one's best is good\n"
     "          quality (no fall, >= 15 m), at most --max-tries; phase 2: each round starts\n"
@@ -440,6 +442,28 @@ int campaign_export(const std::vector<std::string>& args) {
   return 0;
 }
 
+int campaign_import(const std::vector<std::string>& args) {
+  if (args.size() < 2 || args[1].rfind("--", 0) == 0) return fail(std::string("import needs the record's directory first\n") + kUsage);
+  const std::string dir = args[1];
+  std::vector<std::string> rest{args[0]};
+  rest.insert(rest.end(), args.begin() + 2, args.end());
+  const ParsedArgs a = parse_args(rest, {{"--db"}, {"--help"}});
+  if (auto stop = service::check_usage(a, kUsage, {"--db"}, fail)) return *stop;
+  const auto record = read_campaign_record(dir);
+  if (!record.ok()) return fail_diagnostics(record.errors());
+  auto store = service::open_store(*a.value("--db"));
+  if (!store.ok()) return fail_diagnostics(store.errors());
+  const CampaignRecord& r = record.value();
+  auto id = service::wait(store.value()->import_campaign(r.info, r.rounds, r.models));
+  if (!id.ok()) return fail_diagnostics(id.errors());
+  std::printf("%lld\n", static_cast<long long>(id.value()));
+  std::fprintf(stderr, "strider campaign: imported '%s' with %zu completed round(s); %s\n", r.info.name.c_str(),
+               r.rounds.size(),
+               r.info.state == store::CampaignState::running ? "a running server continues from the last one"
+                                                             : "it had ended");
+  return 0;
+}
+
 int run(const std::vector<std::string>& args) {
   if (args.size() < 2 || args[1] == "--help" || args[1] == "-h") {
     std::fputs(kUsage, args.size() < 2 ? stderr : stdout);
@@ -452,8 +476,9 @@ int run(const std::vector<std::string>& args) {
   if (action == "list") return campaign_list(rest);
   if (action == "status") return campaign_status(rest);
   if (action == "export") return campaign_export(rest);
+  if (action == "import") return campaign_import(rest);
   if (action == "pause" || action == "resume" || action == "cancel") return campaign_set_state(rest, action);
-  return fail("unknown action '" + action + "' (create, list, status, pause, resume, cancel, export)\n" + kUsage);
+  return fail("unknown action '" + action + "' (create, list, status, pause, resume, cancel, export, import)\n" + kUsage);
 }
 
 const bool kRegistered = register_command(

@@ -25,9 +25,14 @@ CREATE TABLE campaign_rounds (
   campaign      INTEGER NOT NULL REFERENCES campaigns(id),
   round         INTEGER NOT NULL,          -- 0, 1, ... over both phases
   phase         INTEGER NOT NULL CHECK (phase IN (1, 2)),
-  run           INTEGER NOT NULL UNIQUE REFERENCES runs(id),
+  -- The round's run; NULL for a round imported from a campaign record
+  -- (strider campaign import), whose best is then given below.
+  run           INTEGER UNIQUE REFERENCES runs(id),
   model_hash    TEXT NOT NULL REFERENCES models(hash),
   -- Set when the round's run is done: its best and whether it is good quality.
+  best_genome       BLOB,      -- genes as IEEE-754 f64, little-endian (as individuals.genome)
+  best_fitness      REAL,
+  best_fell         INTEGER CHECK (best_fell IN (0, 1)),
   best_speed_m_s    REAL,
   best_distance_m   REAL,
   good_quality      INTEGER CHECK (good_quality IN (0, 1)),

@@ -9,7 +9,7 @@
 namespace strider::sim {
 
 Result<MorphedModel> morph_model(const CompiledModel& model, const genome::Genome& genes,
-                                 const std::string& genome_label) {
+                                 const std::string& genome_label, std::size_t cycles_back) {
   auto fail = [&](const std::string& why) {
     return Result<MorphedModel>::failure(Diagnostic{genome_label, 0, "", "", "cannot morph model " + model.name + ": " + why});
   };
@@ -29,7 +29,9 @@ Result<MorphedModel> morph_model(const CompiledModel& model, const genome::Genom
   const auto total_steps = std::llround(model.world.time_limit_s / dt);
   auto k = static_cast<std::size_t>(std::floor(model.world.time_limit_s / run.cycle_time_s + phase0));
   while (k > 0 && std::llround((static_cast<double>(k) - phase0) * run.cycle_time_s / dt) > total_steps) --k;
-  if (k == 0 || std::llround((static_cast<double>(k) - phase0) * run.cycle_time_s / dt) < 1)
+  if (k <= cycles_back) return fail("the run has " + std::to_string(k) + " whole cycles, not " + std::to_string(cycles_back + 1));
+  k -= cycles_back;
+  if (std::llround((static_cast<double>(k) - phase0) * run.cycle_time_s / dt) < 1)
     return fail("the run ends before its first whole cycle");
 
   options.capture_at_cycle = k;

@@ -21,10 +21,13 @@ struct MorphedModel {
 };
 
 // Fails, naming why, if the genome is invalid for the model or the gait
-// falls or diverges before the end of its last whole cycle. The state's
-// x positions are shifted so the trunk starts at x = 0 (the ground is flat).
-// genome_label names the genome in the provenance note.
+// falls or diverges before the end of its last whole cycle, or has fewer
+// than cycles_back + 1 whole cycles. cycles_back > 0 takes the state that
+// many whole cycles before the last one (an earlier, usually slower, point
+// of the same gait). The state's x positions are shifted so the trunk
+// starts at x = 0 (the ground is flat). genome_label names the genome in
+// the provenance note.
 Result<MorphedModel> morph_model(const CompiledModel& model, const genome::Genome& genes,
-                                 const std::string& genome_label);
+                                 const std::string& genome_label, std::size_t cycles_back = 0);
 
 }  // namespace strider::sim

@@ -32,6 +32,23 @@ std::optional<double> top_speed(const std::vector<store::CampaignRound>& rounds,
   return top;
 }
 
+// A round's best: as stored with the round (closed or imported rounds), or
+// its run's best recorded genome.
+Result<std::optional<store::GenomeRecord>> round_best(const store::CampaignRound& r, const PlanInputs& inputs) {
+  if (!r.best_genes.empty() || r.run == 0) {
+    if (r.best_genes.empty()) return std::optional<store::GenomeRecord>();
+    store::GenomeRecord g;
+    g.run = r.run;
+    g.fitness = r.best_fitness.value_or(0);
+    g.genes = r.best_genes;
+    g.metrics.fell = r.best_fell;
+    g.metrics.speed_m_s = r.best_speed_m_s;
+    g.metrics.distance_m = r.best_distance_m;
+    return std::optional<store::GenomeRecord>(std::move(g));
+  }
+  return inputs.best_genome(r.run);
+}
+
 }  // namespace
 
 std::optional<double> distance_m(const store::GenomeRecord& best) {
@@ -53,9 +70,20 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   if (in_rounds.empty()) return Result<Plan>::failure(error(c, "has no rounds"));
   std::vector<store::CampaignRound> rounds = in_rounds;
   store::CampaignRound& last = rounds.back();
-  const auto best = inputs.best_genome(last.run);
+  const auto best = round_best(last, inputs);
   if (!best.ok()) return best.errors();
   last.good_quality = good_quality(best.value());
+  if (*last.good_quality) {
+    // A gait that falls at half the search step is the integrator's, not
+    // the body's: it neither counts for the top speed nor seeds morphing.
+    const auto text = inputs.model_text(last.model_hash);
+    if (!text.ok()) return text.errors();
+    const auto model = load_model_text(text.value(), "model " + last.model_hash);
+    if (!model.ok()) return model.errors();
+    const auto half = sim::resimulate_at_half_step(model.value(), best.value()->genes);
+    if (!half.ok()) return half.errors();
+    last.good_quality = !half.value().fell && !half.value().diverged;
+  }
   if (best.value()) {
     last.best_speed_m_s = best.value()->metrics.speed_m_s;
     last.best_distance_m = distance_m(*best.value());
@@ -68,6 +96,11 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   a.best_speed_m_s = last.best_speed_m_s;
   a.best_distance_m = last.best_distance_m;
   a.good_quality = *last.good_quality;
+  if (best.value()) {
+    a.best_genes = best.value()->genes;
+    a.best_fitness = best.value()->fitness;
+    a.best_fell = best.value()->metrics.fell;
+  }
   a.phase = c.phase;
   const int tries = static_cast<int>(std::count_if(rounds.begin(), rounds.end(), [](const auto& r) { return r.phase == 1; }));
   const int morph_rounds = static_cast<int>(rounds.size()) - tries;
@@ -101,24 +134,34 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
     }
     // Morph from the latest good-quality round (this one, unless it fell).
     auto source = std::find_if(rounds.rbegin(), rounds.rend(), [](const auto& r) { return r.good_quality.value_or(false); });
-    const auto source_best = source->run == last.run ? best : inputs.best_genome(source->run);
+    const auto source_best = source->round == last.round ? best : round_best(*source, inputs);
     if (!source_best.ok()) return source_best.errors();
     if (!source_best.value()) return Result<Plan>::failure(error(c, "round " + std::to_string(source->round) + " has no best"));
     const auto text = inputs.model_text(source->model_hash);
     if (!text.ok()) return text.errors();
     const auto model = load_model_text(text.value(), "model " + source->model_hash);
     if (!model.ok()) return model.errors();
-    const std::string label = "run " + std::to_string(source->run) + " best (generation " +
-                              std::to_string(source_best.value()->generation) + ", individual " +
-                              std::to_string(source_best.value()->index) + ")";
-    auto morphed = sim::morph_model(model.value(), source_best.value()->genes, label);
-    if (!morphed.ok()) return morphed.errors();
+    // Database ids stay out of the model text: an imported campaign must
+    // make the same models (same hashes) as the one it came from.
+    const std::string label = "the best gait of campaign round " + std::to_string(source->round) + " on model " +
+                              source->model_hash.substr(0, 12);
+    // Each round since the source that was not good quality steps one whole
+    // cycle back along the source gait: an earlier, usually slower state.
+    const auto cycles_back = static_cast<std::size_t>(last.round - source->round);
+    auto morphed = sim::morph_model(model.value(), source_best.value()->genes, label, cycles_back);
+    if (!morphed.ok()) {
+      if (cycles_back == 0) return morphed.errors();
+      a.outcome = "gait morphing found no good-quality gait from the ends of the last " + std::to_string(cycles_back) +
+                  " whole cycles of round " + std::to_string(source->round) + "'s best (" +
+                  morphed.errors().front().message + ")";
+      return plan;
+    }
     // A good-quality best on a cycle-time bound: the bound, not the body,
     // may limit it, so the next round's bound moves out by the widening rule.
     const double cycle_s = source_best.value()->genes.front();
     if (const auto side = sim::cycle_time_bound_binding(morphed.value().model, cycle_s)) {
       ModelVariant w;
-      w.reason = "campaign " + std::to_string(c.id) + " round " + std::to_string(last.round + 1) + ": " +
+      w.reason = "campaign round " + std::to_string(last.round + 1) + ": " +
                  sim::describe_binding(morphed.value().model, *side) + " was binding";
       const GenomeBounds& g = morphed.value().model.genome;
       if (*side == sim::BoundSide::kLower) w.cycle_time_min_s = g.cycle_time_min_s / sim::kWidenFactor;
@@ -133,7 +176,7 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
     a.next->model_name = morphed.value().model.name;
     a.next->model_xml = morphed.value().model.text;
     initial.push_back(source_best.value()->genes);
-    parent = source->run;
+    if (source->run) parent = source->run;
   }
 
   // The next round's run.

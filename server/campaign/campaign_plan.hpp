@@ -1,13 +1,19 @@
 #pragma once
 // What a campaign does once its open round's run is done (the method's
-// procedure, docs/campaigns.md):
+// procedure, docs/campaigns.md). A round is good quality when its best does
+// not fall within the time limit, covers at least 15 m, and still stays up
+// when re-simulated at half the search step (else it is the integrator's
+// gait, not the body's).
 // - phase 1: the round's best is good quality -> phase 2 starts; otherwise
 //   another independent run on the same model with the next seed, up to
 //   max_tries runs; after that the campaign ends, saying so;
 // - phase 2 (gait morphing): the next round's model is the last
 //   good-quality round's model with its start state taken from that round's
 //   best at the end of its last whole cycle (sim::morph_model), and its first
-//   genome is that best; when that best's cycle time sits on a bound, the
+//   genome is that best. Each round since that was not good quality steps
+//   one whole cycle back along the same gait (an earlier, usually slower
+//   state); when no cycle is left the campaign ends, saying so. When that
+//   best's cycle time sits on a bound, the
 //   bound moves out by the widening rule (sim::kWidenFactor); the campaign ends once it has min_rounds phase-2
 //   rounds and its top speed gained less than `plateau` (a fraction) over
 //   the last 3 rounds, or at max_rounds.
@@ -45,7 +51,8 @@ struct PlanInputs {
 // (clients report fitness; unpenalised, it is the distance). Nothing for a
 // fallen best without a recorded distance.
 std::optional<double> distance_m(const store::GenomeRecord& best);
-// Whether a run's best is good quality (no fall, >= 15 m).
+// Whether a run's best, as reported, is good quality (no fall, >= 15 m);
+// plan_next adds the half-step check.
 bool good_quality(const std::optional<store::GenomeRecord>& best);
 
 // Precondition: rounds is the campaign's rounds in order, the last one open

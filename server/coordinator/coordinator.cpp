@@ -129,8 +129,12 @@ void Coordinator::poll_campaigns() {
     if (c.state != store::CampaignState::running || campaigns_advancing_.count(c.id)) continue;
     auto rounds = reader_->campaign_rounds(c.id);
     if (!rounds.ok() || rounds.value().empty()) continue;
-    const auto run = reader_->run_info(rounds.value().back().run);
-    if (!run.ok() || run.value().state != store::RunState::done) continue;
+    // Ready: the open round's run is done, or the round was imported (no run).
+    const store::CampaignRound& open = rounds.value().back();
+    if (open.run != 0) {
+      const auto run = reader_->run_info(open.run);
+      if (!run.ok() || run.value().state != store::RunState::done) continue;
+    }
     // The open round's run is done: plan what follows (a morph simulation
     // at most, a fraction of a second) and write it in one transaction.
     campaign::PlanInputs inputs;

@@ -307,14 +307,19 @@ std::future<WriteResult> Store::advance_campaign(const CampaignAdvance& advance,
         // a retried advance (after a crash, or twice) changes nothing.
         Status s = exec_bound(
             db,
-            "UPDATE campaign_rounds SET best_speed_m_s = ?, best_distance_m = ?, good_quality = ?, completed_ms = ? "
+            "UPDATE campaign_rounds SET best_speed_m_s = ?, best_distance_m = ?, good_quality = ?, completed_ms = ?, "
+            "best_genome = ?, best_fitness = ?, best_fell = ? "
             "WHERE campaign = ? AND round = ? AND completed_ms IS NULL "
             "AND round = (SELECT MAX(round) FROM campaign_rounds WHERE campaign = ?) "
             "AND (SELECT state FROM campaigns WHERE id = ?) = 'running'",
             [&](SqliteStatement& st) {
               st.bind(1, a.best_speed_m_s).bind(2, a.best_distance_m).bind(3, static_cast<std::int64_t>(a.good_quality ? 1 : 0));
-              st.bind(4, now).bind(5, a.campaign).bind(6, static_cast<std::int64_t>(a.round)).bind(7, a.campaign);
-              st.bind(8, a.campaign);
+              st.bind(4, now);
+              if (a.best_genes.empty()) st.bind_null(5); else st.bind_blob(5, encode_genome(a.best_genes));
+              st.bind(6, a.best_fitness);
+              if (a.best_fell) st.bind(7, static_cast<std::int64_t>(*a.best_fell ? 1 : 0)); else st.bind_null(7);
+              st.bind(8, a.campaign).bind(9, static_cast<std::int64_t>(a.round)).bind(10, a.campaign);
+              st.bind(11, a.campaign);
             });
         if (!s.ok()) return s.errors();
         if (db.changes() == 0) return std::int64_t{0};
@@ -337,6 +342,59 @@ std::future<WriteResult> Store::advance_campaign(const CampaignAdvance& advance,
                        });
         if (!s.ok()) return s.errors();
         return std::int64_t{1};
+      },
+      std::move(done));
+}
+
+std::future<WriteResult> Store::import_campaign(const CampaignInfo& campaign, const std::vector<CampaignRound>& rounds,
+                                                const std::vector<std::pair<std::string, std::string>>& models,
+                                                Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  if (rounds.empty())
+    return ready(WriteResult::failure(store_error("campaign '" + campaign.name + "'", "has no completed round to import")), done);
+  return writer_->submit(
+      [c = campaign, rounds, models, now](SqliteDb& db) -> WriteResult {
+        for (const auto& [hash, xml] : models) {
+          Status s = exec_bound(db, "INSERT OR IGNORE INTO models (hash, name, xml, created_ms) VALUES (?, ?, ?, ?)",
+                                [&](SqliteStatement& st) { st.bind(1, hash).bind(2, c.name).bind(3, xml).bind(4, now); });
+          if (!s.ok()) return s.errors();
+        }
+        Status s = exec_bound(
+            db,
+            "INSERT INTO campaigns (name, model_hash, state, phase, seed, optimiser_kind, optimiser_params, max_tries, "
+            "min_rounds, max_rounds, plateau, outcome, created_ms, updated_ms) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+            [&](SqliteStatement& st) {
+              st.bind(1, c.name).bind(2, c.model_hash).bind(3, std::string(to_string(c.state)));
+              st.bind(4, static_cast<std::int64_t>(c.phase)).bind(5, static_cast<std::int64_t>(c.seed));
+              st.bind(6, c.optimiser_kind).bind(7, c.optimiser_params).bind(8, static_cast<std::int64_t>(c.max_tries));
+              st.bind(9, static_cast<std::int64_t>(c.min_rounds)).bind(10, static_cast<std::int64_t>(c.max_rounds));
+              st.bind(11, c.plateau);
+              if (c.outcome) st.bind(12, *c.outcome); else st.bind_null(12);
+              st.bind(13, now).bind(14, now);
+            });
+        if (!s.ok()) return s.errors();
+        const std::int64_t id = db.last_insert_rowid();
+        for (std::size_t i = 0; i < rounds.size(); ++i) {
+          const CampaignRound& r = rounds[i];
+          const bool open = i + 1 == rounds.size() && c.state != CampaignState::done && c.state != CampaignState::cancelled;
+          s = exec_bound(db,
+                         "INSERT INTO campaign_rounds (campaign, round, phase, run, model_hash, best_genome, best_fitness, "
+                         "best_fell, best_speed_m_s, best_distance_m, good_quality, completed_ms) "
+                         "VALUES (?, ?, ?, NULL, ?, ?, ?, ?, ?, ?, ?, ?)",
+                         [&](SqliteStatement& st) {
+                           st.bind(1, id).bind(2, static_cast<std::int64_t>(r.round)).bind(3, static_cast<std::int64_t>(r.phase));
+                           st.bind(4, r.model_hash);
+                           if (r.best_genes.empty()) st.bind_null(5); else st.bind_blob(5, encode_genome(r.best_genes));
+                           st.bind(6, r.best_fitness);
+                           if (r.best_fell) st.bind(7, static_cast<std::int64_t>(*r.best_fell ? 1 : 0)); else st.bind_null(7);
+                           st.bind(8, r.best_speed_m_s).bind(9, r.best_distance_m);
+                           if (open || !r.good_quality) st.bind_null(10);
+                           else st.bind(10, static_cast<std::int64_t>(*r.good_quality ? 1 : 0));
+                           if (open) st.bind_null(11); else st.bind(11, now);
+                         });
+          if (!s.ok()) return s.errors();
+        }
+        return id;
       },
       std::move(done));
 }

@@ -95,6 +95,13 @@ class Store {
   // campaign is not running (a retried advance).
   std::future<WriteResult> advance_campaign(const CampaignAdvance& advance, const opt::Optimizer* next_optimizer,
                                             Completion done = {});
+  // A campaign from a record (strider campaign import): its models, the
+  // campaign row and its rounds without runs, in one transaction. A running
+  // campaign's last round is left open, so a server advances it as it would
+  // a finished round. Returns the new campaign id.
+  std::future<WriteResult> import_campaign(const CampaignInfo& campaign, const std::vector<CampaignRound>& rounds,
+                                           const std::vector<std::pair<std::string, std::string>>& models,
+                                           Completion done = {});
   // Pause, resume or cancel a campaign (with the run of its open round).
   // Returns 1, or 0 if the campaign had already ended.
   std::future<WriteResult> set_campaign_state(std::int64_t campaign, CampaignState state, Completion done = {});

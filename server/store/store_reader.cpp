@@ -428,8 +428,8 @@ Result<CampaignInfo> StoreReader::campaign(std::int64_t campaign) {
 Result<std::vector<CampaignRound>> StoreReader::campaign_rounds(std::int64_t campaign) {
   ReadTransaction tx(db_);
   auto st = db_.cached(
-      "SELECT round, phase, run, model_hash, best_speed_m_s, best_distance_m, good_quality FROM campaign_rounds "
-      "WHERE campaign = ? ORDER BY round");
+      "SELECT round, phase, run, model_hash, best_speed_m_s, best_distance_m, good_quality, best_genome, best_fitness, "
+      "best_fell FROM campaign_rounds WHERE campaign = ? ORDER BY round");
   if (!st.ok()) return st.errors();
   st.value()->bind(1, campaign);
   std::vector<CampaignRound> out;
@@ -441,11 +441,18 @@ Result<std::vector<CampaignRound>> StoreReader::campaign_rounds(std::int64_t cam
     CampaignRound c;
     c.round = static_cast<int>(r.column_int64(0));
     c.phase = static_cast<int>(r.column_int64(1));
-    c.run = r.column_int64(2);
+    c.run = r.is_null(2) ? 0 : r.column_int64(2);
     c.model_hash = r.column_text(3);
     c.best_speed_m_s = r.column_optional_double(4);
     c.best_distance_m = r.column_optional_double(5);
     if (!r.is_null(6)) c.good_quality = r.column_int64(6) != 0;
+    if (!r.is_null(7)) {
+      auto genes = decode_genome(r.column_blob(7), "campaign_rounds.best_genome");
+      if (!genes.ok()) return genes.errors();
+      c.best_genes = std::move(genes).value();
+    }
+    c.best_fitness = r.column_optional_double(8);
+    if (!r.is_null(9)) c.best_fell = r.column_int64(9) != 0;
     out.push_back(std::move(c));
   }
   st.value()->reset();

@@ -158,9 +158,13 @@ struct CampaignInfo {
 struct CampaignRound {
   int round = 0;
   int phase = 1;
-  std::int64_t run = 0;
+  std::int64_t run = 0;  // 0: an imported round (no run in this database; its best is below)
   std::string model_hash;
-  std::optional<double> best_speed_m_s;   // set once the run is done
+  // Set once the round is done (an imported round: from the record).
+  std::vector<double> best_genes;
+  std::optional<double> best_fitness;
+  std::optional<bool> best_fell;
+  std::optional<double> best_speed_m_s;
   std::optional<double> best_distance_m;
   std::optional<bool> good_quality;
 };
@@ -170,6 +174,9 @@ struct CampaignRound {
 struct CampaignAdvance {
   std::int64_t campaign = 0;
   int round = 0;  // the round that finished
+  std::vector<double> best_genes;  // its best (empty if it has none)
+  std::optional<double> best_fitness;
+  std::optional<bool> best_fell;
   std::optional<double> best_speed_m_s, best_distance_m;
   bool good_quality = false;
   int phase = 1;  // the campaign's phase after this

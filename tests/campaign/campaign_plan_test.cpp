@@ -174,11 +174,39 @@ TEST(CampaignPlan, AFallenMorphRoundMorphsAgainFromTheLastGoodQualityBest) {
   EXPECT_FALSE(plan.value().advance.good_quality);
   ASSERT_TRUE(plan.value().advance.next.has_value());
   EXPECT_EQ(plan.value().advance.next->run.parent_run, 100);
+  // One failed round: the state one whole cycle before the last (of 7).
+  const auto morphed = load_model_text(plan.value().advance.next->model_xml, "morphed");
+  ASSERT_TRUE(morphed.ok());
+  bool sixth = false;
+  for (const auto& p : morphed.value().provenance)
+    sixth = sixth || (p.what == "start_state" && p.note.find("end of whole cycle 6 ") != std::string::npos);
+  EXPECT_TRUE(sixth);
+}
+
+TEST(CampaignPlan, MorphingEndsWhenNoCycleOfTheSourceGaitIsLeft) {
+  Fakes f;
+  f.best[100] = record(false, 15.26, 5.04, fixture().gait);  // 7 whole cycles in 3 s
+  const std::string h = fixture().model.content_hash;
+  std::vector<store::CampaignRound> rounds{round(0, 1, 100, h, true, 5.04)};
+  for (int r = 1; r <= 7; ++r) {
+    f.best[100 + r] = record(true, 3, 4.0);
+    rounds.push_back(round(r, 2, 100 + r, "other", r < 7 ? std::optional<bool>(false) : std::nullopt));
+  }
+  auto c = campaign(2);
+  c.min_rounds = 20;
+  c.max_rounds = 50;
+  const auto plan = plan_next(c, rounds, f.inputs());
+  ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
+  EXPECT_FALSE(plan.value().advance.next.has_value());
+  EXPECT_NE(plan.value().advance.outcome.find("gait morphing found no good-quality gait from the ends of the last 7 whole "
+                                              "cycles of round 0's best"),
+            std::string::npos)
+      << plan.value().advance.outcome;
 }
 
 TEST(CampaignPlan, StopsAtThePlateauOnceItHasMinRounds) {
   Fakes f;
-  f.best[104] = record(false, 16.0, 5.05);
+  f.best[104] = record(false, 16.0, 5.05, fixture().gait);
   const std::string h = fixture().model.content_hash;
   // Top speed 5.04 three rounds ago, 5.05 now: +0.2 % < 1 %.
   const auto plan = plan_next(campaign(2),
@@ -194,7 +222,7 @@ TEST(CampaignPlan, StopsAtThePlateauOnceItHasMinRounds) {
 
 TEST(CampaignPlan, StopsAtTheRoundLimit) {
   Fakes f;
-  f.best[105] = record(false, 20, 7.0);
+  f.best[105] = record(false, 20, 7.0, fixture().gait);
   const std::string h = fixture().model.content_hash;
   std::vector<store::CampaignRound> rounds{round(0, 1, 100, h, true, 5.0)};
   for (int r = 1; r <= 5; ++r) rounds.push_back(round(r, 2, 100 + r, h, r < 5 ? std::optional<bool>(true) : std::nullopt, 5.0 + r));

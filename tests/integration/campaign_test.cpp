@@ -2,12 +2,20 @@
 // runs the server starts one after another, each the in-process reference
 // run for its seed; a campaign that never finds a good-quality gait ends
 // after --max-tries, saying so.
+#include <filesystem>
+#include <fstream>
+
 #include "tests/integration/integration_fixture.hpp"
 
 namespace strider::integration {
 namespace {
 
 class CampaignLoopback : public IntegrationTest {};
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+}
 
 TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
   const std::string db = path("c.db");
@@ -48,6 +56,39 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
   }
   EXPECT_NE(server.process->output().find("campaign 1 round 0 done (not good quality): round 1 starts"), std::string::npos)
       << server.process->output();
+  // The record: exported, imported into a new database (same rounds and
+  // bests, checked by re-simulation), and refused when edited.
+  const std::string rec = path("record");
+  const auto ex = strider({"campaign", "export", "--db", db, "--campaign", "1", "-o", rec});
+  ASSERT_EQ(ex.status, 0) << ex.err;
+  const auto im = strider({"campaign", "import", rec, "--db", path("copy.db")});
+  ASSERT_EQ(im.status, 0) << im.err;
+  const auto copied = strider({"campaign", "status", "--db", path("copy.db"), "--campaign", "1", "--json"});
+  EXPECT_EQ(json_raw(copied.out, "state").value_or("?"), "\"done\"") << copied.out;
+  EXPECT_EQ(json_raw(copied.out, "outcome"), json_raw(status, "outcome")) << copied.out;
+  {
+    auto copy_reader = open_reader(path("copy.db"));
+    ASSERT_TRUE(copy_reader);
+    const auto copy_rounds = copy_reader->campaign_rounds(1);
+    ASSERT_TRUE(copy_rounds.ok());
+    ASSERT_EQ(copy_rounds.value().size(), 2u);
+    const auto best = reader->best_genome(rounds.value()[1].run);
+    ASSERT_TRUE(best.ok() && best.value());
+    EXPECT_TRUE(same_bits(copy_rounds.value()[1].best_genes, best.value()->genes));
+    EXPECT_EQ(copy_rounds.value()[1].run, 0);  // imported rounds have no run here
+  }
+  std::string json = read_file(rec + "/campaign.json");
+  const auto at = json.find("\"best_fitness\":");
+  ASSERT_NE(at, std::string::npos);
+  json.insert(at + std::string("\"best_fitness\":").size(), "1");  // an edited number
+  write_file(rec + "/campaign.json", json);
+  const auto bad = strider({"campaign", "import", rec, "--db", path("edited.db")});
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("round 0"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("best_fitness"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("does not reproduce on this build"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(path("edited.db")));  // checked before any database is touched
+
   // Pausing an ended campaign is refused, naming why.
   const auto pause = strider({"campaign", "pause", "--db", db, "--campaign", "1"});
   EXPECT_EQ(pause.status, 2);
@@ -95,6 +136,54 @@ TEST_F(CampaignLoopback, ServerKilledMidCampaignAndRestartedEndsTheSame) {
     ASSERT_TRUE(info.ok());
     EXPECT_EQ(info.value().seed, 8u + 7919u * r);
     expect_same_run(stored_history(db, rounds.value()[r].run), reference_for(db, rounds.value()[r].run));
+  }
+}
+
+// A record exported while round 1 runs, imported into a new database on
+// "another machine": a server there continues from round 0 and the campaign
+// ends with the same rounds (seeds) as it would have.
+TEST_F(CampaignLoopback, ImportedRecordContinuesFromItsLastCompletedRound) {
+  const std::string db = path("c.db");
+  ASSERT_EQ(strider({"campaign", "create", "--db", db, "--model", kModelsDir + "/test-biped.xml", "--population", "10",
+                     "--generations", "3", "--stall-generations", "0", "--max-tries", "3", "--seed", "4"})
+                .status,
+            0);
+  ServerProcess server = start_server(db);
+  ASSERT_TRUE(server.process);
+  start_client(server.address, "alpha", {"--eval-delay-ms", "20"});
+  auto reader = open_reader(db);
+  ASSERT_TRUE(reader);
+  ASSERT_TRUE(wait_until([&] { return reader->campaign_rounds(1).value().size() >= 2; }, seconds(60), {server.process}));
+  server.process->kill_now();
+  const std::string rec = path("record");
+  ASSERT_EQ(strider({"campaign", "export", "--db", db, "--campaign", "1", "-o", rec}).status, 0);
+  const std::string other = path("other.db");
+  const auto im = strider({"campaign", "import", rec, "--db", other});
+  ASSERT_EQ(im.status, 0) << im.err;
+  EXPECT_NE(im.err.find("with 1 completed round(s); a running server continues from the last one"), std::string::npos)
+      << im.err;
+  ServerProcess there = start_server(other);
+  ASSERT_TRUE(there.process);
+  start_client(there.address, "beta");
+  std::string st;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        st = strider({"campaign", "status", "--db", other, "--campaign", "1", "--json"}).out;
+        return json_raw(st, "state").value_or("") == "\"done\"";
+      },
+      seconds(90), {there.process}))
+      << st;
+  EXPECT_NE(st.find("in 3 tries"), std::string::npos) << st;
+  auto other_reader = open_reader(other);
+  const auto rounds = other_reader->campaign_rounds(1);
+  ASSERT_TRUE(rounds.ok());
+  ASSERT_EQ(rounds.value().size(), 3u);
+  EXPECT_EQ(rounds.value()[0].run, 0);  // imported
+  for (std::size_t r = 1; r < 3; ++r) {
+    const auto info = other_reader->run_info(rounds.value()[r].run);
+    ASSERT_TRUE(info.ok());
+    EXPECT_EQ(info.value().seed, 4u + 7919u * r);
+    expect_same_run(stored_history(other, rounds.value()[r].run), reference_for(other, rounds.value()[r].run));
   }
 }
 

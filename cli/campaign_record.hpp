@@ -1,0 +1,162 @@
+#pragma once
+// Reading a campaign record (strider campaign export's DIR) back: every
+// value checked before anything is written, each error naming the file
+// and field. The rounds' models must hash to their recorded hashes, the
+// best genomes must match their genome files and re-simulate on this build
+// to the recorded fitness, bit for bit.
+#include <bit>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/core/result.hpp"
+#include "common/core/sha256.hpp"
+#include "common/genome/genome_file.hpp"
+#include "common/model/model_loader.hpp"
+#include "common/sim/evaluation.hpp"
+#include "server/store/store_types.hpp"
+
+namespace strider::cli {
+
+struct CampaignRecord {
+  store::CampaignInfo info;
+  std::vector<store::CampaignRound> rounds;                  // the completed ones, in order
+  std::vector<std::pair<std::string, std::string>> models;   // hash, text
+};
+
+inline Result<CampaignRecord> read_campaign_record(const std::string& dir) {
+  const std::string file = dir + "/campaign.json";
+  auto error = [&](const std::string& where, const std::string& field, const std::string& message) {
+    return Result<CampaignRecord>::failure(Diagnostic{where, 0, "", field, message});
+  };
+  auto read = [](const std::string& path, std::string* out) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    std::stringstream s;
+    s << in.rdbuf();
+    *out = s.str();
+    return true;
+  };
+  std::string text;
+  if (!read(file, &text)) return error(file, "", "cannot read the record");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    return error(file, "", std::string("not JSON: ") + e.what());
+  }
+  CampaignRecord rec;
+  store::CampaignInfo& c = rec.info;
+  // Field readers: a missing field or one of the wrong type is named.
+  std::string bad;
+  auto str = [&](const nlohmann::json& o, const char* k, std::string* v) {
+    if (!bad.empty()) return;
+    if (!o.contains(k) || !o[k].is_string()) bad = k;
+    else *v = o[k].get<std::string>();
+  };
+  auto num = [&](const nlohmann::json& o, const char* k, double* v) {
+    if (!bad.empty()) return;
+    if (!o.contains(k) || !o[k].is_number()) bad = k;
+    else *v = o[k].get<double>();
+  };
+  auto integer = [&](const nlohmann::json& o, const char* k, long long lo, long long hi, long long* v) {
+    if (!bad.empty()) return;
+    if (!o.contains(k) || !o[k].is_number_integer() || o[k].get<long long>() < lo || o[k].get<long long>() > hi) bad = k;
+    else *v = o[k].get<long long>();
+  };
+  std::string state;
+  long long phase = 0, seed = 0, max_tries = 0, min_rounds = 0, max_rounds = 0;
+  str(j, "name", &c.name);
+  str(j, "model_hash", &c.model_hash);
+  str(j, "state", &state);
+  integer(j, "phase", 1, 2, &phase);
+  integer(j, "seed", 0, std::numeric_limits<long long>::max(), &seed);
+  str(j, "optimiser", &c.optimiser_kind);
+  str(j, "optimiser_params", &c.optimiser_params);
+  integer(j, "max_tries", 1, 1000, &max_tries);
+  integer(j, "min_rounds", 0, 100000, &min_rounds);
+  integer(j, "max_rounds", 0, 100000, &max_rounds);
+  num(j, "plateau", &c.plateau);
+  if (bad.empty() && !(j.contains("rounds") && j["rounds"].is_array())) bad = "rounds";
+  if (!bad.empty()) return error(file, bad, "missing or not a valid value");
+  const auto parsed_state = store::parse_campaign_state(state);
+  if (!parsed_state) return error(file, "state", "'" + state + "' is not running, paused, done or cancelled");
+  c.state = *parsed_state == store::CampaignState::paused ? store::CampaignState::running : *parsed_state;
+  c.phase = static_cast<int>(phase);
+  c.seed = static_cast<std::uint64_t>(seed);
+  c.max_tries = static_cast<int>(max_tries);
+  c.min_rounds = static_cast<int>(min_rounds);
+  c.max_rounds = static_cast<int>(max_rounds);
+  if (j.contains("outcome") && j["outcome"].is_string()) c.outcome = j["outcome"].get<std::string>();
+  if (!(c.plateau >= 0 && c.plateau <= 1)) return error(file, "plateau", "must be a fraction in [0, 1]");
+
+  int expected_round = 0;
+  for (const nlohmann::json& r : j["rounds"]) {
+    const std::string where = file + " round " + std::to_string(expected_round);
+    if (!r.is_object()) return error(where, "", "not an object");
+    if (r.contains("good_quality") && r["good_quality"].is_null()) break;  // the round that was running: not imported
+    store::CampaignRound round;
+    long long index = 0, rphase = 0;
+    bool gq = false;
+    integer(r, "round", expected_round, expected_round, &index);
+    integer(r, "phase", 1, 2, &rphase);
+    str(r, "model_hash", &round.model_hash);
+    if (bad.empty() && !(r.contains("good_quality") && r["good_quality"].is_boolean())) bad = "good_quality";
+    if (!bad.empty()) return error(where, bad, "missing or not a valid value");
+    gq = r["good_quality"].get<bool>();
+    round.round = static_cast<int>(index);
+    round.phase = static_cast<int>(rphase);
+    round.good_quality = gq;
+    if (r.contains("best_speed_m_s") && r["best_speed_m_s"].is_number()) round.best_speed_m_s = r["best_speed_m_s"].get<double>();
+
+    const std::string stem = dir + "/rounds/round-" + (round.round < 10 ? "0" : "") + std::to_string(round.round);
+    std::string xml;
+    if (!read(stem + ".xml", &xml)) return error(stem + ".xml", "", "cannot read the round's model");
+    if (sha256_hex(xml) != round.model_hash)
+      return error(stem + ".xml", "", "does not hash to the round's model_hash " + round.model_hash + ": the file was changed");
+    const auto model = load_model_text(xml, stem + ".xml");
+    if (!model.ok()) return Result<CampaignRecord>(model.errors());
+    if (r.contains("best_genome")) {
+      if (!r["best_genome"].is_array()) return error(where, "best_genome", "not an array of numbers");
+      for (const auto& g : r["best_genome"]) {
+        if (!g.is_number()) return error(where, "best_genome", "not an array of numbers");
+        round.best_genes.push_back(g.get<double>());
+      }
+      double fitness = 0;
+      num(r, "best_fitness", &fitness);
+      if (!bad.empty()) return error(where, bad, "missing or not a number");
+      round.best_fitness = fitness;
+      const auto file_genes = genome::load_genome_file(stem + ".genome");
+      if (!file_genes.ok()) return Result<CampaignRecord>(file_genes.errors());
+      if (file_genes.value().size() != round.best_genes.size() ||
+          !std::equal(file_genes.value().begin(), file_genes.value().end(), round.best_genes.begin(),
+                      [](double x, double y) { return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y); }))
+        return error(stem + ".genome", "", "differs from the record's best_genome");
+      const auto e = sim::evaluate(model.value(), round.best_genes, {}, stem + ".genome");
+      if (!e.ok()) return Result<CampaignRecord>(e.errors());
+      if (std::bit_cast<std::uint64_t>(e.value().fitness) != std::bit_cast<std::uint64_t>(fitness))
+        return error(where, "best_fitness",
+                     "does not reproduce on this build: recorded " + genome::format_number(fitness) + ", simulated " +
+                         genome::format_number(e.value().fitness));
+      round.best_fell = e.value().fell;
+      round.best_distance_m = e.value().distance_m;
+      if (gq != (!e.value().fell && !e.value().diverged && e.value().distance_m >= 15.0))
+        return error(where, "good_quality", "contradicts the re-simulated best");
+    } else if (gq) {
+      return error(where, "best_genome", "a good-quality round needs its best");
+    }
+    rec.models.emplace_back(round.model_hash, xml);
+    rec.rounds.push_back(std::move(round));
+    ++expected_round;
+  }
+  if (rec.rounds.empty()) return error(file, "rounds", "no completed round to continue from");
+  if (rec.rounds.front().model_hash != c.model_hash)
+    return error(file, "model_hash", "is not round 0's model");
+  return rec;
+}
+
+}  // namespace strider::cli
