@@ -118,6 +118,31 @@ int run(const std::vector<std::string>& args) {
       *same = std::move(e);
   }
   for (Entry& e : entries) e.check = check_gait(*reader.value(), e.species_key, e.best.genes);
+  // A species' campaigns: the top speed of their good-quality rounds (the
+  // method's answer), which need not be the best fitness above (a morphed
+  // round starts faster, so its distance is not comparable).
+  struct CampaignTop { std::int64_t campaign; std::string name; std::optional<double> speed; int round = -1; };
+  std::map<std::string, std::vector<CampaignTop>> campaigns_of;  // species name -> campaigns
+  auto campaigns = reader.value()->campaigns();
+  if (!campaigns.ok()) {
+    service::print_errors("best", campaigns.errors());
+    return 1;
+  }
+  for (const auto& c : campaigns.value()) {
+    const auto xml = reader.value()->model_xml(c.model_hash);
+    if (!xml.ok() || !xml.value()) continue;
+    const auto model = load_model_text(*xml.value(), "model " + c.model_hash);
+    if (!model.ok()) continue;
+    auto rounds = reader.value()->campaign_rounds(c.id);
+    if (!rounds.ok()) continue;
+    CampaignTop t{c.id, c.name, std::nullopt, -1};
+    for (const auto& r : rounds.value())
+      if (r.good_quality.value_or(false) && r.best_speed_m_s && (!t.speed || *r.best_speed_m_s > *t.speed)) {
+        t.speed = r.best_speed_m_s;
+        t.round = r.round;
+      }
+    campaigns_of[model.value().name].push_back(t);
+  }
   if (wanted && entries.empty()) return fail("species '" + *wanted + "' has no evaluated genome yet", 1);
 
   std::string out;
@@ -143,6 +168,16 @@ int run(const std::vector<std::string>& args) {
       service::json_optional(j, "metabolic_energy_j", m.metabolic_energy_j);
       service::json_optional(j, "mechanical_energy_j", m.mechanical_energy_j);
       add_json(j, e.check);
+      std::string cj = "[";
+      for (const auto& t : campaigns_of[e.species]) {
+        JsonWriter tj;
+        tj.integer("campaign", t.campaign);
+        tj.string("name", t.name);
+        service::json_optional(tj, "top_speed_m_s", t.speed);
+        if (t.round >= 0) tj.integer("top_round", t.round); else tj.null("top_round");
+        cj += (cj.size() > 1 ? "," : "") + tj.str();
+      }
+      j.raw("campaigns", cj + "]");
       j.boolean("verified", e.verified);
       j.string("status", e.best.status);
       j.raw("genome", service::json_number_array(e.best.genes));
@@ -161,6 +196,10 @@ int run(const std::vector<std::string>& args) {
              (m.fell ? (*m.fell ? "yes at " + service::fmt(m.fall_time_s, 4) + " s" : std::string("no")) : "-") +
              "\n";
       if (e.check) out += describe(*e.check);
+      for (const auto& t : campaigns_of[e.species])
+        out += "  campaign " + std::to_string(t.campaign) + " '" + t.name + "': top speed " + service::fmt(t.speed, 4) +
+               " m/s" + (t.round >= 0 ? " (round " + std::to_string(t.round) + ")" : std::string(" (no good-quality round yet)")) +
+               "\n";
     }
   }
   std::fputs(out.c_str(), stdout);
