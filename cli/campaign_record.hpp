@@ -18,6 +18,7 @@
 #include "common/genome/genome_file.hpp"
 #include "common/model/model_loader.hpp"
 #include "common/sim/evaluation.hpp"
+#include "common/sim/gait_quality.hpp"
 #include "server/store/store_types.hpp"
 
 namespace strider::cli {
@@ -144,8 +145,15 @@ inline Result<CampaignRecord> read_campaign_record(const std::string& dir) {
                          genome::format_number(e.value().fitness));
       round.best_fell = e.value().fell;
       round.best_distance_m = e.value().distance_m;
-      if (gq != (!e.value().fell && !e.value().diverged && e.value().distance_m >= 15.0))
-        return error(where, "good_quality", "contradicts the re-simulated best");
+      // The campaign's rule (server/campaign/campaign_plan.hpp): no fall, at
+      // least 15 m, and still up at half the search step.
+      bool rule = sim::good_quality(e.value());
+      if (rule) {
+        const auto half = sim::resimulate_at_half_step(model.value(), round.best_genes);
+        if (!half.ok()) return Result<CampaignRecord>(half.errors());
+        rule = !half.value().fell && !half.value().diverged;
+      }
+      if (gq != rule) return error(where, "good_quality", "contradicts the re-simulated best");
     } else if (gq) {
       return error(where, "best_genome", "a good-quality round needs its best");
     }
