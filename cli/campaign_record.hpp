@@ -146,10 +146,10 @@ inline Result<CampaignRecord> read_campaign_record(const std::string& dir) {
       round.best_fell = e.value().fell;
       round.best_distance_m = e.value().distance_m;
       // The campaign's rule (server/campaign/campaign_plan.hpp): no fall, at
-      // least 15 m, and still up at half the search step.
+      // least 15 m, and still up at half the campaign's step.
       bool rule = sim::good_quality(e.value());
       if (rule) {
-        const auto half = sim::resimulate_at_half_step(model.value(), round.best_genes);
+        const auto half = sim::resimulate_at_step(model.value(), round.best_genes, 0.5 * model.value().world.dt_s);
         if (!half.ok()) return Result<CampaignRecord>(half.errors());
         rule = !half.value().fell && !half.value().diverged;
       }

@@ -16,12 +16,16 @@ std::optional<BoundSide> cycle_time_bound_binding(const CompiledModel& model, do
   return std::nullopt;
 }
 
-Result<EvaluationResult> resimulate_at_half_step(const CompiledModel& model, const genome::Genome& genes) {
+Result<EvaluationResult> resimulate_at_step(const CompiledModel& model, const genome::Genome& genes, double dt_s) {
   EvaluationOptions o;
-  o.dt_s = model.evaluation.finest_dt_s(model.world.dt_s) / 2;
+  o.dt_s = dt_s;
   o.start_speed_factors = {1.0};
   o.step_factors = {1.0};
   return evaluate(model, genes, o);
+}
+
+Result<EvaluationResult> resimulate_at_half_step(const CompiledModel& model, const genome::Genome& genes) {
+  return resimulate_at_step(model, genes, model.evaluation.finest_dt_s(model.world.dt_s) / 2);
 }
 
 std::string describe_binding(const CompiledModel& model, BoundSide side) {

@@ -29,6 +29,8 @@ std::optional<BoundSide> cycle_time_bound_binding(const CompiledModel& model, do
 // search step (the finest step its evaluation uses): a gait that is still
 // the same gait at a finer step is not an artefact of the integrator.
 Result<EvaluationResult> resimulate_at_half_step(const CompiledModel& model, const genome::Genome& genes);
+// The genome from the nominal start, once, at step dt_s.
+Result<EvaluationResult> resimulate_at_step(const CompiledModel& model, const genome::Genome& genes, double dt_s);
 
 // "upper bound 0.8 s" etc., for output.
 std::string describe_binding(const CompiledModel& model, BoundSide side);

@@ -80,7 +80,9 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
     if (!text.ok()) return text.errors();
     const auto model = load_model_text(text.value(), "model " + last.model_hash);
     if (!model.ok()) return model.errors();
-    const auto half = sim::resimulate_at_half_step(model.value(), best.value()->genes);
+    // Half of the campaign's step (world dt_s), at the nominal start; a
+    // morphing round's fitness already includes it (step factors 1 and 0.5).
+    const auto half = sim::resimulate_at_step(model.value(), best.value()->genes, 0.5 * model.value().world.dt_s);
     if (!half.ok()) return half.errors();
     last.good_quality = !half.value().fell && !half.value().diverged;
   }
@@ -169,6 +171,17 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
       auto widened = make_model_variant(morphed.value().model, w);
       if (!widened.ok()) return widened.errors();
       morphed.value().model = std::move(widened).value();
+    }
+    // A round counts only if its best stays up at half the step, so a
+    // morphing round searches for that: its fitness is the worst of the
+    // step and half the step (the first try's search stays cheap).
+    if (morphed.value().model.evaluation.step_factors == std::vector<double>{1.0}) {
+      ModelVariant robust;
+      robust.reason = "campaign morphing round: fitness is the worst of the step and half the step";
+      robust.step_factors = std::vector<double>{1.0, 0.5};
+      auto r = make_model_variant(morphed.value().model, robust);
+      if (!r.ok()) return r.errors();
+      morphed.value().model = std::move(r).value();
     }
     model_hash = morphed.value().model.content_hash;
     a.next.emplace();

@@ -2,15 +2,17 @@
 // What a campaign does once its open round's run is done (the method's
 // procedure, docs/campaigns.md). A round is good quality when its best does
 // not fall within the time limit, covers at least 15 m, and still stays up
-// when re-simulated at half the search step (else it is the integrator's
-// gait, not the body's).
+// when re-simulated at half the campaign's step, world dt_s (else it is the
+// integrator's gait, not the body's).
 // - phase 1: the round's best is good quality -> phase 2 starts; otherwise
 //   another independent run on the same model with the next seed, up to
 //   max_tries runs; after that the campaign ends, saying so;
 // - phase 2 (gait morphing): the next round's model is the last
 //   good-quality round's model with its start state taken from that round's
 //   best at the end of its last whole cycle (sim::morph_model), and its first
-//   genome is that best. Each round since that was not good quality steps
+//   genome is that best; its fitness is the worst of the step and half the
+//   step (a round counts only if its best stays up at half the step, so it
+//   searches for that). Each round since that was not good quality steps
 //   one whole cycle back along the same gait (an earlier, usually slower
 //   state); when no cycle is left the campaign ends, saying so. When that
 //   best's cycle time sits on a bound, the

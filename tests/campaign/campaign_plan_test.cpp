@@ -157,6 +157,9 @@ TEST(CampaignPlan, AGoodQualityBestStartsMorphingFromItsEndOfCycleState) {
   ASSERT_TRUE(morphed.ok()) << to_string(morphed.errors());
   EXPECT_EQ(morphed.value().content_hash, a.next->model_hash);
   ASSERT_TRUE(morphed.value().start_state.has_value());
+  // A morphing round searches for gaits that stay up at half the step.
+  EXPECT_EQ(morphed.value().evaluation.step_factors, (std::vector<double>{1.0, 0.5}));
+  EXPECT_EQ(morphed.value().world.dt_s, fixture().model.world.dt_s);
   // The fixture gait's cycle (0.4057 s) sits on the 0.4 s lower bound: widened by the rule.
   EXPECT_EQ(morphed.value().genome.cycle_time_min_s, fixture().model.genome.cycle_time_min_s / 1.25);
   EXPECT_EQ(morphed.value().genome.cycle_time_max_s, fixture().model.genome.cycle_time_max_s);
