@@ -113,7 +113,7 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   if (c.phase == 1 && !a.good_quality) {
     if (tries >= c.max_tries) {
       const auto& b = best.value();
-      a.outcome = "no good-quality gait (no fall, at least 15 m) in " + std::to_string(tries) + " tries; the last try's best " +
+      a.outcome = "no good-quality gait (no fall, at least 15 m) in " + std::to_string(tries) + (tries == 1 ? " try" : " tries") + "; the last try's best " +
                   (!b ? std::string("is missing")
                    : a.best_distance_m ? "went " + fmt("%.2f m", *a.best_distance_m) + " without falling"
                                        : "fell at t = " + fmt("%.3f s", b->metrics.fall_time_s.value_or(0)));
