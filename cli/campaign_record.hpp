@@ -113,6 +113,8 @@ inline Result<CampaignRecord> read_campaign_record(const std::string& dir) {
     round.phase = static_cast<int>(rphase);
     round.good_quality = gq;
     if (r.contains("best_speed_m_s") && r["best_speed_m_s"].is_number()) round.best_speed_m_s = r["best_speed_m_s"].get<double>();
+    if (r.contains("evaluations") && r["evaluations"].is_number_integer()) round.evaluations = r["evaluations"].get<long long>();
+    if (r.contains("wall_s") && r["wall_s"].is_number()) round.wall_s = r["wall_s"].get<double>();
 
     const std::string stem = dir + "/rounds/round-" + (round.round < 10 ? "0" : "") + std::to_string(round.round);
     std::string xml;

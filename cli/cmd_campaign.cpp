@@ -313,6 +313,18 @@ std::string numbers_json(const std::vector<double>& v) {
   return s + "]";
 }
 
+// A round's best: its run's best recorded genome, or (an imported round)
+// the best kept with the round.
+Result<std::optional<store::GenomeRecord>> round_best(store::StoreReader& rd, const store::CampaignRound& r) {
+  if (r.run != 0) return rd.best_genome(r.run);
+  if (r.best_genes.empty()) return std::optional<store::GenomeRecord>();
+  store::GenomeRecord g;
+  g.fitness = r.best_fitness.value_or(0);
+  g.status = "imported";
+  g.genes = r.best_genes;
+  return std::optional<store::GenomeRecord>(std::move(g));
+}
+
 int campaign_export(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db", "--campaign", "-o"}, {"--help"}});
   if (auto stop = service::check_usage(a, kUsage, {"--db", "--campaign", "-o"}, fail)) return *stop;
@@ -348,8 +360,16 @@ int campaign_export(const std::vector<std::string>& args) {
   if (!times.ok() || !clients.ok()) return fail_diagnostics(times.ok() ? clients.errors() : times.errors());
   for (std::size_t k = 0; k < rounds.value().size(); ++k) {
     const store::CampaignRound& r = rounds.value()[k];
-    auto info = rd.run_info(r.run);
-    if (!info.ok()) return fail_diagnostics(info.errors());
+    // An imported round has no run here: its seed follows the campaign's
+    // rule and its best and costs are kept with the round.
+    store::RunInfo info;
+    info.seed = c.value().seed + 7919ull * static_cast<std::uint64_t>(r.round);
+    info.optimiser_kind = c.value().optimiser_kind;
+    if (r.run != 0) {
+      auto i = rd.run_info(r.run);
+      if (!i.ok()) return fail_diagnostics(i.errors());
+      info = i.value();
+    }
     auto xml = rd.model_xml(r.model_hash);
     if (!xml.ok()) return fail_diagnostics(xml.errors());
     if (!xml.value()) return fail("round " + std::to_string(r.round) + "'s model " + r.model_hash + " is not stored");
@@ -359,19 +379,26 @@ int campaign_export(const std::vector<std::string>& args) {
     rj.integer("round", r.round);
     rj.integer("phase", r.phase);
     rj.integer("run", r.run);
-    rj.integer("seed", static_cast<long long>(info.value().seed));
-    rj.string("optimiser", info.value().optimiser_kind);
+    rj.integer("seed", static_cast<long long>(info.seed));
+    rj.string("optimiser", info.optimiser_kind);
     rj.string("model_hash", r.model_hash);
     rj.number("dt_s", model.value().world.dt_s);
     rj.boolean("explicit_start_state", model.value().start_state.has_value());
+    std::optional<double> round_wall_s = r.wall_s;
+    std::optional<std::int64_t> round_evaluations = r.evaluations;
     times.value().reset();
     times.value().bind(1, r.run);
-    if (auto row = times.value().step(); row.ok() && row.value()) {
-      const double w = static_cast<double>(times.value().column_int64(1) - times.value().column_int64(0)) / 1000.0;
-      rj.number("wall_s", w);
-      rj.integer("evaluations", times.value().column_int64(2));
-      wall_s += w;
-      evaluations += times.value().column_int64(2);
+    if (auto row = times.value().step(); r.run != 0 && row.ok() && row.value()) {
+      round_wall_s = static_cast<double>(times.value().column_int64(1) - times.value().column_int64(0)) / 1000.0;
+      round_evaluations = times.value().column_int64(2);
+    }
+    if (round_wall_s) {
+      rj.number("wall_s", *round_wall_s);
+      wall_s += *round_wall_s;
+    }
+    if (round_evaluations) {
+      rj.integer("evaluations", *round_evaluations);
+      evaluations += *round_evaluations;
     }
     clients.value().reset();
     clients.value().bind(1, r.run);
@@ -384,7 +411,7 @@ int campaign_export(const std::vector<std::string>& args) {
     service::json_optional(rj, "best_speed_m_s", r.best_speed_m_s);
     const std::string stem = dir + "/rounds/round-" + (r.round < 10 ? "0" : "") + std::to_string(r.round);
     if (!write_file(stem + ".xml", *xml.value())) return fail("cannot write " + stem + ".xml");
-    auto best = rd.best_genome(r.run);
+    auto best = round_best(rd, r);
     if (!best.ok()) return fail_diagnostics(best.errors());
     if (best.value()) {
       rj.number("best_fitness", best.value()->fitness);
@@ -416,7 +443,7 @@ int campaign_export(const std::vector<std::string>& args) {
     j.integer("top_round", r.round);
     const auto xml = rd.model_xml(r.model_hash);
     const auto model = load_model_text(*xml.value(), "model " + r.model_hash);
-    const auto best = rd.best_genome(r.run);
+    const auto best = round_best(rd, r);
     if (!model.ok() || !best.ok() || !best.value()) return fail("the top round's model or best cannot be read");
     std::map<std::string, int> provenance{{"SOURCED", 0}, {"DERIVED", 0}, {"PLACEHOLDER", 0}};
     for (const auto& p : model.value().provenance) ++provenance[p.status];

@@ -308,7 +308,9 @@ std::future<WriteResult> Store::advance_campaign(const CampaignAdvance& advance,
         Status s = exec_bound(
             db,
             "UPDATE campaign_rounds SET best_speed_m_s = ?, best_distance_m = ?, good_quality = ?, completed_ms = ?, "
-            "best_genome = ?, best_fitness = ?, best_fell = ? "
+            "best_genome = ?, best_fitness = ?, best_fell = ?, "
+            "evaluations = COALESCE((SELECT evaluations FROM runs WHERE id = campaign_rounds.run), evaluations), "
+            "wall_s = COALESCE((SELECT (updated_ms - created_ms) / 1000.0 FROM runs WHERE id = campaign_rounds.run), wall_s) "
             "WHERE campaign = ? AND round = ? AND completed_ms IS NULL "
             "AND round = (SELECT MAX(round) FROM campaign_rounds WHERE campaign = ?) "
             "AND (SELECT state FROM campaigns WHERE id = ?) = 'running'",
@@ -379,8 +381,8 @@ std::future<WriteResult> Store::import_campaign(const CampaignInfo& campaign, co
           const bool open = i + 1 == rounds.size() && c.state != CampaignState::done && c.state != CampaignState::cancelled;
           s = exec_bound(db,
                          "INSERT INTO campaign_rounds (campaign, round, phase, run, model_hash, best_genome, best_fitness, "
-                         "best_fell, best_speed_m_s, best_distance_m, good_quality, completed_ms) "
-                         "VALUES (?, ?, ?, NULL, ?, ?, ?, ?, ?, ?, ?, ?)",
+                         "best_fell, best_speed_m_s, best_distance_m, good_quality, completed_ms, evaluations, wall_s) "
+                         "VALUES (?, ?, ?, NULL, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                          [&](SqliteStatement& st) {
                            st.bind(1, id).bind(2, static_cast<std::int64_t>(r.round)).bind(3, static_cast<std::int64_t>(r.phase));
                            st.bind(4, r.model_hash);
@@ -388,9 +390,11 @@ std::future<WriteResult> Store::import_campaign(const CampaignInfo& campaign, co
                            st.bind(6, r.best_fitness);
                            if (r.best_fell) st.bind(7, static_cast<std::int64_t>(*r.best_fell ? 1 : 0)); else st.bind_null(7);
                            st.bind(8, r.best_speed_m_s).bind(9, r.best_distance_m);
-                           if (open || !r.good_quality) st.bind_null(10);
+                           // The open round keeps its outcome: it is done, only not yet followed.
+                           if (!r.good_quality) st.bind_null(10);
                            else st.bind(10, static_cast<std::int64_t>(*r.good_quality ? 1 : 0));
                            if (open) st.bind_null(11); else st.bind(11, now);
+                           st.bind(12, r.evaluations).bind(13, r.wall_s);
                          });
           if (!s.ok()) return s.errors();
         }

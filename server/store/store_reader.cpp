@@ -429,7 +429,7 @@ Result<std::vector<CampaignRound>> StoreReader::campaign_rounds(std::int64_t cam
   ReadTransaction tx(db_);
   auto st = db_.cached(
       "SELECT round, phase, run, model_hash, best_speed_m_s, best_distance_m, good_quality, best_genome, best_fitness, "
-      "best_fell FROM campaign_rounds WHERE campaign = ? ORDER BY round");
+      "best_fell, evaluations, wall_s FROM campaign_rounds WHERE campaign = ? ORDER BY round");
   if (!st.ok()) return st.errors();
   st.value()->bind(1, campaign);
   std::vector<CampaignRound> out;
@@ -453,6 +453,8 @@ Result<std::vector<CampaignRound>> StoreReader::campaign_rounds(std::int64_t cam
     }
     c.best_fitness = r.column_optional_double(8);
     if (!r.is_null(9)) c.best_fell = r.column_int64(9) != 0;
+    c.evaluations = optional_int(r, 10);
+    c.wall_s = r.column_optional_double(11);
     out.push_back(std::move(c));
   }
   st.value()->reset();

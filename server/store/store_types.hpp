@@ -167,6 +167,8 @@ struct CampaignRound {
   std::optional<double> best_speed_m_s;
   std::optional<double> best_distance_m;
   std::optional<bool> good_quality;
+  std::optional<std::int64_t> evaluations;  // what the round cost (its run's), once done
+  std::optional<double> wall_s;
 };
 
 // What follows a finished round, written in one transaction

@@ -77,6 +77,14 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
     EXPECT_TRUE(same_bits(copy_rounds.value()[1].best_genes, best.value()->genes));
     EXPECT_EQ(copy_rounds.value()[1].run, 0);  // imported rounds have no run here
   }
+  // The imported campaign exports the same record (rounds without runs keep
+  // their bests and costs).
+  const auto again = strider({"campaign", "export", "--db", path("copy.db"), "--campaign", "1", "-o", path("record2")});
+  ASSERT_EQ(again.status, 0) << again.err;
+  const std::string original = read_file(rec + "/campaign.json"), copy = read_file(path("record2") + "/campaign.json");
+  EXPECT_EQ(json_raw(copy, "evaluations", copy.rfind("\"evaluations\":")),
+            json_raw(original, "evaluations", original.rfind("\"evaluations\":")));
+  EXPECT_EQ(json_raw(copy, "best_genome"), json_raw(original, "best_genome"));
   std::string json = read_file(rec + "/campaign.json");
   const auto at = json.find("\"best_fitness\":");
   ASSERT_NE(at, std::string::npos);
