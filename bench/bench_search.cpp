@@ -256,15 +256,12 @@ int main(int argc, char** argv) {
                             ? sim::cycle_time_bound_binding(seed_model, best->cycle_time_s)
                             : std::nullopt;
       if (side && widenings < o.widen) {
-        ModelVariant w;
-        w.reason = "strider-bench-search --widen";
-        if (*side == sim::BoundSide::kLower) w.cycle_time_min_s = seed_model.genome.cycle_time_min_s / sim::kWidenFactor;
-        else w.cycle_time_max_s = seed_model.genome.cycle_time_max_s * sim::kWidenFactor;
-        auto widened = make_model_variant(seed_model, w);
+        auto widened = sim::widen_cycle_time_bound(seed_model, *side, "strider-bench-search --widen");
         if (!widened.ok()) return 1;
+        const GenomeBounds& g = widened.value().genome;
         std::printf("seed_%d_widened: %s -> %.4g s at evaluation %lld\n", seed,
                     sim::describe_binding(seed_model, *side).c_str(),
-                    *side == sim::BoundSide::kLower ? *w.cycle_time_min_s : *w.cycle_time_max_s, out.evaluations);
+                    *side == sim::BoundSide::kLower ? g.cycle_time_min_s : g.cycle_time_max_s, out.evaluations);
         seed_model = std::move(widened).value();
         const genome::GenomeLayout widened_layout(seed_model);
         std::vector<opt::GeneBound> wb;

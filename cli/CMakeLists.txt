@@ -2,7 +2,7 @@
 # registers itself). Libraries a command needs are listed here.
 file(GLOB STRIDER_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(strider main.cpp command_registry.cpp ${STRIDER_CLI_COMMANDS})
-foreach(lib strider_core strider_model strider_genome strider_sim strider_builder strider_store strider_opt)
+foreach(lib strider_core strider_model strider_genome strider_sim strider_builder strider_store strider_opt strider_campaign)
   if(TARGET ${lib})
     target_link_libraries(strider PRIVATE ${lib})
   endif()

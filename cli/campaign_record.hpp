@@ -19,6 +19,7 @@
 #include "common/model/model_loader.hpp"
 #include "common/sim/evaluation.hpp"
 #include "common/sim/gait_quality.hpp"
+#include "server/campaign/campaign_plan.hpp"
 #include "server/store/store_types.hpp"
 
 namespace strider::cli {
@@ -151,9 +152,9 @@ inline Result<CampaignRecord> read_campaign_record(const std::string& dir) {
       // least 15 m, and still up at half the campaign's step.
       bool rule = sim::good_quality(e.value());
       if (rule) {
-        const auto half = sim::resimulate_at_step(model.value(), round.best_genes, 0.5 * model.value().world.dt_s);
-        if (!half.ok()) return Result<CampaignRecord>(half.errors());
-        rule = !half.value().fell && !half.value().diverged;
+        const auto up = campaign::stays_up_at_half_step(model.value(), round.best_genes);
+        if (!up.ok()) return Result<CampaignRecord>(up.errors());
+        rule = up.value();
       }
       if (gq != rule) return error(where, "good_quality", "contradicts the re-simulated best");
     } else if (gq) {

@@ -13,6 +13,7 @@
 #include "cli/gait_check.hpp"
 #include "cli/json_writer.hpp"
 #include "cli/service_db.hpp"
+#include "server/campaign/campaign_plan.hpp"
 
 namespace strider::cli {
 namespace {
@@ -136,11 +137,10 @@ int run(const std::vector<std::string>& args) {
     auto rounds = reader.value()->campaign_rounds(c.id);
     if (!rounds.ok()) continue;
     CampaignTop t{c.id, c.name, std::nullopt, -1};
-    for (const auto& r : rounds.value())
-      if (r.good_quality.value_or(false) && r.best_speed_m_s && (!t.speed || *r.best_speed_m_s > *t.speed)) {
-        t.speed = r.best_speed_m_s;
-        t.round = r.round;
-      }
+    if (const auto top = campaign::top_round(rounds.value())) {
+      t.speed = rounds.value()[*top].best_speed_m_s;
+      t.round = rounds.value()[*top].round;
+    }
     campaigns_of[model.value().name].push_back(t);
   }
   if (wanted && entries.empty()) return fail("species '" + *wanted + "' has no evaluated genome yet", 1);

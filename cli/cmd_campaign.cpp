@@ -21,6 +21,7 @@
 #include "common/genome/genome_layout.hpp"
 #include "common/sim/evaluation.hpp"
 #include "common/model/model_loader.hpp"
+#include "server/campaign/campaign_plan.hpp"
 #include "server/opt/optimizer_factory.hpp"
 
 namespace strider::cli {
@@ -134,20 +135,12 @@ int campaign_create(const std::vector<std::string>& args) {
   return 0;
 }
 
-// The top speed of a campaign's good-quality rounds, if any.
-std::optional<double> top_speed(const std::vector<store::CampaignRound>& rounds) {
-  std::optional<double> top;
-  for (const auto& r : rounds)
-    if (r.good_quality.value_or(false) && r.best_speed_m_s) top = std::max(top.value_or(*r.best_speed_m_s), *r.best_speed_m_s);
-  return top;
-}
-
 void campaign_json(JsonWriter& j, const store::CampaignInfo& c, const std::vector<store::CampaignRound>& rounds) {
   j.integer("campaign", c.id);
   j.string("name", c.name);
   j.string("state", std::string(store::to_string(c.state)));
   j.integer("phase", c.phase);
-  service::json_optional(j, "top_speed_m_s", top_speed(rounds));
+  service::json_optional(j, "top_speed_m_s", campaign::top_speed(rounds));
   if (c.outcome) j.string("outcome", *c.outcome); else j.null("outcome");
   j.string("model_hash", c.model_hash);
   j.integer("seed", static_cast<long long>(c.seed));
@@ -176,7 +169,7 @@ int campaign_list(const std::vector<std::string>& args) {
       char line[512];
       std::snprintf(line, sizeof line, "%5lld  %-28s  %-9s  %5d  %6zu  %s\n", static_cast<long long>(c.id), c.name.c_str(),
                     std::string(store::to_string(c.state)).c_str(), c.phase, rounds.value().size(),
-                    service::fmt(top_speed(rounds.value())).c_str());
+                    service::fmt(campaign::top_speed(rounds.value())).c_str());
       out += line;
     }
     first = false;
@@ -222,7 +215,7 @@ int campaign_status(const std::vector<std::string>& args) {
               ci.phase == 1 ? "repeat until good quality" : "gait morphing");
   std::printf("settings  %s, seed %llu, max tries %d, rounds %d-%d, plateau %.3g\n", ci.optimiser_kind.c_str(),
               static_cast<unsigned long long>(ci.seed), ci.max_tries, ci.min_rounds, ci.max_rounds, ci.plateau);
-  std::printf("top speed %s m/s\n", service::fmt(top_speed(rounds.value())).c_str());
+  std::printf("top speed %s m/s\n", service::fmt(campaign::top_speed(rounds.value())).c_str());
   if (ci.outcome) std::printf("outcome   %s\n", ci.outcome->c_str());
   std::printf("round  phase    run  model         best m/s  distance m  good quality\n");
   for (const auto& r : rounds.value())
@@ -313,18 +306,6 @@ std::string numbers_json(const std::vector<double>& v) {
   return s + "]";
 }
 
-// A round's best: its run's best recorded genome, or (an imported round)
-// the best kept with the round.
-Result<std::optional<store::GenomeRecord>> round_best(store::StoreReader& rd, const store::CampaignRound& r) {
-  if (r.run != 0) return rd.best_genome(r.run);
-  if (r.best_genes.empty()) return std::optional<store::GenomeRecord>();
-  store::GenomeRecord g;
-  g.fitness = r.best_fitness.value_or(0);
-  g.status = "imported";
-  g.genes = r.best_genes;
-  return std::optional<store::GenomeRecord>(std::move(g));
-}
-
 int campaign_export(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db", "--campaign", "-o"}, {"--help"}});
   if (auto stop = service::check_usage(a, kUsage, {"--db", "--campaign", "-o"}, fail)) return *stop;
@@ -350,7 +331,7 @@ int campaign_export(const std::vector<std::string>& args) {
   j.number("plateau", c.value().plateau);
   j.string("optimiser_params", c.value().optimiser_params);
   std::string list = "[";
-  std::optional<std::size_t> top;
+  const auto run_best = [&rd](std::int64_t run) { return rd.best_genome(run); };
   long long evaluations = 0;
   double wall_s = 0;
   std::map<std::string, int> fingerprints;
@@ -363,7 +344,7 @@ int campaign_export(const std::vector<std::string>& args) {
     // An imported round has no run here: its seed follows the campaign's
     // rule and its best and costs are kept with the round.
     store::RunInfo info;
-    info.seed = c.value().seed + 7919ull * static_cast<std::uint64_t>(r.round);
+    info.seed = c.value().seed + campaign::kRoundSeedStride * static_cast<std::uint64_t>(r.round);
     info.optimiser_kind = c.value().optimiser_kind;
     if (r.run != 0) {
       auto i = rd.run_info(r.run);
@@ -411,7 +392,7 @@ int campaign_export(const std::vector<std::string>& args) {
     service::json_optional(rj, "best_speed_m_s", r.best_speed_m_s);
     const std::string stem = dir + "/rounds/round-" + (r.round < 10 ? "0" : "") + std::to_string(r.round);
     if (!write_file(stem + ".xml", *xml.value())) return fail("cannot write " + stem + ".xml");
-    auto best = round_best(rd, r);
+    auto best = campaign::round_best(r, run_best);
     if (!best.ok()) return fail_diagnostics(best.errors());
     if (best.value()) {
       rj.number("best_fitness", best.value()->fitness);
@@ -421,9 +402,6 @@ int campaign_export(const std::vector<std::string>& args) {
       const genome::GenomeLayout layout(model.value());
       if (!write_file(stem + ".genome", genome::format_genome(layout, best.value()->genes)))
         return fail("cannot write " + stem + ".genome");
-      if (r.good_quality.value_or(false) && r.best_speed_m_s &&
-          (!top || *r.best_speed_m_s > *rounds.value()[*top].best_speed_m_s))
-        top = k;
     }
     list += (list.size() > 1 ? "," : "") + rj.str();
   }
@@ -438,12 +416,12 @@ int campaign_export(const std::vector<std::string>& args) {
     fp += (fp.size() > 1 ? "," : "") + fj.str();
   }
   j.raw("client_builds", fp + "]");
-  if (top) {
+  if (const auto top = campaign::top_round(rounds.value())) {
     const store::CampaignRound& r = rounds.value()[*top];
     j.integer("top_round", r.round);
     const auto xml = rd.model_xml(r.model_hash);
     const auto model = load_model_text(*xml.value(), "model " + r.model_hash);
-    const auto best = round_best(rd, r);
+    const auto best = campaign::round_best(r, run_best);
     if (!model.ok() || !best.ok() || !best.value()) return fail("the top round's model or best cannot be read");
     std::map<std::string, int> provenance{{"SOURCED", 0}, {"DERIVED", 0}, {"PLACEHOLDER", 0}};
     for (const auto& p : model.value().provenance) ++provenance[p.status];
@@ -465,7 +443,7 @@ int campaign_export(const std::vector<std::string>& args) {
   if (!write_file(dir + "/campaign.json", j.str() + "\n")) return fail("cannot write " + dir + "/campaign.json");
   std::printf("campaign %lld exported to %s: %zu rounds, %lld evaluations, top speed %s m/s\n",
               static_cast<long long>(*id), dir.c_str(), rounds.value().size(), evaluations,
-              service::fmt(top_speed(rounds.value())).c_str());
+              service::fmt(campaign::top_speed(rounds.value())).c_str());
   return 0;
 }
 

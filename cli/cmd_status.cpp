@@ -12,6 +12,7 @@
 #include "cli/gait_check.hpp"
 #include "cli/json_writer.hpp"
 #include "cli/service_db.hpp"
+#include "server/campaign/campaign_plan.hpp"
 
 namespace strider::cli {
 namespace {
@@ -75,11 +76,8 @@ int run(const std::vector<std::string>& args) {
       service::print_errors("status", rounds.errors());
       return 1;
     }
-    std::optional<double> top;
-    for (const auto& r : rounds.value()) {
-      round_of[r.run] = {c.id, r.round};
-      if (r.good_quality.value_or(false) && r.best_speed_m_s) top = std::max(top.value_or(*r.best_speed_m_s), *r.best_speed_m_s);
-    }
+    for (const auto& r : rounds.value()) round_of[r.run] = {c.id, r.round};
+    const std::optional<double> top = campaign::top_speed(rounds.value());
     campaign_lines += "campaign " + std::to_string(c.id) + " '" + c.name + "': " + std::string(store::to_string(c.state)) +
                       ", phase " + std::to_string(c.phase) + ", " + std::to_string(rounds.value().size()) +
                       " round(s), top speed " + service::fmt(top) + " m/s" + (c.outcome ? "; " + *c.outcome : "") + "\n";

@@ -37,6 +37,31 @@ constexpr double kJointGapFraction = 1e-3;
 // into the soft contact, a state below the ground does not.
 constexpr double kContactSinkFactor = 10.0;
 
+// Puts each entry's state in the slot of its namesake in `named` (the
+// segments or the muscles); reports an unknown or repeated name. Returns
+// each slot's source line (0: no entry for it).
+template <class Named, class Entry, class State>
+std::vector<int> place_by_name(ModelDraft& d, const std::vector<Named>& named, const std::vector<Entry>& entries,
+                               std::string Entry::*name, const char* attribute, const char* kind,
+                               std::vector<State>& slots) {
+  std::vector<int> line(named.size(), 0);
+  for (const Entry& e : entries) {
+    const std::string& n = e.*name;
+    std::size_t i = 0;
+    while (i < named.size() && named[i].name != n) ++i;
+    if (i == named.size()) {
+      d.error(e.item, attribute, std::string("names no ") + kind + ": '" + n + "'");
+    } else if (line[i] != 0) {
+      d.error(e.item, attribute, std::string("second state for ") + kind + " '" + n + "' (first at line " +
+                                     std::to_string(line[i]) + ")");
+    } else {
+      line[i] = e.item.line;
+      slots[i] = e.state;
+    }
+  }
+  return line;
+}
+
 // Resolves <start_state> by names into model.start_state and the segments'
 // initial_* values; reports what is missing, unknown, non-finite or cannot run.
 void apply_explicit_start_state(ModelDraft& d) {
@@ -46,47 +71,21 @@ void apply_explicit_start_state(ModelDraft& d) {
   StartState state;
   state.phase = sd.phase;
   state.bodies.resize(m.segments.size());
-  std::vector<int> body_line(m.segments.size(), 0);
   for (const auto& b : sd.bodies) {
-    std::size_t i = 0;
-    while (i < m.segments.size() && m.segments[i].name != b.segment) ++i;
-    if (i == m.segments.size()) {
-      d.error(b.item, "segment", "names no segment: '" + b.segment + "'");
-      continue;
-    }
-    if (body_line[i] != 0) {
-      d.error(b.item, "segment", "second state for segment '" + b.segment + "' (first at line " +
-                                     std::to_string(body_line[i]) + ")");
-      continue;
-    }
-    body_line[i] = b.item.line;
     const BodyStart& s = b.state;
     if (!(s.com_m.allFinite() && std::isfinite(s.angle_rad) && s.velocity_m_s.allFinite() &&
           std::isfinite(s.angular_velocity_rad_s)))
       d.error(b.item, "", "is not finite");
-    state.bodies[i] = s;
   }
+  const std::vector<int> body_line =
+      place_by_name(d, m.segments, sd.bodies, &StartStateDraft::Body::segment, "segment", "segment", state.bodies);
   for (std::size_t i = 0; i < m.segments.size(); ++i)
     if (body_line[i] == 0)
       d.error_at(sd.line, "start_state", "", "has no body for segment '" + m.segments[i].name + "'");
   if (!sd.muscles.empty()) {
     state.muscles.resize(m.muscles.size());
-    std::vector<int> muscle_line(m.muscles.size(), 0);
-    for (const auto& mu : sd.muscles) {
-      std::size_t i = 0;
-      while (i < m.muscles.size() && m.muscles[i].name != mu.muscle) ++i;
-      if (i == m.muscles.size()) {
-        d.error(mu.item, "name", "names no muscle: '" + mu.muscle + "'");
-        continue;
-      }
-      if (muscle_line[i] != 0) {
-        d.error(mu.item, "name", "second state for muscle '" + mu.muscle + "' (first at line " +
-                                     std::to_string(muscle_line[i]) + ")");
-        continue;
-      }
-      muscle_line[i] = mu.item.line;
-      state.muscles[i] = mu.state;
-    }
+    const std::vector<int> muscle_line =
+        place_by_name(d, m.muscles, sd.muscles, &StartStateDraft::Muscle::muscle, "name", "muscle", state.muscles);
     for (std::size_t i = 0; i < m.muscles.size(); ++i)
       if (muscle_line[i] == 0)
         d.error_at(sd.line, "start_state", "",

@@ -13,38 +13,40 @@ Result<MorphedModel> morph_model(const CompiledModel& model, const genome::Genom
   auto fail = [&](const std::string& why) {
     return Result<MorphedModel>::failure(Diagnostic{genome_label, 0, "", "", "cannot morph model " + model.name + ": " + why});
   };
-  // One run at the model's own step and start speed: the state must be the
-  // gait's, not a robustness probe's.
-  EvaluationOptions options;
-  options.start_speed_factors = {1.0};
-  options.step_factors = {1.0};
-  const auto first = evaluate(model, genes, options, genome_label);
-  if (!first.ok()) return Result<MorphedModel>(first.errors());
-  const EvaluationResult& run = first.value();
-  if (run.diverged) return fail("the gait diverges (" + run.diverged_reason + ")");
-  if (run.fell) return fail("the gait falls at t = " + std::to_string(run.fall_time_s) + " s (" + run.fall_reason + ")");
+  const genome::GenomeLayout layout(model);
+  if (Diagnostics d = layout.check(genes, genome_label); !d.empty()) return d;
+  const double cycle_s = genes[genome::GenomeLayout::cycle_time_gene()];
   const double phase0 = model.start_state ? model.start_state->phase : 0.0;
   // The last cycle boundary within the time limit, at a step of the run.
   const double dt = model.world.dt_s;
   const auto total_steps = std::llround(model.world.time_limit_s / dt);
-  auto k = static_cast<std::size_t>(std::floor(model.world.time_limit_s / run.cycle_time_s + phase0));
-  while (k > 0 && std::llround((static_cast<double>(k) - phase0) * run.cycle_time_s / dt) > total_steps) --k;
+  auto k = static_cast<std::size_t>(std::floor(model.world.time_limit_s / cycle_s + phase0));
+  while (k > 0 && std::llround((static_cast<double>(k) - phase0) * cycle_s / dt) > total_steps) --k;
   if (k <= cycles_back) return fail("the run has " + std::to_string(k) + " whole cycles, not " + std::to_string(cycles_back + 1));
   k -= cycles_back;
-  if (std::llround((static_cast<double>(k) - phase0) * run.cycle_time_s / dt) < 1)
+  if (std::llround((static_cast<double>(k) - phase0) * cycle_s / dt) < 1)
     return fail("the run ends before its first whole cycle");
 
+  // One run at the model's own step and start speed (the state must be the
+  // gait's, not a robustness probe's), to the time limit: the gait must
+  // stay up over all of it.
+  EvaluationOptions options;
+  options.start_speed_factors = {1.0};
+  options.step_factors = {1.0};
   options.capture_at_cycle = k;
   const auto captured = evaluate(model, genes, options, genome_label);
   if (!captured.ok()) return Result<MorphedModel>(captured.errors());
-  if (!captured.value().captured) return fail("no state at the end of cycle " + std::to_string(k));
-  StartState state = *captured.value().captured;
+  const EvaluationResult& run = captured.value();
+  if (run.diverged) return fail("the gait diverges (" + run.diverged_reason + ")");
+  if (run.fell) return fail("the gait falls at t = " + std::to_string(run.fall_time_s) + " s (" + run.fall_reason + ")");
+  if (!run.captured) return fail("no state at the end of cycle " + std::to_string(k));
+  StartState state = *run.captured;
   const double x0 = state.bodies[model.trunk.value].com_m.x();
   for (BodyStart& b : state.bodies) b.com_m.x() -= x0;
 
   char note[256];
   std::snprintf(note, sizeof note, "the state at the end of whole cycle %zu (t = %.6g s, cycle time %.6g s) of genome %s",
-                k, captured.value().captured_time_s, run.cycle_time_s, genome_label.c_str());
+                k, run.captured_time_s, run.cycle_time_s, genome_label.c_str());
   ModelVariant v;
   v.reason = "gait morphing";
   v.start_state = std::move(state);
@@ -54,7 +56,7 @@ Result<MorphedModel> morph_model(const CompiledModel& model, const genome::Genom
   MorphedModel out;
   out.model = std::move(morphed).value();
   out.cycle = k;
-  out.time_s = captured.value().captured_time_s;
+  out.time_s = run.captured_time_s;
   out.distance_m = run.distance_m;
   return out;
 }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/model/model_variant.hpp"
+
 namespace strider::sim {
 
 bool good_quality(const EvaluationResult& r) {
@@ -26,6 +28,14 @@ Result<EvaluationResult> resimulate_at_step(const CompiledModel& model, const ge
 
 Result<EvaluationResult> resimulate_at_half_step(const CompiledModel& model, const genome::Genome& genes) {
   return resimulate_at_step(model, genes, model.evaluation.finest_dt_s(model.world.dt_s) / 2);
+}
+
+Result<CompiledModel> widen_cycle_time_bound(const CompiledModel& model, BoundSide side, const std::string& reason) {
+  ModelVariant w;
+  w.reason = reason;
+  if (side == BoundSide::kLower) w.cycle_time_min_s = model.genome.cycle_time_min_s / kWidenFactor;
+  else w.cycle_time_max_s = model.genome.cycle_time_max_s * kWidenFactor;
+  return make_model_variant(model, w);
 }
 
 std::string describe_binding(const CompiledModel& model, BoundSide side) {

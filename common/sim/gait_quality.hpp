@@ -24,6 +24,9 @@ inline constexpr double kWidenFactor = 1.25;
 
 enum class BoundSide { kLower, kUpper };
 std::optional<BoundSide> cycle_time_bound_binding(const CompiledModel& model, double cycle_time_s);
+// The model with that bound moved out by the rule (lower / kWidenFactor,
+// upper x kWidenFactor), recorded as a provenance item giving `reason`.
+Result<CompiledModel> widen_cycle_time_bound(const CompiledModel& model, BoundSide side, const std::string& reason);
 
 // The genome re-simulated from the nominal start at half the model's
 // search step (the finest step its evaluation uses): a gait that is still

@@ -23,33 +23,42 @@ Diagnostic error(const store::CampaignInfo& c, std::string message) {
   return Diagnostic{"campaign " + std::to_string(c.id), 0, "", "", std::move(message)};
 }
 
-// The best top speed of the good-quality rounds among the first n.
-std::optional<double> top_speed(const std::vector<store::CampaignRound>& rounds, std::size_t n) {
-  std::optional<double> top;
+}  // namespace
+
+std::optional<std::size_t> top_round(const std::vector<store::CampaignRound>& rounds, std::size_t n) {
+  std::optional<std::size_t> top;
   for (std::size_t i = 0; i < n && i < rounds.size(); ++i)
-    if (rounds[i].good_quality.value_or(false) && rounds[i].best_speed_m_s)
-      top = std::max(top.value_or(*rounds[i].best_speed_m_s), *rounds[i].best_speed_m_s);
+    if (rounds[i].good_quality.value_or(false) && rounds[i].best_speed_m_s &&
+        (!top || *rounds[i].best_speed_m_s > *rounds[*top].best_speed_m_s))
+      top = i;
   return top;
 }
 
-// A round's best: as stored with the round (closed or imported rounds), or
-// its run's best recorded genome.
-Result<std::optional<store::GenomeRecord>> round_best(const store::CampaignRound& r, const PlanInputs& inputs) {
-  if (!r.best_genes.empty() || r.run == 0) {
-    if (r.best_genes.empty()) return std::optional<store::GenomeRecord>();
-    store::GenomeRecord g;
-    g.run = r.run;
-    g.fitness = r.best_fitness.value_or(0);
-    g.genes = r.best_genes;
-    g.metrics.fell = r.best_fell;
-    g.metrics.speed_m_s = r.best_speed_m_s;
-    g.metrics.distance_m = r.best_distance_m;
-    return std::optional<store::GenomeRecord>(std::move(g));
-  }
-  return inputs.best_genome(r.run);
+std::optional<double> top_speed(const std::vector<store::CampaignRound>& rounds, std::size_t n) {
+  const auto top = top_round(rounds, n);
+  return top ? rounds[*top].best_speed_m_s : std::nullopt;
 }
 
-}  // namespace
+Result<std::optional<store::GenomeRecord>> round_best(
+    const store::CampaignRound& r,
+    const std::function<Result<std::optional<store::GenomeRecord>>(std::int64_t run)>& run_best) {
+  if (r.run != 0) return run_best(r.run);
+  if (r.best_genes.empty()) return std::optional<store::GenomeRecord>();
+  store::GenomeRecord g;
+  g.fitness = r.best_fitness.value_or(0);
+  g.status = "imported";
+  g.genes = r.best_genes;
+  g.metrics.fell = r.best_fell;
+  g.metrics.speed_m_s = r.best_speed_m_s;
+  g.metrics.distance_m = r.best_distance_m;
+  return std::optional<store::GenomeRecord>(std::move(g));
+}
+
+Result<bool> stays_up_at_half_step(const CompiledModel& model, const std::vector<double>& genes) {
+  const auto half = sim::resimulate_at_step(model, genes, 0.5 * model.world.dt_s);
+  if (!half.ok()) return half.errors();
+  return !half.value().fell && !half.value().diverged;
+}
 
 std::optional<double> distance_m(const store::GenomeRecord& best) {
   if (best.metrics.distance_m) return best.metrics.distance_m;
@@ -70,7 +79,7 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   if (in_rounds.empty()) return Result<Plan>::failure(error(c, "has no rounds"));
   std::vector<store::CampaignRound> rounds = in_rounds;
   store::CampaignRound& last = rounds.back();
-  const auto best = round_best(last, inputs);
+  const auto best = round_best(last, inputs.best_genome);
   if (!best.ok()) return best.errors();
   last.good_quality = good_quality(best.value());
   if (*last.good_quality) {
@@ -80,11 +89,10 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
     if (!text.ok()) return text.errors();
     const auto model = load_model_text(text.value(), "model " + last.model_hash);
     if (!model.ok()) return model.errors();
-    // Half of the campaign's step (world dt_s), at the nominal start; a
-    // morphing round's fitness already includes it (step factors 1 and 0.5).
-    const auto half = sim::resimulate_at_step(model.value(), best.value()->genes, 0.5 * model.value().world.dt_s);
-    if (!half.ok()) return half.errors();
-    last.good_quality = !half.value().fell && !half.value().diverged;
+    // A morphing round's fitness already includes it (step factors 1 and 0.5).
+    const auto up = stays_up_at_half_step(model.value(), best.value()->genes);
+    if (!up.ok()) return up.errors();
+    last.good_quality = up.value();
   }
   if (best.value()) {
     last.best_speed_m_s = best.value()->metrics.speed_m_s;
@@ -136,7 +144,7 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
     }
     // Morph from the latest good-quality round (this one, unless it fell).
     auto source = std::find_if(rounds.rbegin(), rounds.rend(), [](const auto& r) { return r.good_quality.value_or(false); });
-    const auto source_best = source->round == last.round ? best : round_best(*source, inputs);
+    const auto source_best = source->round == last.round ? best : round_best(*source, inputs.best_genome);
     if (!source_best.ok()) return source_best.errors();
     if (!source_best.value()) return Result<Plan>::failure(error(c, "round " + std::to_string(source->round) + " has no best"));
     const auto text = inputs.model_text(source->model_hash);
@@ -162,13 +170,10 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
     // may limit it, so the next round's bound moves out by the widening rule.
     const double cycle_s = source_best.value()->genes.front();
     if (const auto side = sim::cycle_time_bound_binding(morphed.value().model, cycle_s)) {
-      ModelVariant w;
-      w.reason = "campaign round " + std::to_string(last.round + 1) + ": " +
-                 sim::describe_binding(morphed.value().model, *side) + " was binding";
-      const GenomeBounds& g = morphed.value().model.genome;
-      if (*side == sim::BoundSide::kLower) w.cycle_time_min_s = g.cycle_time_min_s / sim::kWidenFactor;
-      else w.cycle_time_max_s = g.cycle_time_max_s * sim::kWidenFactor;
-      auto widened = make_model_variant(morphed.value().model, w);
+      auto widened = sim::widen_cycle_time_bound(
+          morphed.value().model, *side,
+          "campaign round " + std::to_string(last.round + 1) + ": " +
+              sim::describe_binding(morphed.value().model, *side) + " was binding");
       if (!widened.ok()) return widened.errors();
       morphed.value().model = std::move(widened).value();
     }

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "common/core/result.hpp"
+#include "common/model/model.hpp"
 #include "server/opt/optimizer.hpp"
 #include "server/store/store_types.hpp"
 
@@ -53,6 +54,24 @@ struct PlanInputs {
 // (clients report fitness; unpenalised, it is the distance). Nothing for a
 // fallen best without a recorded distance.
 std::optional<double> distance_m(const store::GenomeRecord& best);
+// The fastest good-quality round among the first n rounds (all by
+// default), as an index into rounds; the first of equals. Its speed is the
+// campaign's top speed.
+std::optional<std::size_t> top_round(const std::vector<store::CampaignRound>& rounds,
+                                     std::size_t n = static_cast<std::size_t>(-1));
+std::optional<double> top_speed(const std::vector<store::CampaignRound>& rounds,
+                                std::size_t n = static_cast<std::size_t>(-1));
+
+// A round's best: its run's best recorded genome (run_best), or, for an
+// imported round (no run here), the best kept with the round.
+Result<std::optional<store::GenomeRecord>> round_best(
+    const store::CampaignRound& round,
+    const std::function<Result<std::optional<store::GenomeRecord>>(std::int64_t run)>& run_best);
+
+// The campaign's step check: the genome, from the nominal start, still stays
+// up (no fall, no divergence) at half the model's step, world dt_s.
+Result<bool> stays_up_at_half_step(const CompiledModel& model, const std::vector<double>& genes);
+
 // Whether a run's best, as reported, is good quality (no fall, >= 15 m);
 // plan_next adds the half-step check.
 bool good_quality(const std::optional<store::GenomeRecord>& best);
