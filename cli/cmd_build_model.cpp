@@ -16,15 +16,26 @@
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: strider build-model SPECIES.xml -o MODEL.xml [options]\n"
-    "  -o PATH                      output model file (required)\n"
-    "  --extensor-mass-percent X    extensor mass per joint, % body mass (all joints)\n"
-    "  --vmax X                     maximum contraction velocity, fibre lengths/s\n"
-    "  --stress-pa X                maximum isometric stress, Pa\n"
-    "  --flexor-share X             flexor mass / extensor mass\n"
-    "  --summary                    also print a models/README.md table row to stdout\n"
-    "Overrides replace the input's value and are listed as PLACEHOLDER provenance.\n";
+std::string usage() {
+  std::string u =
+      "usage: strider build-model SPECIES.xml -o MODEL.xml [options]\n"
+      "  -o PATH                      output model file (required)\n";
+  for (const auto& o : strider::builder::override_names()) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  --%-26s %s\n", (std::string(o.name) + " X").c_str(), o.help);
+    u += line;
+  }
+  return u +
+         "  --summary                    also print a models/README.md table row to stdout\n"
+         "Overrides replace the input's value and are listed as PLACEHOLDER provenance.\n";
+}
+
+// The override named by flag `a` ("--vmax"), or nothing.
+const strider::builder::OverrideName* override_flag(const std::string& a) {
+  for (const auto& o : strider::builder::override_names())
+    if (a == std::string("--") + o.name) return &o;
+  return nullptr;
+}
 
 std::optional<double> parse_number(const std::string& s) {
   errno = 0;
@@ -55,18 +66,17 @@ int run(const std::vector<std::string>& args) {
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
+      std::fputs(usage().c_str(), stdout);
       return 0;
     }
     if (a == "--summary") {
       summary = true;
       continue;
     }
-    const bool takes_value = a == "-o" || a == "--extensor-mass-percent" || a == "--vmax" ||
-                             a == "--stress-pa" || a == "--flexor-share";
-    if (takes_value) {
+    const strider::builder::OverrideName* override_name = override_flag(a);
+    if (a == "-o" || override_name) {
       if (i + 1 >= args.size()) {
-        std::fprintf(stderr, "strider build-model: %s needs a value\n%s", a.c_str(), kUsage);
+        std::fprintf(stderr, "strider build-model: %s needs a value\n%s", a.c_str(), usage().c_str());
         return 2;
       }
       const std::string v = args[++i];
@@ -80,24 +90,21 @@ int run(const std::vector<std::string>& args) {
         std::fprintf(stderr, "strider build-model: %s: '%s' is not a positive number\n", a.c_str(), v.c_str());
         return 2;
       }
-      if (a == "--extensor-mass-percent") overrides.extensor_mass_percent = number;
-      else if (a == "--vmax") overrides.vmax_fibre_lengths_per_s = number;
-      else if (a == "--stress-pa") overrides.stress_pa = number;
-      else overrides.flexor_share = number;
+      overrides.*(override_name->slot) = number;
       continue;
     }
     if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "strider build-model: unknown option '%s'\n%s", a.c_str(), kUsage);
+      std::fprintf(stderr, "strider build-model: unknown option '%s'\n%s", a.c_str(), usage().c_str());
       return 2;
     }
     if (!input_path.empty()) {
-      std::fprintf(stderr, "strider build-model: more than one input file\n%s", kUsage);
+      std::fprintf(stderr, "strider build-model: more than one input file\n%s", usage().c_str());
       return 2;
     }
     input_path = a;
   }
   if (input_path.empty() || output_path.empty()) {
-    std::fprintf(stderr, "strider build-model: need an input file and -o OUTPUT\n%s", kUsage);
+    std::fprintf(stderr, "strider build-model: need an input file and -o OUTPUT\n%s", usage().c_str());
     return 2;
   }
   // The command as recorded in the model: input first, then options in the

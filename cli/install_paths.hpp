@@ -1,7 +1,8 @@
 #pragma once
 // Where the strider executable finds what it ships with: its own directory,
-// and a species' bundled model (models/NAME.xml) from a build tree or an
-// installed share/strider/models.
+// and a species' bundled model (models/NAME.xml) or builder input
+// (models/species/NAME.xml) from a build tree or an installed
+// share/strider/models.
 #include <unistd.h>
 
 #include <optional>
@@ -24,9 +25,11 @@ inline std::string executable_dir() {
   return dirname_of(std::string(buf, static_cast<std::size_t>(n)));
 }
 
-// The places a species' model is looked for, in order.
-inline std::vector<std::string> model_candidates(const std::string& exe_dir, const std::string& species) {
-  const std::string file = service::lower(species) + ".xml";
+// The places a species' model (or, with subdir "species/", its builder
+// input models/species/NAME.xml) is looked for, in order.
+inline std::vector<std::string> model_candidates(const std::string& exe_dir, const std::string& species,
+                                                 const std::string& subdir = "") {
+  const std::string file = subdir + service::lower(species) + ".xml";
   std::vector<std::string> c;
 #ifdef STRIDER_MODELS_DIR
   c.push_back(std::string(STRIDER_MODELS_DIR) + "/" + file);

@@ -1,18 +1,25 @@
 #!/usr/bin/env bash
-# A campaign on this machine for a bounded time: a server and one client per
-# core on a local database, the campaign's progress every minute, and at the
-# end (time up, campaign ended, or Ctrl-C) its record exported to
-# results/NAME/ so it can be committed and continued later.
+# Campaigns on this machine for a bounded time: a server and one client per
+# core on a local database, progress every minute, and at the end (time up,
+# every campaign ended, or Ctrl-C) each record exported to results/NAME/ so
+# it can be committed and continued later.
 #
 #   bash scripts/run-campaign.sh homo 60                 # new campaign, 60 minutes
 #   bash scripts/run-campaign.sh homo 60 results/homo    # continue an exported record
+#   bash scripts/run-campaign.sh --sweep tyrannosaurus 600
+#       # the method's sensitivity set (extensor mass 2.5 and 7.5 % per joint,
+#       # Vmax 4 and 12 fibre lengths/s), one campaign per variant, each
+#       # continued from results/tyrannosaurus-VARIANT/ when that exists
 #
 # New campaigns use the settings in docs/campaigns.md (GA population 100,
 # 150 generations a round, 1 ms step, fall penalty 1, seed 1); CAMPAIGN_ARGS,
 # when set, replaces them with its own flags of `strider campaign create`.
 set -euo pipefail
-species=${1:?usage: run-campaign.sh SPECIES MINUTES [RECORD_DIR]}
-minutes=${2:?usage: run-campaign.sh SPECIES MINUTES [RECORD_DIR]}
+usage="usage: run-campaign.sh [--sweep] SPECIES MINUTES [RECORD_DIR]"
+sweep=0
+if [ "${1:-}" = "--sweep" ]; then sweep=1; shift; fi
+species=${1:?$usage}
+minutes=${2:?$usage}
 record=${3:-}
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -20,16 +27,31 @@ bash scripts/install-deps.sh
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DSTRIDER_WERROR=ON >/dev/null
 cmake --build build/release --target strider strider-server strider-client -j"$(nproc)"
 bin=build/release
+strider=$bin/cli/strider
 work=$(mktemp -d /tmp/strider-campaign-XXXXXX)
 db=$work/campaign.db
-if [ -n "$record" ]; then
-  id=$($bin/cli/strider campaign import "$record" --db "$db")
+# shellcheck disable=SC2206  # the flags are words
+create_args=(${CAMPAIGN_ARGS:---population 100 --generations 150 --dt 0.001 --fall-penalty 1 --seed 1})
+ids=()   # campaign ids in $db
+outs=()  # the record folder of each
+if [ "$sweep" = 1 ]; then
+  for variant in extensor-mass-percent=2.5 extensor-mass-percent=7.5 vmax=4 vmax=12; do
+    name=$species-${variant/=/-}
+    if [ -d "results/$name" ]; then
+      ids+=("$($strider campaign import "results/$name" --db "$db")")
+    else
+      ids+=("$($strider sweep --db "$db" --species "$species" --vary "$variant" --models-dir "$work" "${create_args[@]}")")
+    fi
+    outs+=("results/$name")
+  done
 else
-  # shellcheck disable=SC2086  # the flags are words
-  id=$($bin/cli/strider campaign create --db "$db" --species "$species" \
-       ${CAMPAIGN_ARGS:---population 100 --generations 150 --dt 0.001 --fall-penalty 1 --seed 1})
+  if [ -n "$record" ]; then
+    ids+=("$($strider campaign import "$record" --db "$db")")
+  else
+    ids+=("$($strider campaign create --db "$db" --species "$species" "${create_args[@]}")")
+  fi
+  outs+=("results/$species")
 fi
-out=results/$species
 port=$((47000 + RANDOM % 2000))
 $bin/server/strider-server --db "$db" --listen 127.0.0.1:$port >"$work/server.log" 2>&1 &
 pids=($!)
@@ -41,22 +63,28 @@ done
 finish() {
   kill "${pids[@]}" 2>/dev/null || true
   wait 2>/dev/null || true
-  # Replace the record only once the new one is complete.
-  $bin/cli/strider campaign export --db "$db" --campaign "$id" -o "$work/record"
-  rm -rf "$out"
-  mkdir -p "$(dirname "$out")"
-  cp -r "$work/record" "$out"
-  $bin/cli/strider campaign status --db "$db" --campaign "$id"
+  for k in "${!ids[@]}"; do
+    # Replace a record only once the new one is complete.
+    $strider campaign export --db "$db" --campaign "${ids[$k]}" -o "$work/record-$k"
+    rm -rf "${outs[$k]}"
+    mkdir -p "$(dirname "${outs[$k]}")"
+    cp -r "$work/record-$k" "${outs[$k]}"
+    $strider campaign status --db "$db" --campaign "${ids[$k]}"
+  done
   echo "database and logs: $work"
 }
 trap finish EXIT
+any_running() {
+  for id in "${ids[@]}"; do
+    $strider campaign status --db "$db" --campaign "$id" --json | grep -q '"state":"running"' && return 0
+  done
+  return 1
+}
 end=$((SECONDS + minutes * 60))
-while [ $SECONDS -lt $end ]; do
-  state=$($bin/cli/strider campaign status --db "$db" --campaign "$id" --json | grep -o '"state":"[a-z]*"' | head -1)
-  $bin/cli/strider campaign list --db "$db" | tail -n +2
-  [ "$state" = '"state":"running"' ] || break
+while [ $SECONDS -lt $end ] && any_running; do
+  $strider campaign list --db "$db" | tail -n +2
   for _ in $(seq 12); do
     sleep 5
-    $bin/cli/strider campaign status --db "$db" --campaign "$id" --json | grep -q '"state":"running"' || break 2
+    any_running || break 2
   done
 done

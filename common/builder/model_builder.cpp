@@ -140,6 +140,16 @@ struct MuscleSpec {
 
 }  // namespace
 
+const std::vector<OverrideName>& override_names() {
+  static const std::vector<OverrideName> names = {
+      {"extensor-mass-percent", &BuildOverrides::extensor_mass_percent, "extensor mass per joint, % body mass (all joints)"},
+      {"vmax", &BuildOverrides::vmax_fibre_lengths_per_s, "maximum contraction velocity, fibre lengths/s"},
+      {"stress-pa", &BuildOverrides::stress_pa, "maximum isometric stress, Pa"},
+      {"flexor-share", &BuildOverrides::flexor_share, "flexor mass / extensor mass"},
+  };
+  return names;
+}
+
 const std::vector<std::string>& known_value_names() {
   static const std::vector<std::string> names = make_known_names();
   return names;

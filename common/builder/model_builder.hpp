@@ -6,6 +6,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/builder/species_input.hpp"
 #include "common/core/result.hpp"
@@ -22,6 +23,15 @@ struct BuildOverrides {
   std::optional<double> stress_pa;
   std::optional<double> flexor_share;           // flexor mass / extensor mass
 };
+
+// The overrides by their command-line names (`strider build-model --vmax X`,
+// `strider sweep --vary vmax=X`), so both commands accept the same set.
+struct OverrideName {
+  const char* name;  // without the leading "--"
+  std::optional<double> BuildOverrides::*slot;
+  const char* help;
+};
+const std::vector<OverrideName>& override_names();
 
 struct BuildOptions {
   // How the file was made, written to the header comment and to
