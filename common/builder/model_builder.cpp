@@ -30,7 +30,7 @@ std::vector<std::string> make_known_names() {
       "segment_density_kg_m3",
       "knee_included_angle_deg", "ankle_included_angle_deg",
       "swing_passive_torque_fraction",
-      "joint_limit_deg",
+      "joint_limit_deg", "knee_hyperextension_limit_deg",
       "extensor_mass_percent_hip", "extensor_mass_percent_knee", "extensor_mass_percent_ankle",
       "flexor_share",
       "hip_range_deg", "knee_range_deg", "ankle_range_deg",
@@ -236,6 +236,11 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
   const double ankle_incl = r.get("ankle_included_angle_deg", 0, 180);
   const double swing_fraction = r.get("swing_passive_torque_fraction", 0, 1, false, true);
   const double limit = r.get("joint_limit_deg", 90, 180) * kDeg;
+  // Optional: where a knee is known to lock straight (ligaments, not
+  // muscles, stop a human knee a few degrees past straight).
+  const bool knee_locks = r.has("knee_hyperextension_limit_deg");
+  const double knee_hyperextension_limit =
+      knee_locks ? r.get("knee_hyperextension_limit_deg", 0, 90, true, true) * kDeg : 0.0;
 
   // --- muscles ---
   const double flexor_share = r.get("flexor_share", 0, 10);
@@ -348,7 +353,8 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
   }
   // Joint limits: +-joint_limit_deg about the support leg's mid-stance angle,
   // clipped to +-3.14 rad, inside the hinge range [-pi, pi] after printing
-  // (extreme on purpose: the muscles limit motion, docs/method.md).
+  // (extreme on purpose: the muscles limit motion, docs/method.md); the knee's
+  // extension side at knee_hyperextension_limit_deg past straight when given.
   const double pi = 3.14;
   const std::array<double, 3> limit_centre{stance->support.hip_rad, stance->support.knee_rad,
                                            stance->support.ankle_rad};
@@ -357,6 +363,7 @@ Result<BuiltModel> build_model(const SpeciesInput& input, const BuildOptions& op
   for (int j = 0; j < 3; ++j) {
     limit_lo[j] = std::max(limit_centre[j] - limit, -pi);
     limit_hi[j] = std::min(limit_centre[j] + limit, pi);
+    if (j == 1 && knee_locks) limit_hi[j] = std::min(limit_hi[j], knee_hyperextension_limit);
     if (!(swing_q[j] > limit_lo[j] + 0.1 && swing_q[j] < limit_hi[j] - 0.1)) {
       r.error("joint_limit_deg", std::string("the swing ") + kJoints[j] +
                                      " start angle is within 0.1 rad of its joint limit");

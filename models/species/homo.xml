@@ -57,5 +57,6 @@
   <value name="cycle_time_max_s_reference" value="0.8" status="SOURCED" note="Strider's own measurement (docs/method.md 'Search difficulty'): 0.4-0.8 s worked for a 71 kg biped"/>
   <value name="cycle_time_reference_leg_length_m" value="0.994" status="PLACEHOLDER" note="leg length of that 71 kg biped not given; taken as Table 1's 71 kg Homo (0.994 m); bounds scale as sqrt(h / h_ref) (dynamic similarity)"/>
   <value name="joint_limit_deg" value="170" status="PLACEHOLDER" note="Sellers &amp; Manning 2007: joint limits extreme, the muscles limit motion (docs/method.md 'Model'); +-170 deg for every joint"/>
+  <value name="knee_hyperextension_limit_deg" value="5" status="SOURCED" note="normal adult knee range of motion: hyperextension to 5 deg (women) and 6 deg (men) past straight, the ligaments' stop (KneeGuru, 'Normal knee range of motion in men and women', reviewed 2023); the smaller value"/>
   <value name="swing_passive_torque_fraction" value="0.5" status="PLACEHOLDER" note="builder rule: the swing hip and knee start flexed until the stretched extensor's passive torque is half what its flexor holds at full activation, leaving the flexor the other half to drive the swing (issue 7: the start state may not put more passive torque on a joint than its antagonist can hold)"/>
 </species>

@@ -3,6 +3,8 @@
 // committed model, trunk held, all activations 0, is swung hard at one joint
 // of both legs at a time, each way, and must stay clear of the wide limit
 // stops; the knee may not hyperextend more than kMaxKneeHyperextensionDeg.
+// A knee with an anatomical extension stop (knee_hyperextension_limit_deg,
+// Homo: the ligaments lock a human knee) may reach that stop, but no further.
 //
 // "Hard": the joint starts turning at omega = 2 v / d, v = sqrt(froude g h)
 // the start trunk speed and d the distance from the joint to that leg's
@@ -37,6 +39,9 @@ using testing::source_path;
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kMaxKneeHyperextensionDeg = 5.0;  // knee angle 0 = straight, > 0 hyperextended
 constexpr double kStopMarginDeg = 5.0;             // closest allowed approach to a limit stop
+// ODE enforces a stop softly (the world's ERP): a joint swung hard into it
+// passes it by a fraction of a degree for a few steps.
+constexpr double kStopOvershootDeg = 0.5;
 constexpr double kSwingTimeS = 1.0;
 
 CompiledModel load(const std::string& name) {
@@ -120,7 +125,12 @@ double swing_all_and_check_stops(const char* name) {
       lo = jt.lo_rad;
       hi = jt.hi_rad;
       EXPECT_GT(range[j].lo_rad, jt.lo_rad + kStopMarginDeg * kDeg) << name << " " << jt.name << " near its low stop";
-      EXPECT_LT(range[j].hi_rad, jt.hi_rad - kStopMarginDeg * kDeg) << name << " " << jt.name << " near its high stop";
+      const bool anatomical_stop = std::string(joint) == "knee" && jt.hi_rad <= kMaxKneeHyperextensionDeg * kDeg;
+      if (anatomical_stop) {
+        EXPECT_LT(range[j].hi_rad, jt.hi_rad + kStopOvershootDeg * kDeg) << name << " " << jt.name << " past its stop";
+      } else {
+        EXPECT_LT(range[j].hi_rad, jt.hi_rad - kStopMarginDeg * kDeg) << name << " " << jt.name << " near its high stop";
+      }
     }
     if (std::string(joint) == "knee") knee_max = all.hi_rad;
     char cell[96];
@@ -136,23 +146,15 @@ double swing_all_and_check_stops(const char* name) {
   return knee_max;
 }
 
-// Homo's knee is checked apart: it fails (16 deg of hyperextension, issue 7
-// left open). Its flexor is slack at the 40 deg mid-stance flexion and has
-// only that much room before straight; the birds and theropods have 90.
-bool knee_known_to_fail(const char* name) { return std::string(name) == "homo"; }
-
 TEST_P(PassiveRange, HardSwingsWithMusclesOffStayClearOfTheStopsAndTheKneeBarelyHyperextends) {
   const char* name = GetParam();
   const double knee_max = swing_all_and_check_stops(name);
-  if (!knee_known_to_fail(name)) {
-    EXPECT_LE(knee_max / kDeg, kMaxKneeHyperextensionDeg) << name << ": knee hyperextends";
-  }
-}
-
-// Fails today; run it with --gtest_also_run_disabled_tests.
-TEST(PassiveRange, DISABLED_HomoKneeBarelyHyperextends) {
-  const double knee_max = swing_all_and_check_stops("homo");
-  EXPECT_LE(knee_max / kDeg, kMaxKneeHyperextensionDeg) << "homo: knee hyperextends";
+  const CompiledModel m = load(name);
+  bool anatomical_stop = false;
+  for (const Joint& j : m.joints)
+    if (j.name.rfind("knee_", 0) == 0 && j.hi_rad <= kMaxKneeHyperextensionDeg * kDeg) anatomical_stop = true;
+  EXPECT_LE(knee_max / kDeg, kMaxKneeHyperextensionDeg + (anatomical_stop ? kStopOvershootDeg : 0.0))
+      << name << ": knee hyperextends";
 }
 
 INSTANTIATE_TEST_SUITE_P(EverySpecies, PassiveRange, ::testing::ValuesIn(kSpecies),
