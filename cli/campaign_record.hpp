@@ -20,6 +20,8 @@
 #include "common/sim/evaluation.hpp"
 #include "common/sim/gait_quality.hpp"
 #include "server/campaign/campaign_plan.hpp"
+#include "server/opt/cmaes_params.hpp"
+#include "server/opt/ga_params.hpp"
 #include "server/store/store_types.hpp"
 
 namespace strider::cli {
@@ -94,6 +96,22 @@ inline Result<CampaignRecord> read_campaign_record(const std::string& dir) {
   c.min_rounds = static_cast<int>(min_rounds);
   c.max_rounds = static_cast<int>(max_rounds);
   if (j.contains("outcome") && j["outcome"].is_string()) c.outcome = j["outcome"].get<std::string>();
+  // Records from before try_optimiser_params have no such key: the tries ran
+  // with optimiser_params.
+  if (j.contains("try_optimiser_params") && !j["try_optimiser_params"].is_null()) {
+    if (!j["try_optimiser_params"].is_string()) return error(file, "try_optimiser_params", "not a string or null");
+    c.try_optimiser_params = j["try_optimiser_params"].get<std::string>();
+  }
+  for (const auto& [key, text] : {std::pair<const char*, const std::string*>{"optimiser_params", &c.optimiser_params},
+                                  {"try_optimiser_params", c.try_optimiser_params ? &*c.try_optimiser_params : nullptr}}) {
+    if (!text) continue;
+    const Diagnostics d = c.optimiser_kind == "ga"      ? opt::GaParams::from_text(*text, key).errors()
+                          : c.optimiser_kind == "cmaes" ? opt::CmaesParams::from_text(*text, key).errors()
+                                                        : Diagnostics{};
+    if (c.optimiser_kind != "ga" && c.optimiser_kind != "cmaes")
+      return error(file, "optimiser", "'" + c.optimiser_kind + "' is not ga or cmaes");
+    if (!d.empty()) return error(file, key, d.front().message);
+  }
   if (!(c.plateau >= 0 && c.plateau <= 1)) return error(file, "plateau", "must be a fraction in [0, 1]");
 
   int expected_round = 0;

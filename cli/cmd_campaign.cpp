@@ -30,7 +30,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: strider campaign create --db FILE (--species NAME | --model FILE) [--seed S] [--name NAME]\n"
     "                               [--optimiser ga|cmaes] [--population N] [--generations N]\n"
-    "                               [--max-tries 5] [--min-rounds 20] [--max-rounds 100] [--plateau 0.01]\n"
+    "                               [--max-tries 5] [--try-generations N] [--min-rounds 20] [--max-rounds 100]\n"
+    "                               [--plateau 0.01]\n"
     "                               [--dt S] [--robust E] [--step-robust] [--fall-penalty F]\n"
     "                               (and the optimiser flags of strider run create)\n"
     "       strider campaign list --db FILE [--json]\n"
@@ -40,7 +41,8 @@ constexpr const char* kUsage =
     "       strider campaign import DIR --db FILE\n"
     "  create  stores the model and the campaign with its first run; prints the campaign id.\n"
     "          Phase 1: independent runs (seed S, S + 7919, ...) until one's best is good\n"
-    "          quality (no fall, >= 15 m), at most --max-tries; phase 2: each round starts\n"
+    "          quality (no fall, >= 15 m), at most --max-tries, each of at most --try-generations\n"
+    "          generations (default: --generations, as every round); phase 2: each round starts\n"
     "          from the last good-quality best's end-of-cycle state (gait morphing), until\n"
     "          at least --min-rounds rounds and the top speed gained < --plateau (fraction)\n"
     "          over the last 3 rounds, or --max-rounds. A running server runs the rounds.\n"
@@ -71,7 +73,8 @@ int campaign_create(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(
       args, {{"--db", "--species", "--model", "--seed", "--name", "--optimiser", "--population", "--generations",
               "--elite", "--tournament", "--crossover", "--mutation-probability", "--mutation-sigma",
-              "--stall-generations", "--sigma0", "--restarts", "--max-tries", "--min-rounds", "--max-rounds",
+              "--stall-generations", "--sigma0", "--restarts", "--max-tries", "--try-generations", "--min-rounds",
+              "--max-rounds",
               "--plateau", "--dt", "--robust", "--fall-penalty"},
              {"--help", "--step-robust"}});
   if (auto stop = service::check_usage(a, kUsage, {"--db"}, fail)) return *stop;
@@ -89,6 +92,15 @@ int campaign_create(const std::vector<std::string>& args) {
   c.seed = *seed;
   c.optimiser_kind = kind;
   c.optimiser_params = params.value();
+  if (const auto n = a.value("--try-generations")) {
+    // The same flags with the tries' generation limit.
+    ParsedArgs tries = a;
+    tries.values["--generations"] = *n;
+    const Result<std::string> try_params = optimiser_params(tries, kind, &error);
+    if (!error.empty()) return fail(error.substr(0, 13) == "--generations" ? "--try-generations" + error.substr(13) : error);
+    if (!try_params.ok()) return fail_diagnostics(try_params.errors());
+    c.try_optimiser_params = try_params.value();
+  }
   if (!int_flag(a, "--max-tries", 1, 1000, &c.max_tries, &error) ||
       !int_flag(a, "--min-rounds", 0, 100000, &c.min_rounds, &error) ||
       !int_flag(a, "--max-rounds", 0, 100000, &c.max_rounds, &error) || !double_flag(a, "--plateau", &c.plateau, &error))
@@ -122,8 +134,8 @@ int campaign_create(const std::vector<std::string>& args) {
   first.model_hash = c.model_hash;
   first.state = store::RunState::pending;
   first.seed = c.seed;
-  first.ga_params = c.optimiser_params;
-  auto optimiser = opt::create_optimizer(kind, c.optimiser_params, bounds, c.seed);
+  first.ga_params = campaign::try_params(c);
+  auto optimiser = opt::create_optimizer(kind, first.ga_params, bounds, c.seed);
   if (!optimiser.ok()) return fail_diagnostics(optimiser.errors());
   auto store = service::open_store(*a.value("--db"));
   if (!store.ok()) return fail_diagnostics(store.errors());
@@ -213,8 +225,9 @@ int campaign_status(const std::vector<std::string>& args) {
   std::printf("campaign %lld  %s\nstate     %s, phase %d (%s)\n", static_cast<long long>(ci.id), ci.name.c_str(),
               std::string(store::to_string(ci.state)).c_str(), ci.phase,
               ci.phase == 1 ? "repeat until good quality" : "gait morphing");
-  std::printf("settings  %s, seed %llu, max tries %d, rounds %d-%d, plateau %.3g\n", ci.optimiser_kind.c_str(),
-              static_cast<unsigned long long>(ci.seed), ci.max_tries, ci.min_rounds, ci.max_rounds, ci.plateau);
+  std::printf("settings  %s, seed %llu, max tries %d%s, rounds %d-%d, plateau %.3g\n", ci.optimiser_kind.c_str(),
+              static_cast<unsigned long long>(ci.seed), ci.max_tries,
+              ci.try_optimiser_params ? " (own optimiser parameters)" : "", ci.min_rounds, ci.max_rounds, ci.plateau);
   std::printf("top speed %s m/s\n", service::fmt(campaign::top_speed(rounds.value())).c_str());
   if (ci.outcome) std::printf("outcome   %s\n", ci.outcome->c_str());
   std::printf("round  phase    run  model         best m/s  distance m  good quality\n");
@@ -330,6 +343,8 @@ int campaign_export(const std::vector<std::string>& args) {
   j.integer("max_rounds", c.value().max_rounds);
   j.number("plateau", c.value().plateau);
   j.string("optimiser_params", c.value().optimiser_params);
+  if (c.value().try_optimiser_params) j.string("try_optimiser_params", *c.value().try_optimiser_params);
+  else j.null("try_optimiser_params");
   std::string list = "[";
   const auto run_best = [&rd](std::int64_t run) { return rd.best_genome(run); };
   long long evaluations = 0;

@@ -72,6 +72,10 @@ Result<std::optional<store::GenomeRecord>> round_best(
 // up (no fall, no divergence) at half the model's step, world dt_s.
 Result<bool> stays_up_at_half_step(const CompiledModel& model, const std::vector<double>& genes);
 
+// The optimiser parameters of phase 1's tries: their own when the campaign
+// has them, else the rounds'.
+const std::string& try_params(const store::CampaignInfo& c);
+
 // Whether a run's best, as reported, is good quality (no fall, >= 15 m);
 // plan_next adds the half-step check.
 bool good_quality(const std::optional<store::GenomeRecord>& best);

@@ -377,7 +377,7 @@ std::string export_genome_text(const GenomeRecord& g) {
 namespace {
 constexpr const char* kCampaignColumns =
     "SELECT id, name, model_hash, state, phase, seed, optimiser_kind, optimiser_params, max_tries, min_rounds, "
-    "max_rounds, plateau, outcome FROM campaigns";
+    "max_rounds, plateau, outcome, try_optimiser_params FROM campaigns";
 
 CampaignInfo campaign_row(const SqliteStatement& r) {
   CampaignInfo c;
@@ -394,6 +394,7 @@ CampaignInfo campaign_row(const SqliteStatement& r) {
   c.max_rounds = static_cast<int>(r.column_int64(10));
   c.plateau = r.column_double(11);
   if (!r.is_null(12)) c.outcome = r.column_text(12);
+  if (!r.is_null(13)) c.try_optimiser_params = r.column_text(13);
   return c;
 }
 }  // namespace

@@ -148,6 +148,9 @@ struct CampaignInfo {
   std::uint64_t seed = 0;
   std::string optimiser_kind;
   std::string optimiser_params;
+  // Phase 1's tries: their own parameters (e.g. more generations), or the
+  // rounds' optimiser_params when unset.
+  std::optional<std::string> try_optimiser_params;
   int max_tries = 5;
   int min_rounds = 20;
   int max_rounds = 100;

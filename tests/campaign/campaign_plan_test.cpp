@@ -141,6 +141,29 @@ TEST(CampaignPlan, PhaseOneEndsAfterMaxTriesSayingSo) {
   EXPECT_EQ(plan.value().optimizer, nullptr);
 }
 
+// Phase 1's tries may search longer than the morphing rounds (their own
+// parameters); every morphing round runs with the rounds' parameters.
+TEST(CampaignPlan, TriesRunWithTheirOwnParametersAndMorphingRoundsWithTheRounds) {
+  store::CampaignInfo c = campaign(1);
+  opt::GaParams longer = opt::GaParams::from_text(c.optimiser_params).value();
+  longer.max_generations = 7;
+  c.try_optimiser_params = longer.to_text();
+  EXPECT_EQ(try_params(c), longer.to_text());
+  Fakes f;
+  f.best[100] = record(true, 9.5, 3.2);
+  const auto retry = plan_next(c, {round(0, 1, 100, fixture().model.content_hash)}, f.inputs());
+  ASSERT_TRUE(retry.ok()) << to_string(retry.errors());
+  ASSERT_TRUE(retry.value().advance.next.has_value());
+  EXPECT_EQ(retry.value().advance.next->run.ga_params, longer.to_text());
+  f.best[100] = record(false, 15.26, 5.04, fixture().gait);
+  const auto morph = plan_next(c, {round(0, 1, 100, fixture().model.content_hash)}, f.inputs());
+  ASSERT_TRUE(morph.ok()) << to_string(morph.errors());
+  ASSERT_TRUE(morph.value().advance.next.has_value());
+  EXPECT_EQ(morph.value().advance.next->run.ga_params, c.optimiser_params);
+  // Without their own, the tries use the rounds' parameters.
+  EXPECT_EQ(try_params(campaign(1)), campaign(1).optimiser_params);
+}
+
 TEST(CampaignPlan, AGoodQualityBestStartsMorphingFromItsEndOfCycleState) {
   Fakes f;
   f.best[100] = record(false, 15.26, 5.04, fixture().gait);

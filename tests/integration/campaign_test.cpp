@@ -20,7 +20,8 @@ void write_file(const std::string& path, const std::string& text) {
 TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
   const std::string db = path("c.db");
   const auto created = strider({"campaign", "create", "--db", db, "--model", kModelsDir + "/test-biped.xml", "--population",
-                                "10", "--generations", "2", "--stall-generations", "0", "--max-tries", "2", "--seed", "3"});
+                                "10", "--generations", "2", "--try-generations", "3", "--stall-generations", "0",
+                                "--max-tries", "2", "--seed", "3"});
   ASSERT_EQ(created.status, 0) << created.err;
   ASSERT_EQ(created.out, "1\n");
   const ServerProcess server = start_server(db);
@@ -51,6 +52,8 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
     const auto info = reader->run_info(round.run);
     ASSERT_TRUE(info.ok());
     EXPECT_EQ(info.value().seed, 3u + 7919u * r);
+    // Each try ran with the tries' own generation limit.
+    EXPECT_NE(info.value().ga_params.find("max_generations = 3\n"), std::string::npos) << info.value().ga_params;
     EXPECT_EQ(info.value().state, store::RunState::done);
     expect_same_run(stored_history(db, round.run), reference_for(db, round.run));
   }
@@ -76,6 +79,8 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
     ASSERT_TRUE(best.ok() && best.value());
     EXPECT_TRUE(same_bits(copy_rounds.value()[1].best_genes, best.value()->genes));
     EXPECT_EQ(copy_rounds.value()[1].run, 0);  // imported rounds have no run here
+    EXPECT_EQ(copy_reader->campaign(1).value().try_optimiser_params, reader->campaign(1).value().try_optimiser_params);
+    EXPECT_TRUE(reader->campaign(1).value().try_optimiser_params.has_value());
   }
   // The imported campaign exports the same record (rounds without runs keep
   // their bests and costs).
@@ -96,6 +101,17 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
   EXPECT_NE(bad.err.find("best_fitness"), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("does not reproduce on this build"), std::string::npos) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(path("edited.db")));  // checked before any database is touched
+  // Invalid optimiser parameters for the tries are refused, naming the field.
+  std::string params = original;
+  const std::string key = "\"try_optimiser_params\":\"";
+  const auto p = params.find(key);
+  ASSERT_NE(p, std::string::npos) << original;
+  params.insert(p + key.size(), "tournament_size = 0\\n");
+  write_file(rec + "/campaign.json", params);
+  const auto bad_params = strider({"campaign", "import", rec, "--db", path("edited.db")});
+  EXPECT_EQ(bad_params.status, 1);
+  EXPECT_NE(bad_params.err.find("try_optimiser_params"), std::string::npos) << bad_params.err;
+  EXPECT_FALSE(std::filesystem::exists(path("edited.db")));
 
   // Pausing an ended campaign is refused, naming why.
   const auto pause = strider({"campaign", "pause", "--db", db, "--campaign", "1"});

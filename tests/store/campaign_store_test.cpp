@@ -3,6 +3,8 @@
 // resume and cancel carry the open round's run along.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "server/opt/genetic_algorithm.hpp"
 #include "server/store/store.hpp"
 #include "common/objective/synthetic_objective.hpp"
@@ -29,7 +31,7 @@ struct Campaign {
   std::int64_t id = 0;
 };
 
-Campaign make(const std::string& db) {
+Campaign make(const std::string& db, std::optional<std::string> try_params = std::nullopt) {
   Campaign c;
   c.store = std::move(Store::open(db)).value();
   EXPECT_TRUE(c.store->put_model("h0", "homo", "<model/>").get().ok());
@@ -39,6 +41,7 @@ Campaign make(const std::string& db) {
   info.seed = 5;
   info.optimiser_kind = "ga";
   info.optimiser_params = params().to_text();
+  info.try_optimiser_params = try_params;
   RunInfo run;
   run.name = "homo campaign round 0";
   run.model_hash = "h0";
@@ -80,11 +83,20 @@ TEST(CampaignStore, CreatesTheCampaignWithItsFirstRound) {
   EXPECT_EQ(info.value().state, CampaignState::running);
   EXPECT_EQ(info.value().phase, 1);
   EXPECT_EQ(info.value().max_tries, 5);
+  EXPECT_FALSE(info.value().try_optimiser_params.has_value());
   const auto rounds = c.reader->campaign_rounds(c.id).value();
   ASSERT_EQ(rounds.size(), 1u);
   EXPECT_EQ(rounds[0].phase, 1);
   EXPECT_FALSE(rounds[0].good_quality.has_value());
   EXPECT_EQ(c.reader->run_info(rounds[0].run).value().state, RunState::pending);
+}
+
+TEST(CampaignStore, KeepsTheTriesOwnOptimiserParameters) {
+  testing::TempDir dir;
+  Campaign c = make(dir.file("c.db"), "max_generations = 600\n");
+  const auto info = c.reader->campaign(c.id);
+  ASSERT_TRUE(info.ok()) << to_string(info.errors());
+  EXPECT_EQ(info.value().try_optimiser_params, std::optional<std::string>("max_generations = 600\n"));
 }
 
 TEST(CampaignStore, AdvanceClosesTheRoundAndStartsTheNextExactlyOnce) {
