@@ -28,6 +28,9 @@ struct CampaignRecord {
   store::CampaignInfo info;
   std::vector<store::CampaignRound> rounds;                  // the completed ones, in order
   std::vector<std::pair<std::string, std::string>> models;   // hash, text
+  // The whole campaign.json as read, for readers that need more than an
+  // import does (strider report: each round's recorded metrics, totals).
+  nlohmann::json document;
 };
 
 inline Result<CampaignRecord> read_campaign_record(const std::string& dir) {
@@ -167,6 +170,7 @@ inline Result<CampaignRecord> read_campaign_record(const std::string& dir) {
   if (rec.rounds.empty()) return error(file, "rounds", "no completed round to continue from");
   if (rec.rounds.front().model_hash != c.model_hash)
     return error(file, "model_hash", "is not round 0's model");
+  rec.document = std::move(j);
   return rec;
 }
 

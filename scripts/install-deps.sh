@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev   # libFuzzer targets
   iproute2                   # network-namespace tests
+  python3-matplotlib python3-numpy python3-pil   # strider report's figures and GIFs (run by /usr/bin/python3)
 )
 missing=()
 for p in "${packages[@]}"; do

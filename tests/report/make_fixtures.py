@@ -1,0 +1,66 @@
+#!/usr/bin/python3
+"""Makes tests/report/records/ (the report test's fixture) from a real
+campaign record, results/experiments/homo-before-knee-stop/ (the first Homo
+campaign, 12 rounds). Every record made is one that passes `strider campaign
+import`'s checks: only rounds are dropped or renumbered, never a value edited.
+
+- homo/: that record trimmed to rounds 0-5 (round 5 is its top round), the
+  totals summed over those rounds;
+- homo-fixture-round0/: its round 0 alone as a record (a variant whose top
+  speed is round 0's, 5.04 m/s);
+- homo-fixture-nogait/: its round 7 (not good quality) alone as round 0 (a
+  variant without a good-quality gait).
+
+Run from the repository root: /usr/bin/python3 tests/report/make_fixtures.py"""
+import copy
+import json
+import os
+import shutil
+
+SOURCE = "results/experiments/homo-before-knee-stop"
+OUT = "tests/report/records"
+
+
+def write_record(name, doc, rounds, top):
+    """rounds: [(source round number, new round number)]; top: source round of the top gait or None."""
+    d = os.path.join(OUT, name)
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(os.path.join(d, "rounds"))
+    c = copy.deepcopy(doc)
+    by_number = {r["round"]: r for r in doc["rounds"]}
+    c["rounds"] = []
+    for src, dst in rounds:
+        r = copy.deepcopy(by_number[src])
+        r["round"] = dst
+        c["rounds"].append(r)
+        for ext in ("xml", "genome"):
+            shutil.copy(os.path.join(SOURCE, "rounds", f"round-{src:02d}.{ext}"),
+                        os.path.join(d, "rounds", f"round-{dst:02d}.{ext}"))
+    c["model_hash"] = c["rounds"][0]["model_hash"]
+    c["evaluations"] = sum(r["evaluations"] for r in c["rounds"])
+    c["wall_s"] = sum(r["wall_s"] for r in c["rounds"])
+    if top is None:
+        c["top_round"] = None
+        c["top_speed_m_s"] = None
+        c.pop("top_model_provenance", None)
+    else:
+        new_top = dict(rounds)[top]
+        c["top_round"] = new_top
+        c["top_speed_m_s"] = by_number[top]["best_speed_m_s"]
+        shutil.copy(os.path.join(SOURCE, "rounds", f"round-{top:02d}.xml"), os.path.join(d, "top.xml"))
+        shutil.copy(os.path.join(SOURCE, "rounds", f"round-{top:02d}.genome"), os.path.join(d, "top.genome"))
+        if top == doc["top_round"]:
+            shutil.copy(os.path.join(SOURCE, "top-kinematics.csv"), os.path.join(d, "top-kinematics.csv"))
+            assert open(os.path.join(SOURCE, "top.xml")).read() == open(os.path.join(d, "top.xml")).read()
+        else:
+            # Counted as the exporter counts them: every <item status=...> of the top model's provenance.
+            xml = open(os.path.join(d, "top.xml")).read()
+            c["top_model_provenance"] = {s: xml.count(f'status="{s}"') for s in ("DERIVED", "PLACEHOLDER", "SOURCED")}
+    with open(os.path.join(d, "campaign.json"), "w") as f:
+        f.write(json.dumps(c, separators=(",", ":")) + "\n")
+
+
+doc = json.load(open(os.path.join(SOURCE, "campaign.json")))
+write_record("homo", doc, [(i, i) for i in range(6)], 5)
+write_record("homo-fixture-round0", doc, [(0, 0)], 0)
+write_record("homo-fixture-nogait", doc, [(7, 0)], None)

@@ -1,0 +1,382 @@
+// `strider report` on a fixture of real campaign records (tests/report/
+// records, made by make_fixtures.py): the expected files exist, table1.csv
+// and the figures' data hold the records' numbers exactly, the stick figures
+// are the record's trajectory, a regeneration is byte-identical, and an
+// edited record is refused. The figures are drawn too (python3-matplotlib).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/report_figure_data.hpp"
+#include "cli/report_frames.hpp"
+#include "cli/report_record.hpp"
+#include "cli/report_table1.hpp"
+#include "common/genome/genome_file.hpp"
+#include "common/model/model_loader.hpp"
+
+namespace strider {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kRecords = STRIDER_REPORT_RECORDS;
+
+struct CmdRun {
+  int status = -1;
+  std::string out;  // stdout and stderr
+};
+
+CmdRun run(const std::string& args) {
+  CmdRun r;
+  FILE* p = popen((std::string(STRIDER_BIN) + " " + args + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A CSV file as rows of named fields (quoted fields may hold commas).
+using Row = std::map<std::string, std::string>;
+std::vector<Row> read_csv(const fs::path& path) {
+  std::vector<std::vector<std::string>> lines;
+  const std::string text = read(path);
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else if (c == '\n') {
+      lines.push_back(fields);
+      fields.assign(1, "");
+    } else {
+      fields.back() += c;
+    }
+  }
+  std::vector<Row> rows;
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    Row r;
+    for (std::size_t i = 0; i < lines[0].size() && i < lines[k].size(); ++i) r[lines[0][i]] = lines[k][i];
+    EXPECT_EQ(lines[k].size(), lines[0].size()) << path << " line " << k + 1;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+const Row* find_row(const std::vector<Row>& rows, const std::string& key, const std::string& value) {
+  for (const Row& r : rows)
+    if (r.count(key) && r.at(key) == value) return &r;
+  return nullptr;
+}
+
+// A CSV number read back: the same double the record holds, or the test fails.
+double number(const Row& r, const std::string& key) {
+  EXPECT_TRUE(r.count(key) && !r.at(key).empty()) << "no value for " << key;
+  return r.count(key) ? std::strtod(r.at(key).c_str(), nullptr) : 0.0;
+}
+
+nlohmann::json record(const std::string& name) { return nlohmann::json::parse(read(kRecords + "/" + name + "/campaign.json")); }
+
+nlohmann::json top_metrics(const nlohmann::json& c) {
+  for (const auto& r : c["rounds"])
+    if (r["round"] == c["top_round"]) return r["resimulated"];
+  throw std::runtime_error("no top round");
+}
+
+// A folder of this process's own (ctest runs each test in its own process, in parallel).
+std::string temp_dir(const std::string& name) {
+  return ::testing::TempDir() + "/strider-" + name + "-" + std::to_string(::getpid());
+}
+
+// The tables and data, made once per process (about 2 s; the figures are
+// drawn by ReportFigures only, as drawing takes tens of seconds).
+class Report : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    out_ = new std::string(temp_dir("report"));
+    fs::remove_all(*out_);
+    result_ = new CmdRun(run("report --results " + kRecords + " -o " + *out_ + " --no-figures"));
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*out_);
+    delete out_;
+    delete result_;
+  }
+  void SetUp() override { ASSERT_EQ(result_->status, 0) << result_->out; }
+  static std::string* out_;
+  static CmdRun* result_;
+};
+std::string* Report::out_ = nullptr;
+CmdRun* Report::result_ = nullptr;
+
+TEST(ReportFigures, WritesEveryFileAndDrawsEveryFigure) {
+  const std::string out = temp_dir("report-figures");
+  fs::remove_all(out);
+  const CmdRun r = run("report --results " + kRecords + " -o " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"table1.md", "table1.csv", "index.md", "figure1.csv", "figure1-frames.csv", "figure2.csv",
+                        "figure3.csv", "figure3-fit.csv", "figure4.csv", "probes-homo.csv", "animation-homo.csv",
+                        "placeholders.csv", "figure1.png", "figure1.svg", "figure2.png", "figure2.svg", "figure3.png", "figure3.svg",
+                        "figure4.png", "figure4.svg", "homo.gif"})
+    EXPECT_GT(fs::exists(out + "/" + f) ? fs::file_size(out + "/" + f) : 0u, 0u) << f;
+  EXPECT_EQ(read(out + "/figure1.png").substr(1, 3), "PNG");
+  EXPECT_EQ(read(out + "/homo.gif").substr(0, 6), "GIF89a");
+  // Variants get no table row, animation or probes of their own.
+  EXPECT_FALSE(fs::exists(out + "/homo-fixture-round0.gif"));
+  EXPECT_FALSE(fs::exists(out + "/probes-homo-fixture-round0.csv"));
+  const std::string index = read(out + "/index.md");
+  for (const char* link : {"(table1.csv)", "(figure1.png)", "(figure2.png)", "(figure3.png)", "(figure4.png)",
+                           "(homo.gif)", "(probes-homo.csv)"})
+    EXPECT_NE(index.find(link), std::string::npos) << link;
+  EXPECT_NE(index.find(read(out + "/table1.md")), std::string::npos) << "index.md embeds Table 1";
+  fs::remove_all(out);
+}
+
+TEST_F(Report, Table1HoldsTheRecordsNumbersExactly) {
+  const auto rows = read_csv(*out_ + "/table1.csv");
+  ASSERT_EQ(rows.size(), 8u) << "one row per bundled species";
+  for (const Row& r : rows)
+    if (r.at("species") != "homo") {
+      EXPECT_EQ(r.at("state"), "no record yet") << r.at("species");
+    }
+  const Row* homo = find_row(rows, "species", "homo");
+  ASSERT_NE(homo, nullptr);
+  const nlohmann::json c = record("homo");
+  const nlohmann::json m = top_metrics(c);
+  const std::pair<const char*, const char*> fields[] = {
+      {"top_speed_m_s", "speed_m_s"},        {"cycle_time_s", "cycle_time_s"}, {"stride_length_m", "stride_length_m"},
+      {"relative_stride", "relative_stride"}, {"froude", "froude"},             {"duty_factor", "duty_factor"},
+      {"distance_m", "distance_m"},          {"leg_length_m", "leg_length_m"},
+      {"metabolic_energy_j", "metabolic_energy_j"}, {"mechanical_energy_j", "mechanical_energy_j"}};
+  for (const auto& [column, field] : fields)
+    EXPECT_EQ(number(*homo, column), m[field].get<double>()) << column;
+  const auto model = load_model_file(kRecords + "/homo/top.xml");
+  ASSERT_TRUE(model.ok());
+  EXPECT_EQ(number(*homo, "mass_kg"), model.value().total_mass_kg);
+  const double per_m = m["metabolic_energy_j"].get<double>() / m["distance_m"].get<double>();
+  EXPECT_EQ(number(*homo, "metabolic_energy_per_m_j_m"), per_m);
+  EXPECT_EQ(number(*homo, "net_muscle_work_per_m_j_m"), m["mechanical_energy_j"].get<double>() / m["distance_m"].get<double>());
+  EXPECT_EQ(number(*homo, "cost_of_transport_j_kg_m"), per_m / model.value().total_mass_kg);
+  EXPECT_EQ(homo->at("top_round"), std::to_string(c["top_round"].get<int>()));
+  EXPECT_EQ(homo->at("rounds"), std::to_string(c["rounds"].size()));
+  int good = 0;
+  for (const auto& r : c["rounds"]) good += r["good_quality"] == true ? 1 : 0;
+  EXPECT_EQ(homo->at("good_quality_rounds"), std::to_string(good));
+  EXPECT_EQ(homo->at("evaluations"), std::to_string(c["evaluations"].get<long long>()));
+  EXPECT_EQ(homo->at("sourced"), std::to_string(c["top_model_provenance"]["SOURCED"].get<int>()));
+  EXPECT_EQ(homo->at("derived"), std::to_string(c["top_model_provenance"]["DERIVED"].get<int>()));
+  EXPECT_EQ(homo->at("placeholder"), std::to_string(c["top_model_provenance"]["PLACEHOLDER"].get<int>()));
+  EXPECT_EQ(homo->at("state"), c["state"].get<std::string>());
+  EXPECT_FALSE(homo->at("provisional").empty()) << "a running campaign's speed is provisional";
+  // The probes' count is their CSV's.
+  const auto probes = read_csv(*out_ + "/probes-homo.csv");
+  ASSERT_EQ(probes.size(), cli::probe_specs().size());
+  int up = 0;
+  for (const Row& p : probes) up += p.at("outcome") == "stays up" ? 1 : 0;
+  EXPECT_EQ(homo->at("probes_passed"), std::to_string(up));
+  EXPECT_EQ(homo->at("probes_run"), "5");
+  // The record's own half-step check is the first probe.
+  EXPECT_EQ(probes[0].at("outcome") == "falls", m["half_step"]["fell"].get<bool>());
+  EXPECT_EQ(number(probes[0], "dt_s"), m["half_step"]["dt_s"].get<double>());
+  // Every PLACEHOLDER input of the top model is listed.
+  const auto placeholders = read_csv(*out_ + "/placeholders.csv");
+  std::size_t listed = 0;
+  for (const Row& p : placeholders) listed += p.at("record") == "homo" ? 1 : 0;
+  EXPECT_EQ(listed, c["top_model_provenance"]["PLACEHOLDER"].get<std::size_t>());
+  EXPECT_NE(find_row(placeholders, "what", "input segment_density_kg_m3 = 1000"), nullptr);
+  const std::string md = read(*out_ + "/table1.md");
+  EXPECT_NE(md.find("| *Homo* | 71 | 0.994 | 8.92 (a) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("cannot be fitted yet"), std::string::npos) << "one point: no power law";
+}
+
+TEST_F(Report, FigureDataAreTheRecordsPoints) {
+  const nlohmann::json m = top_metrics(record("homo"));
+  const auto f2 = read_csv(*out_ + "/figure2.csv");
+  ASSERT_EQ(f2.size(), 1u);
+  EXPECT_EQ(number(f2[0], "top_speed_m_s"), m["speed_m_s"].get<double>());
+  EXPECT_EQ(f2[0].at("extant"), "1");
+  const auto f3 = read_csv(*out_ + "/figure3.csv");
+  ASSERT_EQ(f3.size(), 1u);
+  EXPECT_EQ(number(f3[0], "froude"), m["froude"].get<double>());
+  EXPECT_EQ(number(f3[0], "relative_stride"), m["relative_stride"].get<double>());
+  const auto fit = read_csv(*out_ + "/figure3-fit.csv");
+  ASSERT_EQ(fit.size(), 1u);
+  EXPECT_EQ(fit[0].at("points"), "1");
+  EXPECT_EQ(fit[0].at("coefficient"), "");
+
+  const auto f4 = read_csv(*out_ + "/figure4.csv");
+  ASSERT_EQ(f4.size(), 2u);
+  const Row* r0 = find_row(f4, "record", "homo-fixture-round0");
+  const Row* none = find_row(f4, "record", "homo-fixture-nogait");
+  ASSERT_TRUE(r0 && none);
+  const double v0 = top_metrics(record("homo-fixture-round0"))["speed_m_s"].get<double>();
+  EXPECT_EQ(number(*r0, "speed_m_s"), v0);
+  EXPECT_EQ(number(*r0, "baseline_speed_m_s"), m["speed_m_s"].get<double>());
+  EXPECT_EQ(number(*r0, "relative_speed"), v0 / m["speed_m_s"].get<double>());
+  EXPECT_EQ(r0->at("status"), "ok");
+  EXPECT_EQ(none->at("speed_m_s"), "");
+  EXPECT_EQ(none->at("status"), "no good-quality gait yet in 1 try");
+}
+
+// The animation's frames are rows of the record's own trajectory
+// (top-kinematics.csv, every 10 ms); Figure 1's frames are the re-simulated
+// run's, within its last whole cycle.
+TEST_F(Report, StickFiguresAreTheRecordsTrajectory) {
+  const auto kin = read_csv(kRecords + "/homo/top-kinematics.csv");
+  const auto anim = read_csv(*out_ + "/animation-homo.csv");
+  ASSERT_GT(anim.size(), 50u);
+  std::size_t matched = 0;
+  for (const Row& a : anim) {
+    const double t = number(a, "time_s");
+    const Row* k = nullptr;
+    for (const Row& row : kin)
+      if (std::abs(number(row, "time_s") - t) < 1e-9) k = &row;
+    ASSERT_NE(k, nullptr) << "no trajectory row at t = " << t;
+    for (const auto& p : cli::figure_points())
+      for (const char* axis : {"_x", "_y"}) EXPECT_EQ(number(a, p + axis), number(*k, p + axis)) << p << axis << " t " << t;
+    ++matched;
+  }
+  EXPECT_EQ(matched, anim.size());
+
+  const auto frames = read_csv(*out_ + "/figure1-frames.csv");
+  ASSERT_EQ(frames.size(), static_cast<std::size_t>(cli::kCycleFrames));
+  const auto model = load_model_file(kRecords + "/homo/top.xml");
+  const auto genes = genome::load_genome_file(kRecords + "/homo/top.genome");
+  ASSERT_TRUE(model.ok() && genes.ok());
+  sim::EvaluationOptions o;
+  o.kinematics_interval_s = model.value().evaluation.finest_dt_s(model.value().world.dt_s);
+  const auto e = sim::evaluate(model.value(), genes.value(), o);
+  ASSERT_TRUE(e.ok());
+  const auto start = cli::last_whole_cycle_start_s(model.value(), e.value());
+  ASSERT_TRUE(start);
+  const double cycle = e.value().cycle_time_s;
+  EXPECT_LE(*start + cycle, e.value().duration_s + e.value().dt_s) << "a whole cycle";
+  EXPECT_GT(*start + 2 * cycle, e.value().duration_s) << "the last one";
+  const auto cols = cli::figure_point_columns(e.value().kinematics);
+  ASSERT_TRUE(cols.ok());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const double t = number(frames[i], "time_s");
+    EXPECT_NEAR(t, *start + cycle * static_cast<double>(i) / cli::kCycleFrames, e.value().dt_s / 2 + 1e-12) << i;
+    const auto& f = e.value().kinematics.frames[cli::nearest_frame(e.value().kinematics, t)];
+    EXPECT_EQ(f.time_s, t);
+    for (std::size_t p = 0; p < cli::figure_points().size(); ++p) {
+      EXPECT_EQ(number(frames[i], cli::figure_points()[p] + "_x"), f.values[cols.value()[p]]);
+      EXPECT_EQ(number(frames[i], cli::figure_points()[p] + "_y"), f.values[cols.value()[p] + 1]);
+    }
+  }
+}
+
+TEST_F(Report, RegeneratesByteIdentically) {
+  const std::string again = temp_dir("report-again");
+  fs::remove_all(again);
+  const CmdRun r = run("report --results " + kRecords + " -o " + again + " --no-figures");
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::size_t compared = 0;
+  for (const auto& e : fs::directory_iterator(again)) {
+    EXPECT_EQ(read(e.path()), read(*out_ + "/" + e.path().filename().string())) << e.path().filename();
+    ++compared;
+  }
+  EXPECT_GE(compared, 11u);
+  EXPECT_FALSE(fs::exists(again + "/figure1.png")) << "--no-figures draws nothing";
+  fs::remove_all(again);
+}
+
+TEST(ReportInputs, AnEditedRecordIsRefused) {
+  const std::string results = temp_dir("report-edited");
+  fs::remove_all(results);
+  fs::create_directories(results);
+  fs::copy(kRecords + "/homo", results + "/homo", fs::copy_options::recursive);
+  { std::ofstream(results + "/homo/rounds/round-01.xml", std::ios::app) << " "; }
+  const CmdRun r = run("report --results " + results + " -o " + results + "/out --no-figures");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("round-01.xml"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(results + "/out/table1.csv")) << "nothing written from a bad record";
+}
+
+TEST(ReportInputs, MissingResultsAndUnknownFoldersAreReported) {
+  const CmdRun missing = run("report --results /nonexistent -o /tmp/x --no-figures");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.out.find("is not a directory"), std::string::npos) << missing.out;
+  EXPECT_NE(run("report -o /tmp/x").out.find("--results is required"), std::string::npos);
+  // A folder named after no species is skipped with a warning; no record: eight "no record yet" rows.
+  const std::string results = temp_dir("report-unknown");
+  fs::remove_all(results);
+  fs::create_directories(results + "/bench");
+  fs::copy(kRecords + "/homo/campaign.json", results + "/bench/campaign.json");
+  const CmdRun r = run("report --results " + results + " -o " + results + "/out --no-figures");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("skipping " + results + "/bench"), std::string::npos) << r.out;
+  const auto rows = read_csv(results + "/out/table1.csv");
+  ASSERT_EQ(rows.size(), 8u);
+  for (const Row& row : rows) EXPECT_EQ(row.at("state"), "no record yet");
+}
+
+TEST(ReportHelpers, PowerLawFit) {
+  std::vector<std::pair<double, double>> p;
+  for (const double f : {0.5, 2.0, 9.0}) p.emplace_back(f, 1.7 * std::pow(f, 0.35));
+  const auto fit = cli::fit_power_law(p);
+  ASSERT_TRUE(fit);
+  EXPECT_NEAR(fit->coefficient, 1.7, 1e-12);
+  EXPECT_NEAR(fit->exponent, 0.35, 1e-12);
+  EXPECT_EQ(fit->points, 3u);
+  EXPECT_FALSE(cli::fit_power_law({{2.0, 3.0}}));
+  EXPECT_FALSE(cli::fit_power_law({{2.0, 3.0}, {2.0, 4.0}})) << "one Froude number: no slope";
+}
+
+TEST(ReportHelpers, RecordFolderNames) {
+  const std::vector<std::string> species{"homo", "tyrannosaurus"};
+  EXPECT_EQ(cli::split_record_folder("homo", species), std::make_pair(std::string("homo"), std::string()));
+  EXPECT_EQ(cli::split_record_folder("tyrannosaurus-extensor-mass-percent-2.5", species),
+            std::make_pair(std::string("tyrannosaurus"), std::string("extensor-mass-percent-2.5")));
+  EXPECT_FALSE(cli::split_record_folder("bench-search", species));
+  EXPECT_FALSE(cli::split_record_folder("homo-", species));
+  EXPECT_EQ(cli::variant_override("extensor-mass-percent-2.5"),
+            std::make_pair(std::string("extensor-mass-percent"), std::string("2.5")));
+  EXPECT_EQ(cli::variant_override("vmax-12"), std::make_pair(std::string("vmax"), std::string("12")));
+  EXPECT_EQ(cli::variant_override("fixture-round0"), std::make_pair(std::string("fixture-round0"), std::string()));
+}
+
+TEST(ReportHelpers, CsvFields) {
+  EXPECT_EQ(cli::csv_text("a, b"), "\"a, b\"");
+  EXPECT_EQ(cli::csv_text("say \"x\""), "\"say \"\"x\"\"\"");
+  EXPECT_EQ(cli::csv_text("plain"), "plain");
+  EXPECT_EQ(cli::csv_number(20.0), "20");
+  EXPECT_EQ(cli::csv_number(std::nullopt), "");
+  for (const double v : {0.1, 1.0 / 3.0, 8.917382987681938, -257.6988731239532, 1e-300})
+    EXPECT_EQ(std::strtod(cli::csv_number(v).c_str(), nullptr), v);
+}
+
+}  // namespace
+}  // namespace strider
