@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev   # libFuzzer targets
   iproute2                   # network-namespace tests
+  slurm-wlm munge sqlite3    # the Slurm job-array test (tests/cluster): a one-node cluster, its DB checks
+  python3 python3-yaml       # the offline check of the Kubernetes manifests (tests/cluster)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,23 @@
+# The cluster recipes of docs/cluster.md, run or checked for real: a Slurm
+# job array on a one-node cluster the test starts (root only; skipped
+# otherwise), and the Kubernetes manifests checked offline.
+find_program(STRIDER_PYTHON3 python3)
+if(STRIDER_PYTHON3)
+  add_test(NAME cluster_docs
+           COMMAND ${STRIDER_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_cluster_files.py docs ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cluster_docs PROPERTIES TIMEOUT 30)
+  if(TARGET strider-client AND TARGET strider-server)
+    add_test(NAME cluster_k8s_manifests
+             COMMAND ${STRIDER_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_cluster_files.py k8s ${PROJECT_SOURCE_DIR}
+                     $<TARGET_FILE:strider-client> $<TARGET_FILE:strider-server>)
+    set_tests_properties(cluster_k8s_manifests PROPERTIES TIMEOUT 30 SKIP_RETURN_CODE 77)
+  endif()
+endif()
+if(TARGET strider AND TARGET strider-server AND TARGET strider-client)
+  # The script's own waits end well before TIMEOUT, so its cleanup always runs.
+  add_test(NAME cluster_slurm
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${PROJECT_SOURCE_DIR}/scripts/slurm/strider-clients.sbatch
+                   $<TARGET_FILE:strider> $<TARGET_FILE:strider-server> $<TARGET_FILE:strider-client>
+                   ${PROJECT_SOURCE_DIR}/models/test-biped.xml)
+  set_tests_properties(cluster_slurm PROPERTIES TIMEOUT 400 SKIP_RETURN_CODE 77)
+endif()
