@@ -1,14 +1,17 @@
 # The cluster recipes of docs/cluster.md, run or checked for real: a Slurm
 # job array on a one-node cluster the test starts (root only; skipped
 # otherwise), and the Kubernetes manifests checked offline.
-find_program(STRIDER_PYTHON3 python3)
-if(STRIDER_PYTHON3)
+# Debian's python3-yaml is for /usr/bin/python3, which another python3 first
+# on PATH (pyenv, a venv) may not see.
+find_program(STRIDER_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(STRIDER_SYSTEM_PYTHON3 python3)
+if(STRIDER_SYSTEM_PYTHON3)
   add_test(NAME cluster_docs
-           COMMAND ${STRIDER_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_cluster_files.py docs ${PROJECT_SOURCE_DIR})
+           COMMAND ${STRIDER_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_cluster_files.py docs ${PROJECT_SOURCE_DIR})
   set_tests_properties(cluster_docs PROPERTIES TIMEOUT 30)
   if(TARGET strider-client AND TARGET strider-server)
     add_test(NAME cluster_k8s_manifests
-             COMMAND ${STRIDER_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_cluster_files.py k8s ${PROJECT_SOURCE_DIR}
+             COMMAND ${STRIDER_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_cluster_files.py k8s ${PROJECT_SOURCE_DIR}
                      $<TARGET_FILE:strider-client> $<TARGET_FILE:strider-server>)
     set_tests_properties(cluster_k8s_manifests PROPERTIES TIMEOUT 30 SKIP_RETURN_CODE 77)
   endif()

@@ -80,10 +80,12 @@ wait_until() {
   done
 }
 
+# A free port below the ephemeral range (32768 and up on Linux by default),
+# so that no port-0 listener or outgoing connection takes it meanwhile.
 free_port() {
   local p
   while :; do
-    p=$((20000 + RANDOM % 40000))
+    p=$((20000 + RANDOM % 12000))
     [ -z "$(ss -Hltn "sport = :$p")" ] && { echo "$p"; return; }
   done
 }
@@ -105,11 +107,14 @@ wait_until 10 "munged to create its socket" test -S "$tmp/munge/socket"
 # once; OverSubscribe lets all N one-CPU tasks run together on fewer cores.
 hw=$(slurmd -C | head -n 1 | sed 's/^NodeName=[^ ]* //')
 mkdir "$tmp/state" "$tmp/spool"
+ctld_port=$(free_port)
+slurmd_port=$(free_port)
+while [ "$slurmd_port" = "$ctld_port" ]; do slurmd_port=$(free_port); done
 cat > "$conf" << EOF
 ClusterName=strider-test
 SlurmctldHost=localhost(127.0.0.1)
-SlurmctldPort=$(free_port)
-SlurmdPort=$(free_port)
+SlurmctldPort=$ctld_port
+SlurmdPort=$slurmd_port
 CommunicationParameters=NoCtldInAddrAny,NoInAddrAny
 SlurmUser=root
 SlurmdUser=root
