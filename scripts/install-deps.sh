@@ -10,6 +10,8 @@ packages=(
   clang libclang-rt-14-dev   # libFuzzer targets
   iproute2                   # network-namespace tests
   python3-matplotlib python3-numpy python3-pil   # strider report's figures and GIFs (run by /usr/bin/python3)
+  slurm-wlm munge sqlite3    # the Slurm job-array test (tests/cluster): a one-node cluster, its DB checks
+  python3 python3-yaml       # the offline check of the Kubernetes manifests (tests/cluster)
 )
 missing=()
 for p in "${packages[@]}"; do
