@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev   # libFuzzer targets
   iproute2                   # network-namespace tests
+  chromium                   # the dashboard's browser test (headless: --dump-dom, --screenshot)
 )
 missing=()
 for p in "${packages[@]}"; do

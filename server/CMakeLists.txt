@@ -14,6 +14,8 @@ add_library(strider_server
 target_link_libraries(strider_server PUBLIC strider_core strider_protocol strider_opt strider_sched strider_store strider_campaign
                       Boost::boost Threads::Threads)
 
+add_subdirectory(http)  # the dashboard (--http)
+
 add_executable(strider-server server_main.cpp)
-target_link_libraries(strider-server PRIVATE strider_server)
+target_link_libraries(strider-server PRIVATE strider_server strider_http)
 install(TARGETS strider-server RUNTIME DESTINATION bin)

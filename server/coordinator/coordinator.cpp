@@ -228,7 +228,35 @@ void Coordinator::write_stats(Clock::time_point now) {
     r.leases_outstanding = static_cast<std::int64_t>(run->leases_outstanding());
     hb.runs.push_back(r);
   }
+  if (options_.live_board) publish_live(hb, elapsed_s);
   store_.update_live_stats(std::move(hb));
+}
+
+void Coordinator::publish_live(const store::ServerHeartbeat& hb, double elapsed_s) {
+  LiveSnapshot s;
+  s.updated_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                     std::chrono::system_clock::now().time_since_epoch()).count();
+  s.started_ms = started_ms_;
+  s.listen = listen_;
+  s.runs = hb.runs;
+  std::map<std::int64_t, LiveClient> by_id;
+  for (const auto& [raw, weak] : links_) {
+    auto link = weak.lock();
+    if (!link) continue;
+    LiveClient& c = by_id[link->client_id()];
+    if (c.connections++ == 0) {
+      c.id = link->client_id();
+      c.name = link->client_name();
+      c.peer = link->peer();
+    }
+  }
+  for (auto& [id, c] : by_id) {
+    c.results = client_results_[id];
+    c.evaluations_per_s = static_cast<double>(c.results - client_results_at_tick_[id]) / elapsed_s;
+    s.clients.push_back(std::move(c));
+  }
+  client_results_at_tick_ = client_results_;
+  options_.live_board->publish(std::move(s));
 }
 
 std::optional<std::string> Coordinator::flag_reason(std::int64_t client) const {
@@ -362,6 +390,7 @@ void Coordinator::on_result_batch(const LinkPtr& link, const protocol::ResultBat
   } else {
     outcome = it->second->accept(client, batch, Clock::now());
   }
+  if (!outcome.reject) client_results_[client] += static_cast<std::int64_t>(outcome.record.size());
   if (outcome.reject) {
     log(link->peer() + ": ResultBatch for lease " + std::to_string(batch.lease_id) + " rejected: " + *outcome.reject);
     link->send(protocol::ResultReject{batch.lease_id, *outcome.reject});

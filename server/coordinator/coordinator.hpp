@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "server/coordinator/client_link.hpp"
+#include "server/coordinator/live_board.hpp"
 #include "server/coordinator/run_coordinator.hpp"
 #include "server/store/store.hpp"
 
@@ -35,6 +36,9 @@ struct CoordinatorOptions {
   std::chrono::milliseconds stats{1000};       // live statistics write
   std::chrono::milliseconds park_limit{2000};  // a WorkRequest waits this long for work, then NoWork
   std::uint32_t retry_after_ms = 500;          // in NoWork
+  // If set, every statistics tick also publishes the live figures here
+  // (the dashboard reads them from its own thread).
+  std::shared_ptr<LiveBoard> live_board;
 };
 
 class Coordinator : public std::enable_shared_from_this<Coordinator> {
@@ -86,6 +90,7 @@ class Coordinator : public std::enable_shared_from_this<Coordinator> {
   void poll_campaigns();
   void load_run(std::int64_t run);
   void write_stats(Clock::time_point now);
+  void publish_live(const store::ServerHeartbeat& heartbeat, double elapsed_s);
   bool try_issue(const LinkPtr& link, std::size_t max_items, Clock::time_point now);
   void wake_parked();
   void serve_parked();
@@ -110,6 +115,8 @@ class Coordinator : public std::enable_shared_from_this<Coordinator> {
   std::unordered_map<std::int64_t, std::string> flagged_;
   std::unordered_map<const ClientLink*, std::weak_ptr<ClientLink>> links_;
   std::unordered_map<std::int64_t, int> connected_;  // client id -> open connections
+  // Per client: results accepted since start, and at the last statistics tick.
+  std::unordered_map<std::int64_t, std::int64_t> client_results_, client_results_at_tick_;
   std::unordered_map<std::string, std::string> models_;  // hash -> text
   std::deque<Parked> parked_;
   bool serve_posted_ = false;

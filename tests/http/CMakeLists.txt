@@ -1,0 +1,2 @@
+strider_test(test_http dashboard_auth_test.cpp http_router_test.cpp http_server_test.cpp dashboard_api_test.cpp)
+target_link_libraries(test_http PRIVATE strider_http strider_store strider_opt strider_objective)
