@@ -12,6 +12,7 @@ packages=(
   python3-matplotlib python3-numpy python3-pil   # strider report's figures and GIFs (run by /usr/bin/python3)
   slurm-wlm munge sqlite3    # the Slurm job-array test (tests/cluster): a one-node cluster, its DB checks
   python3 python3-yaml       # the offline check of the Kubernetes manifests (tests/cluster)
+  chromium                   # the dashboard's browser test (headless: --dump-dom, --screenshot)
 )
 missing=()
 for p in "${packages[@]}"; do
