@@ -26,6 +26,7 @@ add_library(strider_client
   lease_book.cpp
   model_cache.cpp
   item_evaluator.cpp
+  isolated_evaluation.cpp
   evaluator_pool.cpp
   connection.cpp
   client.cpp)

@@ -85,8 +85,9 @@ int Client::run() {
   pool_options.threads = options_.threads;
   pool_options.eval_delay = options_.eval_delay;
   pool_options.corrupt_fitness = options_.corrupt_fitness;
-  if (options_.eval_delay.count() > 0 || options_.corrupt_fitness)
-    log("test-only fault injection is on (--eval-delay-ms / --corrupt-fitness)");
+  pool_options.abort_evaluations = options_.abort_evaluations;
+  if (options_.eval_delay.count() > 0 || options_.corrupt_fitness || options_.abort_evaluations)
+    log("test-only fault injection is on (--eval-delay-ms / --corrupt-fitness / --abort-evaluations)");
   pool_ = std::make_unique<EvaluatorPool>(pool_options, [this](EvaluationDone done) {
     asio::post(io_, [this, done = std::move(done)]() mutable { record(std::move(done)); });
   });

@@ -135,7 +135,7 @@ std::string client_usage() {
          "  --response-timeout-ms N network timeouts (see docs/client.md)\n"
          "  --quiet                 log errors only\n"
          "  --version               print the build fingerprint and exit\n"
-         "Test-only fault injection: --eval-delay-ms N, --corrupt-fitness\n";
+         "Test-only fault injection: --eval-delay-ms N, --corrupt-fitness, --abort-evaluations\n";
 }
 
 Result<ClientOptions> parse_client_options(std::span<const std::string_view> args) {
@@ -161,6 +161,10 @@ Result<ClientOptions> parse_client_options(std::span<const std::string_view> arg
     }
     if (arg == "--corrupt-fitness") {
       o.corrupt_fitness = true;
+      continue;
+    }
+    if (arg == "--abort-evaluations") {
+      o.abort_evaluations = true;
       continue;
     }
     static constexpr std::string_view kValued[] = {

@@ -59,6 +59,7 @@ struct ClientOptions {
   // Test-only fault injection (docs/client.md), for the server's fault tests.
   Millis eval_delay{0};        // sleep this long before each evaluation
   bool corrupt_fitness = false;  // report nextafter(fitness, +inf) instead
+  bool abort_evaluations = false;  // every simulation's child process aborts (crash isolation tests)
 };
 
 // Parses the arguments after argv[0]. Every problem is a diagnostic

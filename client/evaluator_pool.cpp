@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "client/isolated_evaluation.hpp"
 #include "client/item_evaluator.hpp"
 #include "common/core/denormals.hpp"
 #include "common/sim/ode_runtime.hpp"
@@ -58,7 +59,13 @@ void EvaluatorPool::work() {
     EvaluationDone done;
     done.lease_id = job.lease_id;
     done.model_hash = job.model->hash;
-    done.result = evaluate_lease_item(*job.model, job.item);
+    if (options_.isolate && job.model->model) {
+      IsolationOptions isolation;
+      isolation.abort_in_child = options_.abort_evaluations;
+      done.result = evaluate_isolated(*job.model, job.item, isolation);
+    } else {
+      done.result = evaluate_lease_item(*job.model, job.item);
+    }
     if (options_.corrupt_fitness)
       done.result.fitness = std::nextafter(done.result.fitness, std::numeric_limits<double>::infinity());
     on_done_(std::move(done));

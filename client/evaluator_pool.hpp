@@ -34,9 +34,13 @@ struct EvaluationDone {
 
 struct EvaluatorPoolOptions {
   std::size_t threads = 1;  // >= 1
+  // Simulations run in a child process each (client/isolated_evaluation.hpp);
+  // synthetic objectives, which cannot crash, always run in-process.
+  bool isolate = true;
   // Test-only fault injection (docs/client.md).
   std::chrono::milliseconds eval_delay{0};  // sleep before each evaluation
   bool corrupt_fitness = false;             // report nextafter(fitness, +inf)
+  bool abort_evaluations = false;           // the isolated child aborts
 };
 
 class EvaluatorPool {

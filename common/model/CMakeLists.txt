@@ -4,6 +4,7 @@ add_library(strider_model
   element_reader.cpp
   model_loader.cpp
   model_structure.cpp
+  model_plausibility.cpp
   model_variant.cpp
   start_state.cpp
   joint_spin.cpp)

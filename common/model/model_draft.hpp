@@ -32,6 +32,7 @@ struct SourceItem {
 
 // <start_state> as read, before its names are resolved (compile_start_state).
 struct StartStateDraft {
+  SourceItem item{"start_state", 0, {}, true};
   int line = 0;
   double phase = 0;
   struct Body { SourceItem item; std::string segment; BodyStart state; };
@@ -46,6 +47,9 @@ struct ModelDraft {
   int root_line = 0;
   int start_line = 0;
   int fall_line = 0;
+  // The singletons, for the plausibility checks' diagnostics.
+  SourceItem world{"world", 0, {}, true}, genome{"genome", 0, {}, true}, start{"start", 0, {}, true},
+      evaluation{"evaluation", 0, {}, true};
   std::vector<SourceItem> segments, joints, muscles, contacts;  // parallel to model's vectors
   std::vector<SourceItem> wraps;  // parallel to muscles; empty label when a muscle has none
   std::optional<StartStateDraft> start_state;
@@ -70,5 +74,10 @@ void check_structure(ModelDraft& draft);
 // (hip not above the ground, a contact below it, trunk already below the
 // fall height, joints pulled apart, a body or muscle missing).
 void compile_start_state(ModelDraft& draft);
+
+// The physical plausibility limits (common/model/plausibility_limits.hpp,
+// docs/model-format.md "Plausibility limits"). Precondition: the model
+// compiled without diagnostics (totals and start state set).
+void check_plausibility(ModelDraft& draft);
 
 }  // namespace strider::model_detail

@@ -87,8 +87,10 @@ class Loader {
     }
     return inserted;
   }
-  static void remember_lines(SourceItem& item, ElementReader& r, std::initializer_list<const char*> names) {
-    for (const char* n : names) item.attribute_lines.emplace_back(n, r.attribute_line(n));
+  // The line of every attribute of the element, for later checks' diagnostics.
+  static void remember_lines(SourceItem& item, ElementReader& r, pugi::xml_node node) {
+    for (const pugi::xml_attribute a : node.attributes())
+      item.attribute_lines.emplace_back(a.name(), r.attribute_line(a.name()));
   }
 
   bool read_root(pugi::xml_node root);
@@ -189,6 +191,8 @@ void Loader::read_world(pugi::xml_node node) {
     r.error("dt_s", "dt_s (" + dt->text + ") must not exceed time_limit_s (" + limit->text + ")");
   }
   r.finish();
+  draft_.world.line = r.line();
+  remember_lines(draft_.world, r, node);
   reject_children(node, "world");
 }
 
@@ -225,6 +229,8 @@ void Loader::read_genome(pugi::xml_node node) {
             "activation_min (" + lo + ") must be less than activation_max (" + hi + ")");
   }
   r.finish();
+  draft_.genome.line = r.line();
+  remember_lines(draft_.genome, r, node);
   reject_children(node, "genome");
 }
 
@@ -267,6 +273,8 @@ void Loader::read_evaluation(pugi::xml_node node) {
   if (model_.evaluation.fall_penalty_fraction > 10)
     r.error("fall_penalty_fraction", "must be at most 10, got " + model_detail::format_number(model_.evaluation.fall_penalty_fraction));
   r.finish();
+  draft_.evaluation.line = r.line();
+  remember_lines(draft_.evaluation, r, node);
   reject_children(node, "evaluation");
 }
 
@@ -279,6 +287,8 @@ void Loader::read_start(pugi::xml_node node) {
                        .value_or(Side::kLeft);
   s.trunk_angle_rad = r.number_or("trunk_angle_rad", 0.0);
   r.finish();
+  draft_.start.line = r.line();
+  remember_lines(draft_.start, r, node);
   reject_children(node, "start");
 }
 
@@ -286,6 +296,8 @@ void Loader::read_start_state(pugi::xml_node node) {
   ElementReader r(source_, node, "start_state", draft_.diagnostics);
   model_detail::StartStateDraft d;
   d.line = r.line();
+  d.item.line = r.line();
+  remember_lines(d.item, r, node);
   d.phase = r.number_or("phase", 0.0, Range::kNonNegative);
   if (!(d.phase < 1)) r.error("phase", "must be in [0, 1) (a fraction of a gait cycle), got " + model_detail::format_number(d.phase));
   r.text("note", Need::kOptional);
@@ -302,7 +314,7 @@ void Loader::read_start_state(pugi::xml_node node) {
       body.state.velocity_m_s =
           Vec2(b.number("vx_m_s", Need::kRequired).value_or(0), b.number("vy_m_s", Need::kRequired).value_or(0));
       body.state.angular_velocity_rad_s = b.number("omega_rad_s", Need::kRequired).value_or(0);
-      remember_lines(body.item, b, {"segment"});
+      remember_lines(body.item, b, child);
       b.finish();
       reject_children(child, b.label());
       d.bodies.push_back(std::move(body));
@@ -314,7 +326,7 @@ void Loader::read_start_state(pugi::xml_node node) {
       muscle.state.ce_length_m = m.number("ce_length_m", Need::kRequired, Range::kPositive).value_or(0);
       muscle.state.path_velocity_m_s = m.number("path_velocity_m_s", Need::kRequired).value_or(0);
       muscle.state.activation = m.number_or("activation", 0.0, Range::kUnit);
-      remember_lines(muscle.item, m, {"name"});
+      remember_lines(muscle.item, m, child);
       m.finish();
       reject_children(child, m.label());
       d.muscles.push_back(std::move(muscle));
@@ -357,7 +369,7 @@ void Loader::read_segment(pugi::xml_node node) {
   s.com_m.y() = r.number("com_y_m", Need::kRequired).value_or(0);
   r.finish();
   reject_children(node, r.label());
-  remember_lines(item, r, {"name", "role", "side"});
+  remember_lines(item, r, node);
   if (item.structure_ok) segment_index_.emplace(s.name, SegmentIndex(model_.segments.size()));
   model_.segments.push_back(std::move(s));
   draft_.segments.push_back(std::move(item));
@@ -409,7 +421,7 @@ void Loader::read_joint(pugi::xml_node node) {
   }
   r.finish();
   reject_children(node, r.label());
-  remember_lines(item, r, {"name", "parent", "child"});
+  remember_lines(item, r, node);
   model_.joints.push_back(std::move(j));
   joint_refs_.push_back(std::move(refs));
   draft_.joints.push_back(std::move(item));
@@ -460,7 +472,7 @@ void Loader::read_muscle(pugi::xml_node node) {
   m.curvature_k = r.number_or("curvature_k", 0.17, Range::kPositive);
   m.activation_kinetics = r.boolean("activation_kinetics", Need::kOptional).value_or(false);
   r.finish();
-  remember_lines(item, r, {"name", "group", "side", "origin_segment", "insertion_segment"});
+  remember_lines(item, r, node);
 
   SourceItem wrap_item{"", 0, {}, true};
   for (const pugi::xml_node child : node.children()) {
@@ -484,7 +496,7 @@ void Loader::read_muscle(pugi::xml_node node) {
     cyl.direction = w.choice<int>("direction", Need::kRequired, {{"ccw", +1}, {"cw", -1}}).value_or(+1);
     w.finish();
     reject_children(child, w.label());
-    remember_lines(wrap_item, w, {"segment"});
+    remember_lines(wrap_item, w, child);
     m.wrap = cyl;
   }
   model_.muscles.push_back(std::move(m));
@@ -505,7 +517,7 @@ void Loader::read_contact(pugi::xml_node node) {
   c.point_m.y() = r.number("y_m", Need::kRequired).value_or(0);
   r.finish();
   reject_children(node, r.label());
-  remember_lines(item, r, {"name", "segment"});
+  remember_lines(item, r, node);
   model_.contacts.push_back(std::move(c));
   draft_.contacts.push_back(std::move(item));
 }
@@ -638,6 +650,7 @@ Result<CompiledModel> Loader::run() {
   resolve_references();
   check_structure(draft_);
   if (draft_.diagnostics.empty()) compile_start_state(draft_);
+  if (draft_.diagnostics.empty()) check_plausibility(draft_);
   if (!draft_.diagnostics.empty()) return Result<CompiledModel>(std::move(draft_.diagnostics));
 
   model_.source_file = draft_.file;

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "common/genome/controller.hpp"
+#include "common/model/plausibility_limits.hpp"
 #include "common/sim/sim_world.hpp"
 
 namespace strider::sim {
@@ -287,6 +288,18 @@ Result<EvaluationResult> evaluate(const CompiledModel& model, const genome::Geno
   const std::vector<double>& steps =
       options.step_factors.empty() ? model.evaluation.step_factors : options.step_factors;
   const double dt = options.dt_s > 0 ? options.dt_s : model.world.dt_s;
+  // The loader bounds the model's own step count; a step or time limit
+  // given here (strider simulate --dt) must not make the run endless either.
+  const double limit = options.time_limit_s > 0 ? options.time_limit_s : model.world.time_limit_s;
+  double total_steps = 0;
+  for (const double step : steps) total_steps += limit / (dt * step);
+  total_steps *= static_cast<double>(speeds.size());
+  if (!(total_steps <= limits::kMaxStepsPerEvaluation))
+    return Diagnostics{Diagnostic{model.source_file, 0, "evaluation", "",
+                                  "would simulate " + fmt(total_steps) + " steps (time limit " + fmt(limit) +
+                                      " s, step " + fmt(dt) + " s), more than the maximum " +
+                                      fmt(limits::kMaxStepsPerEvaluation) +
+                                      " (docs/model-format.md \"Plausibility limits\")"}};
   std::optional<EvaluationResult> worst;
   for (const double step : steps) {
     EvaluationOptions o = options;

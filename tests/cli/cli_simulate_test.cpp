@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace {
@@ -15,8 +16,9 @@ struct CmdRun {
   std::string out;  // stdout and stderr
 };
 
+// `strider ARGS`, killed after 120 s (status 124): no test hangs.
 CmdRun run(const std::string& args) {
-  const std::string cmd = std::string(STRIDER_BIN) + " " + args + " 2>&1";
+  const std::string cmd = "timeout 120 " + std::string(STRIDER_BIN) + " " + args + " 2>&1";
   CmdRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -95,6 +97,54 @@ TEST(CliModelInfo, JsonKeys) {
     EXPECT_NE(r.out.find(std::string("\"") + key + "\":"), std::string::npos) << key;
   EXPECT_NE(r.out.find("\"genes\":61"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"total_mass_kg\":74.8"), std::string::npos) << r.out;
+}
+
+}  // namespace
+
+namespace {
+
+std::string test_biped_text() {
+  std::ifstream in(std::string(STRIDER_MODELS_DIR) + "/test-biped.xml", std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::string write_variant(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = test_biped_text();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const std::string path = ::testing::TempDir() + "/" + name + ".xml";
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+// Physically extreme models that used to run for ever or abort inside ODE
+// (exit 134) give a clear error, exit 1, well within the time bound.
+TEST(CliSimulate, PhysicallyExtremeModelsGiveAClearErrorNotAHangOrACrash) {
+  struct Case {
+    std::string name, from, to, message;
+  };
+  for (const Case& c : std::initializer_list<Case>{
+           {"tiny-step", "dt_s=\"1e-4\"", "dt_s=\"1e-12\"",
+            "world attribute 'dt_s': implausible: the number of steps per evaluation"},
+           {"feather-trunk", "mass_kg=\"50.7144\"", "mass_kg=\"1e-30\"",
+            "segment 'trunk' attribute 'mass_kg': implausible: the segment's share of the total mass is"},
+           {"strong-muscle", "stress_pa=\"300000\"", "stress_pa=\"3e12\"", "implausible: fmax x fibre_length_m / total mass"},
+           {"huge-wrap", "radius_m=\"0.06\"", "radius_m=\"1000\"", "attribute 'radius_m': implausible: radius_m / leg length"},
+           {"long-run", "time_limit_s=\"3\"", "time_limit_s=\"1e9\"", "world attribute 'time_limit_s': implausible"},
+       }) {
+    const std::string path = write_variant(c.name, c.from, c.to);
+    for (const std::string& command : {"model-info --model " + path, "simulate --model " + path + " --random-genome 1"}) {
+      const CmdRun direct = run(command);
+      EXPECT_EQ(direct.status, 1) << command << "\n" << direct.out;
+      EXPECT_NE(direct.out.find(path + ":"), std::string::npos) << direct.out;
+      EXPECT_NE(direct.out.find(c.message), std::string::npos) << command << "\n" << direct.out;
+    }
+  }
+  // A step given on the command line is bounded too.
+  const CmdRun r = run("simulate " + kModel + " --random-genome 1 --dt 1e-9");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("would simulate 3e+09 steps"), std::string::npos) << r.out;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The strider-client executable as a process: exit statuses, the refused
-// token message, SIGTERM, an unreachable server. Every wait is bounded; a
+// token message, SIGTERM, an unreachable server, models and evaluations
+// that would kill it. Every wait is bounded; a
 // child still running at the end is killed.
 #include <gtest/gtest.h>
 
@@ -9,11 +10,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <bit>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
+#include "common/core/sha256.hpp"
+#include "common/sim/evaluation.hpp"
+#include "tests/client/bad_models.hpp"
 #include "tests/client/fake_server.hpp"
+#include "tests/client/session_script.hpp"
+#include "tests/client/test_models.hpp"
 
 extern char** environ;
 
@@ -136,6 +143,76 @@ TEST(ClientProcess, BadCommandLineExits2) {
   EXPECT_NE(p.stderr_text().find("strider-client: option '--threads': expects a whole number from 1 to 4096, got 'zero'"),
             std::string::npos)
       << p.stderr_text();
+}
+
+// A server sends models that each would hang or abort a client without
+// the plausibility limits: every item comes back as an error naming the
+// limit, and the same process then evaluates a good model exactly.
+TEST(ClientProcess, SurvivesPhysicallyAbsurdModels) {
+  FakeServer server;
+  ClientProcess p({"--connect", "127.0.0.1:" + std::to_string(server.port()), "--threads", "1", "--batch", "1"});
+  ASSERT_TRUE(p.started());
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  testing::Observed seen;
+  testing::Answers answers;
+  const auto bad = testing::bad_models();
+  const std::string good_text = testing::short_biped_text();
+  answers.models[sha256_hex(good_text)] = good_text;
+  for (const auto& b : bad) answers.models[sha256_hex(b.text)] = b.text;
+  const auto genome = testing::random_biped_genome(5);
+  std::uint64_t id = 1;
+  for (const auto& b : bad) {
+    peer->send(testing::lease(id, sha256_hex(b.text), {{id, genome}}));
+    ASSERT_TRUE(testing::pump(*peer, seen, answers, [&] { return seen.results.count(id) == 1; })) << b.what << ": " << peer->error();
+    const protocol::ResultItem& r = seen.results.at(id);
+    EXPECT_EQ(r.status, protocol::EvaluationStatus::kError) << b.what;
+    EXPECT_NE(r.error_text.find(b.diagnostic), std::string::npos) << b.what << ": " << r.error_text;
+    ++id;
+  }
+  peer->send(testing::lease(id, sha256_hex(good_text), {{id, genome}}));
+  ASSERT_TRUE(testing::pump(*peer, seen, answers, [&] { return seen.results.count(id) == 1; })) << peer->error();
+  const auto expected = sim::evaluate(testing::short_biped(), genome).value();
+  EXPECT_EQ(seen.results.at(id).status, protocol::EvaluationStatus::kOk) << seen.results.at(id).error_text;
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(seen.results.at(id).fitness), std::bit_cast<std::uint64_t>(expected.fitness));
+  EXPECT_EQ(p.wait(50ms), -1) << "the client is gone: " << p.stderr_text();
+  p.signal(SIGTERM);
+  ASSERT_TRUE(testing::pump(*peer, seen, answers, [&] { return seen.goodbye; })) << peer->error();
+  EXPECT_EQ(p.wait(), 0);
+}
+
+// Every simulation aborts in its child (test-only fault injection): each is
+// an error item saying so, and the client keeps working.
+TEST(ClientProcess, AnEvaluationThatCrashesIsAnErrorItemNotADeadClient) {
+  FakeServer server;
+  ClientProcess p({"--connect", "127.0.0.1:" + std::to_string(server.port()), "--threads", "2", "--batch", "2",
+                   "--abort-evaluations"});
+  ASSERT_TRUE(p.started());
+  auto peer = server.accept();
+  ASSERT_TRUE(peer);
+  ASSERT_TRUE(peer->handshake());
+  testing::Observed seen;
+  testing::Answers answers;
+  const std::string text = testing::short_biped_text();
+  answers.models[sha256_hex(text)] = text;
+  peer->send(testing::lease(1, sha256_hex(text), {{1, testing::random_biped_genome(1)}, {2, testing::random_biped_genome(2)}}));
+  ASSERT_TRUE(testing::pump(*peer, seen, answers, [&] { return seen.results.size() == 2; })) << peer->error();
+  for (std::uint64_t id : {1, 2}) {
+    EXPECT_EQ(seen.results.at(id).status, protocol::EvaluationStatus::kError);
+    EXPECT_EQ(seen.results.at(id).error_text,
+              "evaluation of individual " + std::to_string(id) + " crashed (signal 6, Aborted); the client carries on");
+  }
+  // The same client still evaluates (a synthetic objective runs in-process).
+  const std::string sphere = "objective:sphere";
+  answers.models[sha256_hex(sphere)] = sphere;
+  peer->send(testing::lease(2, sha256_hex(sphere), {{3, testing::random_synthetic_genome(3)}}));
+  ASSERT_TRUE(testing::pump(*peer, seen, answers, [&] { return seen.results.count(3) == 1; })) << peer->error();
+  EXPECT_EQ(seen.results.at(3).status, protocol::EvaluationStatus::kOk);
+  EXPECT_EQ(p.wait(50ms), -1) << p.stderr_text();
+  p.signal(SIGTERM);
+  ASSERT_TRUE(testing::pump(*peer, seen, answers, [&] { return seen.goodbye; })) << peer->error();
+  EXPECT_EQ(p.wait(), 0);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // the server's log, which names the peer), and afterwards a well-behaved
 // strider-client still finishes the run with the in-process GA's result.
 #include <fstream>
+#include <iterator>
 
 #include "common/core/sha256.hpp"
 #include "tests/integration/integration_fixture.hpp"
@@ -293,6 +294,27 @@ TEST_F(BadInput, SilentPeerLeavingReleasesTheVerificationWait) {
 // on it after --verification-seconds and leaves that best unverified.
 TEST_F(BadInput, ConnectedPeerThatNeverAsksForWorkDoesNotStallTheRun) {
   auto c = peer("silent");
+  expect_good_client_finishes();
+}
+
+// A physically absurd model (1e-30 kg trunk, which aborts ODE) never reaches a client
+// through a real server: run create refuses it with the loader's limit,
+// and the running server's own run still finishes.
+TEST_F(BadInput, PhysicallyAbsurdModelIsRefusedWhenTheRunIsCreated) {
+  std::ifstream in(kModelsDir + "/test-biped.xml", std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "mass_kg=\"50.7144\"";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "mass_kg=\"1e-30\"");
+  const std::string bad = path("feather.xml");
+  std::ofstream(bad, std::ios::binary) << text;
+  const auto r = strider({"run", "create", "--db", db_, "--model", bad, "--population", "10", "--generations", "2",
+                           "--seed", "1"});
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("feather.xml:56: segment 'trunk' attribute 'mass_kg': implausible: the segment's share of "
+                       "the total mass is"),
+            std::string::npos)
+      << r.err;
   expect_good_client_finishes();
 }
 

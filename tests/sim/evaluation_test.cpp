@@ -205,10 +205,17 @@ TEST(PlausibilityGuard, AbsurdMuscleForceIsDivergedNotRewarded) {
   const std::string key = "fmax_n=\"";
   const auto at = text.find(key) + key.size();  // the first muscle: the left hip extensor
   text.replace(at, text.find('"', at) - at, "1e12");
-  const auto absurd = load_model_text(text, "absurd.xml");
-  ASSERT_TRUE(absurd.ok()) << to_string(absurd.errors());
+  // The loader's limits refuse it (docs/model-format.md "Plausibility limits") ...
+  const auto refused = load_model_text(text, "absurd.xml");
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(to_string(refused.errors()).find("muscle 'hip_extensor_left' attribute 'fmax_n': implausible"),
+            std::string::npos)
+      << to_string(refused.errors());
+  // ... and the guard still catches it when a model gets past them.
+  CompiledModel absurd = base;
+  absurd.muscles[0].fmax_n = 1e12;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const auto r = evaluate(absurd.value(), random_genome_for(absurd.value(), seed));
+    const auto r = evaluate(absurd, random_genome_for(absurd, seed));
     ASSERT_TRUE(r.ok());
     EXPECT_TRUE(r.value().diverged) << "seed " << seed;
     EXPECT_LE(r.value().fitness, 0.0) << "seed " << seed;
@@ -264,6 +271,22 @@ TEST(FallPenalty, AFallCostsTheGivenShareOfAWholeRunAtTheStartSpeed) {
     }
   }
   EXPECT_GT(falls, 0);  // random genomes fall: the penalty was exercised
+}
+
+}  // namespace
+}  // namespace strider::sim
+
+namespace strider::sim {
+namespace {
+
+TEST(Evaluation, AStepOverrideCannotMakeTheRunEndless) {
+  EvaluationOptions o;
+  o.dt_s = 1e-12;  // the model's 3 s would be 3e12 steps
+  const auto r = evaluate(biped(), random_genome(3), o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(to_string(r.errors()).find("evaluation: would simulate 3e+12 steps (time limit 3 s, step 1e-12 s), more than the maximum 1e+07"),
+            std::string::npos)
+      << to_string(r.errors());
 }
 
 }  // namespace
