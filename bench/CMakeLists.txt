@@ -18,3 +18,11 @@ endif()
 add_executable(strider-bench-search bench_search.cpp)
 target_link_libraries(strider-bench-search PRIVATE strider_opt strider_sim strider_model strider_genome Threads::Threads)
 target_compile_definitions(strider-bench-search PRIVATE STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+# Crash-isolation benchmark: in-process, fork per item and the client's
+# persistent evaluation child, interleaved; prints "name: value" lines
+# (docs/client.md "Crash isolation" has the figures).
+if(TARGET strider_client)
+  add_executable(strider-bench-isolation bench_isolation.cpp)
+  target_link_libraries(strider-bench-isolation PRIVATE strider_client)
+  target_compile_definitions(strider-bench-isolation PRIVATE STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+endif()

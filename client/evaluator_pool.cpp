@@ -43,6 +43,12 @@ std::size_t EvaluatorPool::queued() const {
 void EvaluatorPool::work() {
   sim::prepare_ode_for_this_thread();
   flush_denormals_on_this_thread();
+  // This thread's evaluation child, forked at its first simulation (after
+  // the preparation above, which it inherits) and stopped when the thread
+  // ends.
+  IsolationOptions isolation;
+  isolation.abort_in_child = options_.abort_evaluations;
+  IsolatedEvaluator isolated(isolation);
   for (;;) {
     EvaluationJob job;
     {
@@ -60,9 +66,7 @@ void EvaluatorPool::work() {
     done.lease_id = job.lease_id;
     done.model_hash = job.model->hash;
     if (options_.isolate && job.model->model) {
-      IsolationOptions isolation;
-      isolation.abort_in_child = options_.abort_evaluations;
-      done.result = evaluate_isolated(*job.model, job.item, isolation);
+      done.result = isolated.evaluate(*job.model, job.item);
     } else {
       done.result = evaluate_lease_item(*job.model, job.item);
     }

@@ -34,7 +34,8 @@ struct EvaluationDone {
 
 struct EvaluatorPoolOptions {
   std::size_t threads = 1;  // >= 1
-  // Simulations run in a child process each (client/isolated_evaluation.hpp);
+  // Simulations run in each thread's persistent child process
+  // (client/isolated_evaluation.hpp);
   // synthetic objectives, which cannot crash, always run in-process.
   bool isolate = true;
   // Test-only fault injection (docs/client.md).

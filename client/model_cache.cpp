@@ -49,6 +49,7 @@ Result<std::shared_ptr<const CachedModel>> ModelCache::add(const std::string& ha
       entry->gene_count = genome::GenomeLayout(model.value()).gene_count();
       entry->name = "model '" + model->name + "'";
       entry->model = std::move(model).value();
+      entry->text = std::string(text);
     } else {
       errors = model.errors();
     }

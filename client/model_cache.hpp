@@ -27,6 +27,9 @@ struct CachedModel {
   std::optional<CompiledModel> model;               // a simulation, or
   std::optional<opt::SyntheticObjective> objective;  // a synthetic objective
   std::size_t gene_count = 0;
+  // The model's text (simulations only; empty for an objective): an
+  // evaluation child that lacks the model compiles it from this once.
+  std::string text;
 };
 
 class ModelCache {
