@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "client/isolated_evaluation.hpp"
 #include "client/item_evaluator.hpp"
 #include "common/core/denormals.hpp"
 #include "common/sim/ode_runtime.hpp"
@@ -42,6 +43,12 @@ std::size_t EvaluatorPool::queued() const {
 void EvaluatorPool::work() {
   sim::prepare_ode_for_this_thread();
   flush_denormals_on_this_thread();
+  // This thread's evaluation child, forked at its first simulation (after
+  // the preparation above, which it inherits) and stopped when the thread
+  // ends.
+  IsolationOptions isolation;
+  isolation.abort_in_child = options_.abort_evaluations;
+  IsolatedEvaluator isolated(isolation);
   for (;;) {
     EvaluationJob job;
     {
@@ -58,7 +65,11 @@ void EvaluatorPool::work() {
     EvaluationDone done;
     done.lease_id = job.lease_id;
     done.model_hash = job.model->hash;
-    done.result = evaluate_lease_item(*job.model, job.item);
+    if (options_.isolate && job.model->model) {
+      done.result = isolated.evaluate(*job.model, job.item);
+    } else {
+      done.result = evaluate_lease_item(*job.model, job.item);
+    }
     if (options_.corrupt_fitness)
       done.result.fitness = std::nextafter(done.result.fitness, std::numeric_limits<double>::infinity());
     on_done_(std::move(done));
