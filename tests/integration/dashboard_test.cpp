@@ -120,8 +120,15 @@ TEST_F(Dashboard, BrowserShowsRunCurveAndGaitAndTheServerRefusesBadRequests) {
   EXPECT_TRUE(status_is(runs, 200)) << runs;
   EXPECT_NE(body_of(runs).find("\"name\":\"dashboard-biped\""), std::string::npos) << runs;
   EXPECT_NE(body_of(runs).find("\"state\":\"done\""), std::string::npos) << runs;
-  // The clients that did the work, with their results.
-  const std::string clients = body_of(round_trip(port, get_request("/api/clients", bearer())));
+  // The clients that did the work, with their results (published once per
+  // stats tick, which a fast run may finish before).
+  std::string clients;
+  wait_until(
+      [&] {
+        clients = body_of(round_trip(port, get_request("/api/clients", bearer())));
+        return clients.find("\"name\":\"beta\"") != std::string::npos;
+      },
+      seconds(15), {server.process});
   EXPECT_NE(clients.find("\"name\":\"alpha\""), std::string::npos) << clients;
   EXPECT_NE(clients.find("\"name\":\"beta\""), std::string::npos) << clients;
 

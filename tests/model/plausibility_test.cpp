@@ -222,7 +222,7 @@ TEST(Plausibility, EveryCommittedModelAndRecordLoads) {
 
 TEST(Plausibility, ExplicitStartStateKineticEnergy) {
   // The fastest committed record, its bodies' speeds x 4: 16x the energy.
-  const std::filesystem::path round = std::filesystem::path(STRIDER_SOURCE_DIR) / "results/homo/rounds/round-06.xml";
+  const std::filesystem::path round = std::filesystem::path(STRIDER_SOURCE_DIR) / "results/experiments/homo-before-knee-stop/rounds/round-06.xml";
   std::string text = read(round);
   ASSERT_TRUE(load_model_text(text, "m.xml").ok());
   const std::regex speed("(v[xy]_m_s|omega_rad_s)=\"(-?[0-9.e+-]+)\"");

@@ -45,7 +45,7 @@ void sweep(const std::string& path, std::size_t stride) {
 
 TEST(NumberMutation, TestBiped) { sweep(STRIDER_MODELS_DIR "/test-biped.xml", 1); }
 
-TEST(NumberMutation, MorphedHomoRound) { sweep(STRIDER_SOURCE_DIR "/results/homo/rounds/round-06.xml", 3); }
+TEST(NumberMutation, MorphedHomoRound) { sweep(STRIDER_SOURCE_DIR "/results/experiments/homo-before-knee-stop/rounds/round-06.xml", 3); }
 
 }  // namespace
 }  // namespace strider
