@@ -77,7 +77,8 @@ def draw_stick(ax, row, h, x0, near=NEAR, far=FAR, trunk=TRUNK, far_alpha=1.0, s
 # Where a point's label may go, in order of preference: (dx, dy) in points, alignment.
 LABEL_SPOTS = [(6, 4, "left", "bottom"), (6, -4, "left", "top"), (-6, 4, "right", "bottom"),
                (-6, -4, "right", "top"), (0, 7, "center", "bottom"), (0, -7, "center", "top"),
-               (9, 0, "left", "center"), (-9, 0, "right", "center")]
+               (9, 0, "left", "center"), (-9, 0, "right", "center"), (6, 12, "left", "bottom"),
+               (-6, 12, "right", "bottom"), (6, -12, "left", "top"), (-6, -12, "right", "top")]
 
 
 def label_points(ax, points, xs, ys):
@@ -188,7 +189,7 @@ def figure1(out, species_rows, frames):
 
 def figure2(out, points, table):
     """Top speed against body mass (log axis), extant and extinct marked apart."""
-    fig, ax = plt.subplots(figsize=(4.2, 3.2))
+    fig, ax = plt.subplots(figsize=(5.2, 3.4))
     for p in points:
         mark = EXTANT_MARK if p["extant"] == "1" else EXTINCT_MARK
         ax.plot(float(p["mass_kg"]), float(p["top_speed_m_s"]), ms=6, **mark)
