@@ -105,15 +105,17 @@ inline Result<CampaignRecord> read_campaign_record(const std::string& dir) {
     if (!j["try_optimiser_params"].is_string()) return error(file, "try_optimiser_params", "not a string or null");
     c.try_optimiser_params = j["try_optimiser_params"].get<std::string>();
   }
-  for (const auto& [key, text] : {std::pair<const char*, const std::string*>{"optimiser_params", &c.optimiser_params},
-                                  {"try_optimiser_params", c.try_optimiser_params ? &*c.try_optimiser_params : nullptr}}) {
-    if (!text) continue;
-    const Diagnostics d = c.optimiser_kind == "ga"      ? opt::GaParams::from_text(*text, key).errors()
-                          : c.optimiser_kind == "cmaes" ? opt::CmaesParams::from_text(*text, key).errors()
-                                                        : Diagnostics{};
-    if (c.optimiser_kind != "ga" && c.optimiser_kind != "cmaes")
-      return error(file, "optimiser", "'" + c.optimiser_kind + "' is not ga or cmaes");
-    if (!d.empty()) return error(file, key, d.front().message);
+  if (c.optimiser_kind != "ga" && c.optimiser_kind != "cmaes")
+    return error(file, "optimiser", "'" + c.optimiser_kind + "' is not ga or cmaes");
+  const auto params_errors = [&](const std::string& text, const char* key) {
+    return c.optimiser_kind == "ga" ? opt::GaParams::from_text(text, key).errors()
+                                    : opt::CmaesParams::from_text(text, key).errors();
+  };
+  if (const Diagnostics d = params_errors(c.optimiser_params, "optimiser_params"); !d.empty())
+    return error(file, "optimiser_params", d.front().message);
+  if (c.try_optimiser_params) {
+    if (const Diagnostics d = params_errors(*c.try_optimiser_params, "try_optimiser_params"); !d.empty())
+      return error(file, "try_optimiser_params", d.front().message);
   }
   if (!(c.plateau >= 0 && c.plateau <= 1)) return error(file, "plateau", "must be a fraction in [0, 1]");
 

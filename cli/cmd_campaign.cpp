@@ -93,11 +93,13 @@ int campaign_create(const std::vector<std::string>& args) {
   c.optimiser_kind = kind;
   c.optimiser_params = params.value();
   if (const auto n = a.value("--try-generations")) {
+    int generations = 0;
+    if (!int_flag(a, "--try-generations", 1, 100000000, &generations, &error)) return fail(error);
     // The same flags with the tries' generation limit.
     ParsedArgs tries = a;
     tries.values["--generations"] = *n;
     const Result<std::string> try_params = optimiser_params(tries, kind, &error);
-    if (!error.empty()) return fail(error.substr(0, 13) == "--generations" ? "--try-generations" + error.substr(13) : error);
+    if (!error.empty()) return fail(error);
     if (!try_params.ok()) return fail_diagnostics(try_params.errors());
     c.try_optimiser_params = try_params.value();
   }

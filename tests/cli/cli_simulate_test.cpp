@@ -2,32 +2,20 @@
 // exit status of simulate and model-info.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <string>
 
+#include "tests/support/shell_command.hpp"
+
 namespace {
 
-struct CmdRun {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
+using CmdRun = strider::testing::CommandResult;  // stdout and stderr
 
 // `strider ARGS`, killed after 120 s (status 124): no test hangs.
 CmdRun run(const std::string& args) {
-  const std::string cmd = "timeout 120 " + std::string(STRIDER_BIN) + " " + args + " 2>&1";
-  CmdRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  return strider::testing::run_shell("timeout 120 " + std::string(STRIDER_BIN) + " " + args + " 2>&1");
 }
 
 const std::string kModel = std::string("--model ") + STRIDER_MODELS_DIR + "/test-biped.xml";

@@ -2,7 +2,6 @@
 // from the species input with that override, named as its record folder.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -11,23 +10,14 @@
 #include <sstream>
 #include <string>
 
+#include "tests/support/shell_command.hpp"
+
 namespace {
 
-struct CmdRun {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
+using CmdRun = strider::testing::CommandResult;  // stdout and stderr
 
 CmdRun run(const std::string& command, const char* stderr_to = "&1") {
-  CmdRun r;
-  FILE* p = popen((command + " 2>" + stderr_to).c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  return strider::testing::run_shell(command + " 2>" + stderr_to);
 }
 
 std::string read(const std::filesystem::path& path) {

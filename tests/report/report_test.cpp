@@ -5,7 +5,6 @@
 // edited record is refused. The figures are drawn too (python3-matplotlib).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -25,6 +24,7 @@
 #include "cli/report_table1.hpp"
 #include "common/genome/genome_file.hpp"
 #include "common/model/model_loader.hpp"
+#include "tests/support/shell_command.hpp"
 
 namespace strider {
 namespace {
@@ -32,22 +32,9 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kRecords = STRIDER_REPORT_RECORDS;
 
-struct CmdRun {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
+using CmdRun = strider::testing::CommandResult;  // stdout and stderr
 
-CmdRun run(const std::string& args) {
-  CmdRun r;
-  FILE* p = popen((std::string(STRIDER_BIN) + " " + args + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+CmdRun run(const std::string& args) { return strider::testing::run_shell(std::string(STRIDER_BIN) + " " + args + " 2>&1"); }
 
 std::string read(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

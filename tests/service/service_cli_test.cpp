@@ -22,6 +22,7 @@
 #include "server/opt/ga_params.hpp"
 #include "server/opt/genetic_algorithm.hpp"
 #include "server/store/store.hpp"
+#include "tests/support/shell_command.hpp"
 
 namespace strider {
 namespace {
@@ -44,14 +45,10 @@ CmdRun strider(const std::string& args) {
   const std::string err_path = ::testing::TempDir() + "/svc-err-" + std::to_string(::getpid()) + "-" +
                                std::to_string(++n);
   const std::string cmd = std::string("timeout 60 ") + STRIDER_BIN + " " + args + " 2>" + err_path;
+  const auto ran = strider::testing::run_shell(cmd);
   CmdRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t got;
-  while ((got = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, got);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.status = ran.status;
+  r.out = ran.out;
   r.err = slurp(err_path);
   std::remove(err_path.c_str());
   return r;

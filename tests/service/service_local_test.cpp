@@ -16,25 +16,15 @@
 #include <string>
 #include <thread>
 
+#include "tests/support/shell_command.hpp"
+
 namespace {
 
-struct CmdRun {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
+using CmdRun = strider::testing::CommandResult;  // stdout and stderr
 
 CmdRun strider(const std::string& args) {
   // Bounded: a hang is a failure (status 124), never a stuck test.
-  const std::string cmd = std::string("timeout -k 5 90 ") + STRIDER_BIN + " " + args + " 2>&1";
-  CmdRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  return strider::testing::run_shell(std::string("timeout -k 5 90 ") + STRIDER_BIN + " " + args + " 2>&1");
 }
 
 // Processes whose command line contains `needle` (our children would).
