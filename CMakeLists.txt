@@ -53,14 +53,15 @@ find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
-include_directories(${PROJECT_SOURCE_DIR})
-
+# Includes are spelled from the repository root ("common/core/rng.hpp");
+# strider_core, which every library links, carries that include directory,
+# and tests/layering checks which layer may include which.
 add_subdirectory(common)
 add_subdirectory(server)
 add_subdirectory(client)
-add_subdirectory(cli)  # last: links whichever libraries exist
+add_subdirectory(cli)
 
-if(STRIDER_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(STRIDER_BENCH)
   add_subdirectory(bench)
 endif()
 

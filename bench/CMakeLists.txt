@@ -1,18 +1,14 @@
 # Simulation benchmark: plain std::chrono, prints "name: value" lines.
-if(TARGET strider_sim AND TARGET strider_model)
-  add_executable(strider-bench-sim bench_sim.cpp)
-  target_link_libraries(strider-bench-sim PRIVATE strider_sim strider_model strider_genome)
-  target_compile_definitions(strider-bench-sim PRIVATE STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-endif()
+add_executable(strider-bench-sim bench_sim.cpp)
+target_link_libraries(strider-bench-sim PRIVATE strider_sim strider_model strider_genome)
+target_compile_definitions(strider-bench-sim PRIVATE STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 # Coordinator benchmark: a real strider-server under N in-process fake
 # clients (protocol library, one Asio thread); prints "name: value" lines.
-if(TARGET strider-server AND TARGET strider_protocol AND TARGET strider_store)
-  add_executable(strider-bench-coordinator bench_coordinator.cpp)
-  target_link_libraries(strider-bench-coordinator PRIVATE strider_protocol strider_store strider_opt strider_objective
-                        Boost::boost Threads::Threads)
-  target_compile_definitions(strider-bench-coordinator PRIVATE STRIDER_SERVER_BIN="$<TARGET_FILE:strider-server>")
-  add_dependencies(strider-bench-coordinator strider-server)
-endif()
+add_executable(strider-bench-coordinator bench_coordinator.cpp)
+target_link_libraries(strider-bench-coordinator PRIVATE strider_protocol strider_store strider_opt strider_objective
+                      Boost::boost Threads::Threads)
+target_compile_definitions(strider-bench-coordinator PRIVATE STRIDER_SERVER_BIN="$<TARGET_FILE:strider-server>")
+add_dependencies(strider-bench-coordinator strider-server)
 # Search benchmark: an optimiser driven with in-process evaluation on all
 # cores; prints "name: value" lines (docs/optimiser.md has the table).
 add_executable(strider-bench-search bench_search.cpp)
@@ -21,8 +17,6 @@ target_compile_definitions(strider-bench-search PRIVATE STRIDER_MODELS_DIR="${PR
 # Crash-isolation benchmark: in-process, fork per item and the client's
 # persistent evaluation child, interleaved; prints "name: value" lines
 # (docs/client.md "Crash isolation" has the figures).
-if(TARGET strider_client)
-  add_executable(strider-bench-isolation bench_isolation.cpp)
-  target_link_libraries(strider-bench-isolation PRIVATE strider_client)
-  target_compile_definitions(strider-bench-isolation PRIVATE STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-endif()
+add_executable(strider-bench-isolation bench_isolation.cpp)
+target_link_libraries(strider-bench-isolation PRIVATE strider_client)
+target_compile_definitions(strider-bench-isolation PRIVATE STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")

@@ -1,11 +1,7 @@
 # strider-client: the stateless simulator client (docs/client.md).
-if(NOT TARGET strider_sim OR NOT TARGET strider_protocol OR NOT TARGET strider_objective)
-  message(STATUS "strider-client: waiting for strider_sim, strider_protocol and strider_objective")
-  return()
-endif()
 
-# What goes into the build fingerprint: the ODE version and the flags that
-# can change a floating-point result (warnings left out).
+# What goes into the build fingerprint besides the ODE build (strider_sim):
+# the flags that can change a floating-point result (warnings left out).
 get_directory_property(strider_client_opts COMPILE_OPTIONS)
 set(strider_client_flags "${CMAKE_BUILD_TYPE}")
 string(TOUPPER "${CMAKE_BUILD_TYPE}" strider_client_bt)
@@ -15,7 +11,7 @@ foreach(f ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${strider_client_bt}} ${strider_c
   endif()
 endforeach()
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/client_build_info.hpp CONTENT
-  "#pragma once\n#define STRIDER_ODE_VERSION \"@ODE_VERSION@\"\n#define STRIDER_BUILD_FLAGS \"@strider_client_flags@\"\n"
+  "#pragma once\n#define STRIDER_BUILD_FLAGS \"@strider_client_flags@\"\n"
   @ONLY)
 
 add_library(strider_client
@@ -33,8 +29,7 @@ add_library(strider_client
 target_include_directories(strider_client PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(strider_client
   PUBLIC strider_protocol strider_sim strider_model strider_objective strider_genome strider_core
-         Boost::boost Threads::Threads
-  PRIVATE PkgConfig::ODE)
+         Boost::boost Threads::Threads)
 
 add_executable(strider-client client_main.cpp)
 target_link_libraries(strider-client PRIVATE strider_client)

@@ -91,11 +91,22 @@ int Client::run() {
   pool_ = std::make_unique<EvaluatorPool>(pool_options, [this](EvaluationDone done) {
     asio::post(io_, [this, done = std::move(done)]() mutable { record(std::move(done)); });
   });
-  idle_since_ = Clock::now();
+  const Clock::time_point started = Clock::now();
+  idle_since_ = started;
   connect();
   io_.run();
+  const std::chrono::duration<double> evaluating = pool_->busy();
   pool_.reset();  // drops queued jobs, waits for running ones
   stats_.model_compilations = models_.compilations();
+  stats_.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
+  stats_.evaluating_s = evaluating.count();
+  // How well the server kept this client busy (docs/client.md "Exit").
+  char line[160];
+  const double capacity_s = stats_.wall_s * static_cast<double>(options_.threads);
+  std::snprintf(line, sizeof line, "evaluated %llu genomes; threads busy %.1f%% of %.1f s x %zu thread(s)",
+                static_cast<unsigned long long>(stats_.evaluations),
+                capacity_s > 0 ? 100.0 * stats_.evaluating_s / capacity_s : 0.0, stats_.wall_s, options_.threads);
+  log(line);
   return exit_code_;
 }
 

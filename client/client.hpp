@@ -52,6 +52,8 @@ class Client {
     std::uint64_t results_rejected = 0;
     std::uint64_t model_requests = 0;
     std::size_t model_compilations = 0;
+    double wall_s = 0;        // run() from start to return
+    double evaluating_s = 0;  // summed over the evaluation threads
   };
 
   // handle_signals: SIGINT/SIGTERM stop the client (Goodbye, exit 0).

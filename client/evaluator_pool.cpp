@@ -65,11 +65,13 @@ void EvaluatorPool::work() {
     EvaluationDone done;
     done.lease_id = job.lease_id;
     done.model_hash = job.model->hash;
+    const auto started = std::chrono::steady_clock::now();
     if (options_.isolate && job.model->model) {
       done.result = isolated.evaluate(*job.model, job.item);
     } else {
       done.result = evaluate_lease_item(*job.model, job.item);
     }
+    busy_ns_ += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - started).count();
     if (options_.corrupt_fitness)
       done.result.fitness = std::nextafter(done.result.fitness, std::numeric_limits<double>::infinity());
     on_done_(std::move(done));

@@ -4,6 +4,7 @@
 // Each worker prepares ODE for itself and flushes denormals before its
 // first job. Jobs still queued when the pool is destroyed are dropped;
 // running ones finish first (an evaluation cannot be interrupted).
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -57,6 +58,9 @@ class EvaluatorPool {
   // Jobs waiting for a thread (not counting running ones).
   std::size_t queued() const;
   std::size_t threads() const { return workers_.size(); }
+  // Time the threads have spent evaluating, summed over threads: with the
+  // client's wall time it gives how much of the machine the server kept busy.
+  std::chrono::nanoseconds busy() const { return std::chrono::nanoseconds(busy_ns_.load()); }
 
  private:
   void work();
@@ -67,6 +71,7 @@ class EvaluatorPool {
   std::condition_variable wake_;
   std::deque<EvaluationJob> queue_;
   bool stopping_ = false;
+  std::atomic<std::int64_t> busy_ns_{0};
   std::vector<std::thread> workers_;
 };
 

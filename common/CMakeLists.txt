@@ -1,6 +1,5 @@
-# Libraries in dependency order: each layer links only the ones above it.
+# Libraries in dependency order (tests/layering/layers.txt): each links only
+# the ones above it.
 foreach(dir core objective muscle path model genome sim builder protocol)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()

@@ -14,6 +14,10 @@
 # New campaigns use the settings in docs/campaigns.md (GA population 100,
 # 150 generations a round, 1 ms step, fall penalty 1, seed 1); CAMPAIGN_ARGS,
 # when set, replaces them with its own flags of `strider campaign create`.
+#
+# When the time is up, a round that is running is let finish (at most
+# GRACE_MINUTES more, default 30), because an exported record re-runs its
+# open round from the start on import: stopping mid-round wastes that round.
 set -euo pipefail
 usage="usage: run-campaign.sh [--sweep] SPECIES MINUTES [RECORD_DIR]"
 sweep=0
@@ -63,6 +67,8 @@ done
 finish() {
   kill "${pids[@]}" 2>/dev/null || true
   wait 2>/dev/null || true
+  # Each client's last line: how much of the time its threads evaluated.
+  grep -h "threads busy" "$work"/client-*.log || true
   for k in "${!ids[@]}"; do
     # Replace a record only once the new one is complete.
     $strider campaign export --db "$db" --campaign "${ids[$k]}" -o "$work/record-$k"
@@ -87,4 +93,29 @@ while [ $SECONDS -lt $end ] && any_running; do
     sleep 5
     any_running || break 2
   done
+done
+# Rounds so far (the open one included) of every campaign still running.
+rounds_now() {
+  for id in "${ids[@]}"; do
+    local status
+    status=$($strider campaign status --db "$db" --campaign "$id" --json)
+    if grep -q '"state":"running"' <<<"$status"; then
+      grep -o '"round":' <<<"$status" | wc -l
+    else
+      echo done
+    fi
+  done
+}
+at_end=$(rounds_now)
+grace_end=$((SECONDS + ${GRACE_MINUTES:-30} * 60))
+if any_running; then echo "time is up: letting the open rounds finish (at most ${GRACE_MINUTES:-30} min)"; fi
+while any_running && [ $SECONDS -lt $grace_end ]; do
+  now=$(rounds_now)
+  # Stop once no campaign is still in the round it was in at the deadline.
+  still_open=0
+  while read -r before && read -r after <&3; do
+    if [ "$after" != done ] && [ "$after" = "$before" ]; then still_open=1; fi
+  done <<<"$at_end" 3<<<"$now"
+  [ $still_open = 0 ] && break
+  sleep 5
 done

@@ -1,9 +1,7 @@
 # GA server: optimisers, SQLite store, lease scheduler, coordinator, network
 # layer and the strider-server executable.
 foreach(dir opt store sched campaign)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()
 
 # Coordinator (runs, leases, verification) and network layer (Asio

@@ -2,11 +2,12 @@
 include(GoogleTest)
 function(strider_test name)
   add_executable(${name} ${ARGN})
+  # Tests sit above every layer and include tests/support/ from the root.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
-foreach(dir core objective muscle path model genome sim cli builder protocol opt store sched server http campaign client service integration results report cluster)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+foreach(dir core muscle path model genome sim cli builder protocol opt store sched server http campaign client service
+        integration results report cluster layering)
+  add_subdirectory(${dir})
 endforeach()

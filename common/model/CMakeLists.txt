@@ -12,8 +12,6 @@ target_link_libraries(strider_model PUBLIC strider_core Eigen3::Eigen PRIVATE pu
 
 # The fuzz target is declared here, not in tests/model, because fuzz builds
 # configure with STRIDER_TESTS=OFF (tests/ is then not added).
-if(EXISTS ${PROJECT_SOURCE_DIR}/tests/model/fuzz_model_loader.cpp)
-  strider_fuzz_target(fuzz_model_loader
-    SOURCES ${PROJECT_SOURCE_DIR}/tests/model/fuzz_model_loader.cpp
-    LIBS strider_model)
-endif()
+strider_fuzz_target(fuzz_model_loader
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/model/fuzz_model_loader.cpp
+  LIBS strider_model)

@@ -77,4 +77,8 @@ bool take_solver_trouble(std::string* message) {
   return true;
 }
 
+std::string ode_description() {
+  return std::string("ODE " STRIDER_ODE_VERSION " (") + dGetConfiguration() + ")";
+}
+
 }  // namespace strider::sim

@@ -28,4 +28,8 @@ using FatalSolverHandler = void (*)(const char* text);
 void set_fatal_solver_handler(FatalSolverHandler on_fatal);
 inline constexpr int kFatalSolverExitStatus = 70;
 
+// "ODE <version> (<configuration>)": the solver build, which is part of a
+// client's build fingerprint (a result is bit-identical only on the same one).
+std::string ode_description();
+
 }  // namespace strider::sim

@@ -180,6 +180,14 @@ TEST(ClientProcess, SurvivesPhysicallyAbsurdModels) {
   p.signal(SIGTERM);
   ASSERT_TRUE(testing::pump(*peer, seen, answers, [&] { return seen.goodbye; })) << peer->error();
   EXPECT_EQ(p.wait(), 0);
+  // Its last line says how busy the server kept it: every item counted, a
+  // share of its wall time between 0 and 100 %.
+  const std::string said = "evaluated " + std::to_string(bad.size() + 1) + " genomes; threads busy ";
+  const auto at = p.stderr_text().find(said);
+  ASSERT_NE(at, std::string::npos) << p.stderr_text();
+  const double busy_percent = std::stod(p.stderr_text().substr(at + said.size()));
+  EXPECT_GE(busy_percent, 0.0);
+  EXPECT_LE(busy_percent, 100.0);
 }
 
 // Every simulation aborts in its child (test-only fault injection): each is

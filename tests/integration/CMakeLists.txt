@@ -1,23 +1,21 @@
 # Multi-process integration and fault tests: the built strider-server,
 # strider-client and strider executables on 127.0.0.1 (and in network
 # namespaces the test creates). See docs/testing.md.
-if(TARGET strider-server AND TARGET strider-client AND TARGET strider)
-  function(strider_integration_test name)
-    strider_test(${name} ${ARGN})
-    add_dependencies(${name} strider strider-server strider-client)
-    target_link_libraries(${name} PRIVATE strider_store strider_opt strider_objective strider_model strider_genome
-                          strider_sim strider_protocol)
-    target_compile_definitions(${name} PRIVATE
-      STRIDER_BIN="$<TARGET_FILE:strider>"
-      STRIDER_SERVER_BIN="$<TARGET_FILE:strider-server>"
-      STRIDER_CLIENT_BIN="$<TARGET_FILE:strider-client>"
-      STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-  endfunction()
+function(strider_integration_test name)
+  strider_test(${name} ${ARGN})
+  add_dependencies(${name} strider strider-server strider-client)
+  target_link_libraries(${name} PRIVATE strider_store strider_opt strider_objective strider_model strider_genome
+                        strider_sim strider_protocol)
+  target_compile_definitions(${name} PRIVATE
+    STRIDER_BIN="$<TARGET_FILE:strider>"
+    STRIDER_SERVER_BIN="$<TARGET_FILE:strider-server>"
+    STRIDER_CLIENT_BIN="$<TARGET_FILE:strider-client>"
+    STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+endfunction()
 
-  strider_integration_test(test_integration_loopback loopback_test.cpp)
-  strider_integration_test(test_integration_bad_input bad_input_test.cpp)
-  strider_integration_test(test_integration_faults faults_test.cpp)
-  strider_integration_test(test_integration_netns netns_test.cpp)
-  strider_integration_test(test_integration_campaign campaign_test.cpp)
-  strider_integration_test(test_integration_dashboard dashboard_test.cpp)
-endif()
+strider_integration_test(test_integration_loopback loopback_test.cpp)
+strider_integration_test(test_integration_bad_input bad_input_test.cpp)
+strider_integration_test(test_integration_faults faults_test.cpp)
+strider_integration_test(test_integration_netns netns_test.cpp)
+strider_integration_test(test_integration_campaign campaign_test.cpp)
+strider_integration_test(test_integration_dashboard dashboard_test.cpp)

@@ -1,6 +1,6 @@
 # strider run/status/best/export/local: the built `strider` binary driven on
-# databases filled through the store API. The end-to-end `local` test needs
-# strider-server and strider-client and skips itself when they are not built.
+# databases filled through the store API; the end-to-end `local` test also
+# runs strider-server and strider-client.
 strider_test(test_service_cli service_cli_test.cpp)
 add_dependencies(test_service_cli strider)
 target_link_libraries(test_service_cli PRIVATE strider_store strider_opt strider_objective strider_model strider_genome
@@ -9,10 +9,6 @@ target_compile_definitions(test_service_cli PRIVATE STRIDER_BIN="$<TARGET_FILE:s
                            STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
 strider_test(test_service_local service_local_test.cpp)
-add_dependencies(test_service_local strider)
+add_dependencies(test_service_local strider strider-server strider-client)
 target_compile_definitions(test_service_local PRIVATE STRIDER_BIN="$<TARGET_FILE:strider>"
                            STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-if(TARGET strider-server AND TARGET strider-client)
-  add_dependencies(test_service_local strider-server strider-client)
-  target_compile_definitions(test_service_local PRIVATE STRIDER_SERVICE_BUILT=1)
-endif()

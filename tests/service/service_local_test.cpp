@@ -50,14 +50,7 @@ std::string line_after(const std::string& text, const std::string& key) {
   return text.substr(start, text.find('\n', start) - start);
 }
 
-#ifndef STRIDER_SERVICE_BUILT
-#define SKIP_UNLESS_BUILT() GTEST_SKIP() << "strider-server / strider-client are not built yet; nothing to run"
-#else
-#define SKIP_UNLESS_BUILT() (void)0
-#endif
-
 TEST(ServiceLocal, ObjectiveRunEndsWithBitIdenticalBestAndNoProcessesLeft) {
-  SKIP_UNLESS_BUILT();
   const std::string db = ::testing::TempDir() + "/svc-local-" + std::to_string(::getpid()) + ".db";
   const std::string genome = ::testing::TempDir() + "/svc-local-" + std::to_string(::getpid()) + ".genome";
   for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
@@ -81,7 +74,6 @@ TEST(ServiceLocal, ObjectiveRunEndsWithBitIdenticalBestAndNoProcessesLeft) {
 }
 
 TEST(ServiceLocal, CmaesObjectiveRunEndsWithABest) {
-  SKIP_UNLESS_BUILT();
   const std::string db = ::testing::TempDir() + "/svc-local-cmaes-" + std::to_string(::getpid()) + ".db";
   const std::string genome = ::testing::TempDir() + "/svc-local-cmaes-" + std::to_string(::getpid()) + ".genome";
   for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
@@ -106,7 +98,6 @@ TEST(ServiceLocal, CmaesObjectiveRunEndsWithABest) {
 }
 
 TEST(ServiceLocal, ModelRunPrintsGait) {
-  SKIP_UNLESS_BUILT();
   const CmdRun r = strider(std::string("local --model ") + STRIDER_MODELS_DIR +
                            "/test-biped.xml --budget population=6,generations=2 --threads 2");
   ASSERT_EQ(r.status, 0) << r.out;
@@ -121,7 +112,6 @@ TEST(ServiceLocal, ModelRunPrintsGait) {
 }
 
 TEST(ServiceLocal, SigtermStopsEverythingAndLeavesRunPaused) {
-  SKIP_UNLESS_BUILT();
   const std::string db = ::testing::TempDir() + "/svc-local-term-" + std::to_string(::getpid()) + ".db";
   for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
   const pid_t pid = fork();

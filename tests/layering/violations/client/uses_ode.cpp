@@ -1,0 +1,2 @@
+// A fixture for the layering test: ODE outside common/sim.
+#include <ode/ode.h>
