@@ -119,6 +119,14 @@ std::string default_client_id() {
   return id + pid;
 }
 
+// The fault-injection flags exist only in the test build of the client
+// (strider-client-faults, compiled with STRIDER_CLIENT_FAULT_INJECTION=1),
+// so a production client cannot be told to lie, stall or crash.
+#ifndef STRIDER_CLIENT_FAULT_INJECTION
+#define STRIDER_CLIENT_FAULT_INJECTION 0
+#endif
+constexpr bool kFaultInjection = STRIDER_CLIENT_FAULT_INJECTION;
+
 std::string client_usage() {
   return "usage: strider-client --connect ADDR:PORT [--token-file F] [--threads N]\n"
          "  --connect ADDR:PORT     server address: IPv4, [IPv6] or host name, and port\n"
@@ -134,8 +142,9 @@ std::string client_usage() {
          "  --connect-timeout-ms N, --handshake-timeout-ms N, --resend-after-ms N,\n"
          "  --response-timeout-ms N network timeouts (see docs/client.md)\n"
          "  --quiet                 log errors only\n"
-         "  --version               print the build fingerprint and exit\n"
-         "Test-only fault injection: --eval-delay-ms N, --corrupt-fitness, --abort-evaluations\n";
+         "  --version               print the build fingerprint and exit\n" +
+         std::string(kFaultInjection ? "Test build: fault injection --eval-delay-ms N, --corrupt-fitness, --abort-evaluations\n"
+                                     : "");
 }
 
 Result<ClientOptions> parse_client_options(std::span<const std::string_view> args) {
@@ -159,11 +168,11 @@ Result<ClientOptions> parse_client_options(std::span<const std::string_view> arg
       o.quiet = true;
       continue;
     }
-    if (arg == "--corrupt-fitness") {
+    if (kFaultInjection && arg == "--corrupt-fitness") {
       o.corrupt_fitness = true;
       continue;
     }
-    if (arg == "--abort-evaluations") {
+    if (kFaultInjection && arg == "--abort-evaluations") {
       o.abort_evaluations = true;
       continue;
     }
@@ -171,8 +180,8 @@ Result<ClientOptions> parse_client_options(std::span<const std::string_view> arg
         "--connect",          "--token-file",         "--threads",           "--client-id",
         "--batch",            "--max-batch",          "--exit-when-idle",    "--max-evaluations",
         "--backoff-initial-ms", "--backoff-max-ms",   "--connect-timeout-ms", "--handshake-timeout-ms",
-        "--resend-after-ms",  "--response-timeout-ms", "--eval-delay-ms"};
-    bool known = false;
+        "--resend-after-ms",  "--response-timeout-ms"};
+    bool known = kFaultInjection && arg == "--eval-delay-ms";
     for (std::string_view k : kValued) known = known || k == arg;
     if (!known) {
       errors.push_back(option_error(arg, "unknown option (see --help)"));

@@ -56,7 +56,8 @@ struct ClientOptions {
   bool quiet = false;               // log only errors
   bool help = false;                // --help was given
   bool version = false;             // --version: print the build fingerprint
-  // Test-only fault injection (docs/client.md), for the server's fault tests.
+  // Fault injection for the server's fault tests (docs/client.md): set only
+  // by the test build's command line (strider-client-faults).
   Millis eval_delay{0};        // sleep this long before each evaluation
   bool corrupt_fitness = false;  // report nextafter(fitness, +inf) instead
   bool abort_evaluations = false;  // every simulation's child process aborts (crash isolation tests)

@@ -18,6 +18,10 @@
 # When the time is up, a round that is running is let finish (at most
 # GRACE_MINUTES more, default 30), because an exported record re-runs its
 # open round from the start on import: stopping mid-round wastes that round.
+#
+# STRIDER_BIN_DIR, when set, is a folder holding strider, strider-server and
+# strider-client to use as they are (nothing is installed or built): e.g. a
+# copy, so the source tree can be rebuilt while a campaign runs.
 set -euo pipefail
 usage="usage: run-campaign.sh [--sweep] SPECIES MINUTES [RECORD_DIR]"
 sweep=0
@@ -27,11 +31,18 @@ minutes=${2:?$usage}
 record=${3:-}
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-bash scripts/install-deps.sh
-cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DSTRIDER_WERROR=ON >/dev/null
-cmake --build build/release --target strider strider-server strider-client -j"$(nproc)"
-bin=build/release
-strider=$bin/cli/strider
+if [ -n "${STRIDER_BIN_DIR:-}" ]; then
+  strider=$STRIDER_BIN_DIR/strider
+  server_exe=$STRIDER_BIN_DIR/strider-server
+  client_exe=$STRIDER_BIN_DIR/strider-client
+else
+  bash scripts/install-deps.sh
+  cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DSTRIDER_WERROR=ON >/dev/null
+  cmake --build build/release --target strider strider-server strider-client -j"$(nproc)"
+  strider=build/release/cli/strider
+  server_exe=build/release/server/strider-server
+  client_exe=build/release/client/strider-client
+fi
 work=$(mktemp -d /tmp/strider-campaign-XXXXXX)
 db=$work/campaign.db
 # shellcheck disable=SC2206  # the flags are words
@@ -57,11 +68,11 @@ else
   outs+=("results/$species")
 fi
 port=$((47000 + RANDOM % 2000))
-$bin/server/strider-server --db "$db" --listen 127.0.0.1:$port >"$work/server.log" 2>&1 &
+$server_exe --db "$db" --listen 127.0.0.1:$port >"$work/server.log" 2>&1 &
 pids=($!)
 sleep 1
 for i in $(seq "$(nproc)"); do
-  $bin/client/strider-client --connect 127.0.0.1:$port --client-id "local-$i" --threads 1 >"$work/client-$i.log" 2>&1 &
+  $client_exe --connect 127.0.0.1:$port --client-id "local-$i" --threads 1 >"$work/client-$i.log" 2>&1 &
   pids+=($!)
 done
 finish() {

@@ -32,11 +32,12 @@ using testing::FakeServer;
 
 class ClientProcess {
  public:
-  explicit ClientProcess(std::vector<std::string> args) {
+  // `exe`: the release client, or the test build with fault injection.
+  explicit ClientProcess(std::vector<std::string> args, const char* exe = STRIDER_CLIENT_EXE) {
     static int counter = 0;
     stderr_path_ = ::testing::TempDir() + "/client-stderr-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
     std::vector<char*> argv;
-    args.insert(args.begin(), STRIDER_CLIENT_EXE);
+    args.insert(args.begin(), exe);
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     posix_spawn_file_actions_t actions;
@@ -145,6 +146,22 @@ TEST(ClientProcess, BadCommandLineExits2) {
       << p.stderr_text();
 }
 
+// The release client has no fault injection: each flag is an unknown option
+// (the test build, strider-client-faults, takes them).
+TEST(ClientProcess, ReleaseClientHasNoFaultInjectionFlags) {
+  for (const std::vector<std::string>& flag :
+       {std::vector<std::string>{"--corrupt-fitness"}, {"--abort-evaluations"}, {"--eval-delay-ms", "10"}}) {
+    std::vector<std::string> args = {"--connect", "127.0.0.1:1"};
+    args.insert(args.end(), flag.begin(), flag.end());
+    ClientProcess p(args);
+    ASSERT_TRUE(p.started());
+    EXPECT_EQ(p.wait(), 2) << flag[0];
+    EXPECT_NE(p.stderr_text().find("strider-client: option '" + flag[0] + "': unknown option (see --help)"),
+              std::string::npos)
+        << p.stderr_text();
+  }
+}
+
 // A server sends models that each would hang or abort a client without
 // the plausibility limits: every item comes back as an error naming the
 // limit, and the same process then evaluates a good model exactly.
@@ -195,7 +212,8 @@ TEST(ClientProcess, SurvivesPhysicallyAbsurdModels) {
 TEST(ClientProcess, AnEvaluationThatCrashesIsAnErrorItemNotADeadClient) {
   FakeServer server;
   ClientProcess p({"--connect", "127.0.0.1:" + std::to_string(server.port()), "--threads", "2", "--batch", "2",
-                   "--abort-evaluations"});
+                   "--abort-evaluations"},
+                  STRIDER_CLIENT_FAULTS_EXE);
   ASSERT_TRUE(p.started());
   auto peer = server.accept();
   ASSERT_TRUE(peer);

@@ -3,13 +3,14 @@
 # namespaces the test creates). See docs/testing.md.
 function(strider_integration_test name)
   strider_test(${name} ${ARGN})
-  add_dependencies(${name} strider strider-server strider-client)
+  add_dependencies(${name} strider strider-server strider-client strider-client-faults)
   target_link_libraries(${name} PRIVATE strider_store strider_opt strider_objective strider_model strider_genome
                         strider_sim strider_protocol)
   target_compile_definitions(${name} PRIVATE
     STRIDER_BIN="$<TARGET_FILE:strider>"
     STRIDER_SERVER_BIN="$<TARGET_FILE:strider-server>"
     STRIDER_CLIENT_BIN="$<TARGET_FILE:strider-client>"
+    STRIDER_CLIENT_FAULTS_BIN="$<TARGET_FILE:strider-client-faults>"
     STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 endfunction()
 

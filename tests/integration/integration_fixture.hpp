@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <bit>
 #include <chrono>
 #include <cstdlib>
@@ -34,6 +35,9 @@ namespace strider::integration {
 inline const std::string kStriderBin = STRIDER_BIN;
 inline const std::string kServerBin = STRIDER_SERVER_BIN;
 inline const std::string kClientBin = STRIDER_CLIENT_BIN;
+// The test build of the client: the release one plus the fault-injection
+// flags (docs/client.md), used by start_client when a test passes one.
+inline const std::string kClientFaultsBin = STRIDER_CLIENT_FAULTS_BIN;
 inline const std::string kModelsDir = STRIDER_MODELS_DIR;
 
 using Clock = std::chrono::steady_clock;
@@ -306,10 +310,11 @@ class IntegrationTest : public ::testing::Test {
   // Clients first (SIGTERM: they send what they have and say goodbye), then
   // the servers.
   void stop_all() {
+    const auto is_client = [](const auto& c) { return c->argv()[0] == kClientBin || c->argv()[0] == kClientFaultsBin; };
     for (auto& c : children_)
-      if (c->argv()[0] == kClientBin) c->signal(SIGTERM);
+      if (is_client(c)) c->signal(SIGTERM);
     for (auto& c : children_)
-      if (c->argv()[0] == kClientBin) c->stop(milliseconds(3000));
+      if (is_client(c)) c->stop(milliseconds(3000));
     for (auto& c : children_) c->stop(milliseconds(5000));
   }
 
@@ -356,7 +361,10 @@ class IntegrationTest : public ::testing::Test {
   // within a second).
   ChildProcess* start_client(const std::string& address, const std::string& id, std::vector<std::string> extra = {},
                              const std::string& netns = "") {
-    std::vector<std::string> argv = {kClientBin,      "--connect",           address, "--client-id", id,
+    const bool faults = std::any_of(extra.begin(), extra.end(), [](const std::string& a) {
+      return a == "--corrupt-fitness" || a == "--eval-delay-ms" || a == "--abort-evaluations";
+    });
+    std::vector<std::string> argv = {faults ? kClientFaultsBin : kClientBin, "--connect", address, "--client-id", id,
                                      "--threads",     "1",                   "--backoff-initial-ms", "100",
                                      "--backoff-max-ms", "500"};
     argv.insert(argv.end(), extra.begin(), extra.end());
