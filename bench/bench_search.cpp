@@ -11,7 +11,13 @@
 // usage: strider-bench-search [--optimiser ga|cmaes] [--species homo] [--seeds 1-5]
 //          [--budget 50000] [--population 0] [--robust 0] [--step-robust 0|1] [--dt 0.001]
 //          [--widen 0] [--fall-penalty 0] [--stall 0] [--tries 1] [--centre 0] [--threads N]
-//          [--models DIR] [--out DIR]
+//          [--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--out DIR]
+//
+// --model FILE: search on this model file instead of DIR/SPECIES.xml, e.g. a
+// campaign round's model (results/homo/rounds/round-02.xml) to measure a
+// gait-morphing round; --from GENOME: the first genome (CMA-ES: the first
+// mean), e.g. the previous round's best; --sigma0 F: CMA-ES's initial step
+// size as a fraction of every gene's range (a local search around --from).
 //
 // --out DIR: writes DIR/seed-N.genome and DIR/seed-N.xml (the model the best
 // ran on, widened bounds included) for every seed.
@@ -69,6 +75,9 @@ struct Options {
   double dt_s = 1e-3;
   int threads = 0;     // 0: hardware concurrency
   std::string models = STRIDER_MODELS_DIR;
+  std::string model_file;   // non-empty: this model instead of models/species.xml
+  std::string from_genome;  // non-empty: the first genome
+  double sigma0 = 0;        // CMA-ES sigma0_fraction; 0: its default
   std::string out_dir;  // non-empty: each seed's best genome and its model written here
 };
 
@@ -76,7 +85,7 @@ struct Options {
   std::fprintf(stderr,
                "strider-bench-search: %s\nusage: strider-bench-search [--optimiser ga|cmaes] [--species NAME] "
                "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--widen-upright 0|1] [--fall-penalty F] [--stall G] [--tries K] [--centre 0|1] [--dt S] [--threads N] "
-               "[--models DIR] [--out DIR]\n",
+               "[--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--out DIR]\n",
                why.c_str());
   std::exit(2);
 }
@@ -114,6 +123,9 @@ Options parse(int argc, char** argv) {
     else if (f == "--dt") o.dt_s = number(f, v);
     else if (f == "--threads") o.threads = static_cast<int>(number(f, v));
     else if (f == "--models") o.models = v;
+    else if (f == "--model") o.model_file = v;
+    else if (f == "--from") o.from_genome = v;
+    else if (f == "--sigma0") o.sigma0 = number(f, v);
     else if (f == "--out") o.out_dir = v;
     else usage("unknown flag " + f);
   }
@@ -122,6 +134,8 @@ Options parse(int argc, char** argv) {
   if (!(o.dt_s > 0)) usage("--dt must be > 0");
   if (o.stall < 0) usage("--stall must be >= 0");
   if (o.tries < 1) usage("--tries must be at least 1");
+  if (o.centre && !o.from_genome.empty()) usage("--centre and --from both choose the first genome");
+  if (o.sigma0 < 0 || (o.sigma0 > 0 && o.optimiser != "cmaes")) usage("--sigma0 is CMA-ES's and must be > 0");
   if (o.threads <= 0) o.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return o;
 }
@@ -171,7 +185,7 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
-  const auto base = load_model_file(o.models + "/" + o.species + ".xml");
+  const auto base = load_model_file(o.model_file.empty() ? o.models + "/" + o.species + ".xml" : o.model_file);
   if (!base.ok()) {
     std::fprintf(stderr, "%s\n", to_string(base.errors()).c_str());
     return 1;
@@ -195,11 +209,22 @@ int main(int argc, char** argv) {
     initial.emplace_back();
     for (const auto& b : bounds) initial.back().push_back(0.5 * (b.lo + b.hi));
   }
+  if (!o.from_genome.empty()) {
+    auto from = genome::load_genome_file(o.from_genome);
+    if (!from.ok()) {
+      std::fprintf(stderr, "%s\n", to_string(from.errors()).c_str());
+      return 1;
+    }
+    initial.push_back(std::move(from).value());
+  }
 
   std::printf("optimiser: %s\nspecies: %s\nseeds: %d-%d\nbudget_evals: %lld\npopulation: %d\nrobust: %g\n"
               "step_robust: %d\nfall_penalty: %g\nwiden: %d\nwiden_upright: %d\nstall: %d\ntries: %d\ncentre: %d\ndt_s: %g\nthreads: %d\n",
               o.optimiser.c_str(), o.species.c_str(), o.seed_first, o.seed_last, o.budget, o.population, o.robust,
               o.step_robust ? 1 : 0, o.fall_penalty, o.widen, o.widen_upright ? 1 : 0, o.stall, o.tries, o.centre ? 1 : 0, o.dt_s, o.threads);
+  if (!o.model_file.empty()) std::printf("model: %s\n", o.model_file.c_str());
+  if (!o.from_genome.empty()) std::printf("from: %s\n", o.from_genome.c_str());
+  if (o.sigma0 > 0) std::printf("sigma0: %g\n", o.sigma0);
   std::fflush(stdout);
   const auto t_all = std::chrono::steady_clock::now();
   long long total_evals = 0;
@@ -209,6 +234,7 @@ int main(int argc, char** argv) {
     if (o.population > 0) params += "population_size = " + std::to_string(o.population) + "\n";
     params += "max_generations = 100000000\n";
     if (o.optimiser == "ga") params += "stall_generations = " + std::to_string(o.stall) + "\n";
+    if (o.sigma0 > 0) params += "sigma0_fraction = " + std::to_string(o.sigma0) + "\n";
     CompiledModel seed_model = model.value();  // widened bounds apply to this seed only
     auto created = opt::create_optimizer(o.optimiser, params, bounds, static_cast<std::uint64_t>(seed), initial);
     if (!created.ok()) {
@@ -244,8 +270,8 @@ int main(int argc, char** argv) {
         }
         if (out.evaluations == next_progress) {
           next_progress += kProgressEvals;
-          std::printf("seed_%d_best_at_%lld: %.4f m, %s\n", seed, out.evaluations, best->distance_m,
-                      best->fell ? "falls" : "stays up");
+          std::printf("seed_%d_best_at_%lld: %.4f m (%.3f m/s), %s\n", seed, out.evaluations, best->distance_m,
+                      best->speed_m_s, best->fell ? "falls" : "stays up");
           std::fflush(stdout);
         }
       }
