@@ -4,10 +4,9 @@
 
 #include <cctype>
 #include <charconv>
-#include <fstream>
-#include <iterator>
-#include <sstream>
 #include <thread>
+
+#include "common/protocol/token_file.hpp"
 
 namespace strider::client {
 namespace {
@@ -73,25 +72,6 @@ Result<Endpoint> parse_endpoint(std::string_view text) {
     return fail("expects a port from 1 to 65535 after the last ':', got '" + std::string(port) + "'");
   e.port = std::to_string(p);
   return e;
-}
-
-Result<std::string> read_token_file(const std::string& path) {
-  const auto fail = [&](std::string why) {
-    Diagnostic d;
-    d.file = path;
-    d.message = std::move(why);
-    return Result<std::string>::failure(std::move(d));
-  };
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return fail("cannot read the token file");
-  std::string token((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return fail("cannot read the token file");
-  while (!token.empty() && (token.back() == '\n' || token.back() == '\r')) token.pop_back();
-  if (token.empty()) return fail("the token file is empty");
-  if (token.size() < kMinTokenBytes)
-    return fail("the token is " + std::to_string(token.size()) + " bytes long; at least " +
-                std::to_string(kMinTokenBytes) + " are needed");
-  return token;
 }
 
 bool valid_client_id(std::string_view id) {
@@ -204,7 +184,7 @@ Result<ClientOptions> parse_client_options(std::span<const std::string_view> arg
       }
     } else if (arg == "--token-file") {
       o.token_file = std::string(v);
-      auto t = read_token_file(o.token_file);
+      auto t = protocol::read_token_file(o.token_file);
       if (t.ok()) {
         o.token = std::move(t).value();
       } else {

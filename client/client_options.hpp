@@ -26,11 +26,6 @@ struct Endpoint {
 // Port 1..65535. Diagnostics name the option: "option '--connect': ...".
 Result<Endpoint> parse_endpoint(std::string_view text);
 
-// The token file's whole content with trailing CR/LF stripped. Refused:
-// unreadable file, empty token, or shorter than kMinTokenBytes.
-inline constexpr std::size_t kMinTokenBytes = 16;
-Result<std::string> read_token_file(const std::string& path);
-
 using Millis = std::chrono::milliseconds;
 
 struct ClientOptions {

@@ -15,7 +15,7 @@
 
 #include "server/http/dashboard.hpp"
 #include "server/net/server.hpp"
-#include "server/net/token_file.hpp"
+#include "common/protocol/token_file.hpp"
 #include "server/store/store.hpp"
 
 namespace {
@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
   options.coordinator.run.lease_duration = std::chrono::seconds(lease_seconds);
   options.coordinator.run.verification_wait = std::chrono::seconds(verification_seconds);
   if (!token_file.empty()) {
-    auto token = server::read_token_file(token_file);
+    auto token = protocol::read_token_file(token_file);
     if (!token.ok()) {
       std::cerr << "strider-server: " << to_string(token.errors()) << "\n";
       return 1;

@@ -1,5 +1,5 @@
 # Wire protocol between the GA server and simulator clients; no sockets.
-add_library(strider_protocol crc32c.cpp frame.cpp frame_decoder.cpp byte_reader.cpp auth.cpp
+add_library(strider_protocol crc32c.cpp frame.cpp frame_decoder.cpp byte_reader.cpp auth.cpp token_file.cpp
             version_negotiation.cpp message_codec.cpp)
 target_link_libraries(strider_protocol PUBLIC strider_core OpenSSL::Crypto)
 

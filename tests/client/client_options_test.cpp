@@ -91,19 +91,21 @@ TEST(ClientOptions, TokenFileIsWholeFileWithoutTrailingNewline) {
   auto r = parse({"--connect", "127.0.0.1:1", "--token-file", path});
   ASSERT_TRUE(r.ok()) << first_error(r);
   EXPECT_EQ(r->token, "0123456789abcdef-token");
-  EXPECT_EQ(read_token_file(temp_file("token-crlf", "0123456789abcdef\r\n")).value(), "0123456789abcdef");
-  EXPECT_EQ(read_token_file(temp_file("token-inner", "0123456789 abcdef\nx\n")).value(), "0123456789 abcdef\nx");
 }
 
+// The reading itself is tests/protocol's (TokenFile); here, that its
+// refusals reach the command line naming the option and the file.
 TEST(ClientOptions, RefusesEmptyShortAndMissingTokens) {
   const std::string empty = temp_file("token-empty", "\n");
-  EXPECT_EQ(read_token_file(empty).errors()[0].str(), empty + ": the token file is empty");
+  EXPECT_EQ(first_error(parse({"--connect", "127.0.0.1:1", "--token-file", empty})),
+            "strider-client: option '--token-file': " + empty + ": token file: the token is empty");
   const std::string short_token = temp_file("token-short", "abc\n");
-  EXPECT_EQ(read_token_file(short_token).errors()[0].str(),
-            short_token + ": the token is 3 bytes long; at least 16 are needed");
+  EXPECT_EQ(first_error(parse({"--connect", "127.0.0.1:1", "--token-file", short_token})),
+            "strider-client: option '--token-file': " + short_token +
+                ": token file: the token is 3 bytes; at least 16 are required");
   const std::string missing = ::testing::TempDir() + "/no-such-token";
   EXPECT_EQ(first_error(parse({"--connect", "127.0.0.1:1", "--token-file", missing})),
-            "strider-client: option '--token-file': " + missing + ": cannot read the token file");
+            "strider-client: option '--token-file': " + missing + ": token file: cannot read: No such file or directory");
 }
 
 TEST(BuildFingerprint, NamesCompilerOdeLibcAndFlags) {

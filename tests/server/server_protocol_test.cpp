@@ -10,7 +10,6 @@
 #include "common/protocol/crc32c.hpp"
 #include "server/coordinator/wire_ids.hpp"
 #include "server/net/listen_address.hpp"
-#include "server/net/token_file.hpp"
 #include "tests/server/server_harness.hpp"
 #include "tests/store/temp_dir.hpp"
 
@@ -58,23 +57,6 @@ TEST(ServerConfig, ListenAddresses) {
             "--listen: '127.0.0.1:70000': port must be a number from 0 to 65535");
   EXPECT_EQ(parse_listen_address("example.org:7").errors()[0].str(),
             "--listen: 'example.org:7': 'example.org' is not an IP address");
-}
-
-TEST(ServerConfig, TokenFiles) {
-  TempDir dir;
-  auto write = [&](const std::string& name, const std::string& text) {
-    std::ofstream(dir.file(name)) << text;
-    return dir.file(name);
-  };
-  EXPECT_EQ(read_token_file(write("ok", kToken + "\n")).value(), kToken);
-  EXPECT_EQ(read_token_file(write("crlf", kToken + "\r\n")).value(), kToken);
-  const std::string empty = write("empty", "\n");
-  EXPECT_EQ(read_token_file(empty).errors()[0].str(), empty + ": token file: the token is empty");
-  const std::string shorty = write("short", "abc\n");
-  EXPECT_EQ(read_token_file(shorty).errors()[0].str(),
-            shorty + ": token file: the token is 3 bytes; at least 16 are required");
-  EXPECT_EQ(read_token_file(dir.file("missing")).errors()[0].str(),
-            dir.file("missing") + ": token file: cannot read: No such file or directory");
 }
 
 TEST(ServerConfig, NonLoopbackWithoutTokenIsRefused) {

@@ -1,11 +1,11 @@
-#include "server/net/token_file.hpp"
+#include "common/protocol/token_file.hpp"
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
-namespace strider::server {
+namespace strider::protocol {
 
 Result<std::string> read_token_file(const std::string& path) {
   auto fail = [&](const std::string& why) {
@@ -24,4 +24,4 @@ Result<std::string> read_token_file(const std::string& path) {
   return token;
 }
 
-}  // namespace strider::server
+}  // namespace strider::protocol
