@@ -11,7 +11,7 @@
 #include "cli/args.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/gait_check.hpp"
-#include "cli/json_writer.hpp"
+#include "cli/json_output.hpp"
 #include "cli/service_db.hpp"
 #include "server/campaign/campaign_plan.hpp"
 
@@ -147,43 +147,42 @@ int run(const std::vector<std::string>& args) {
 
   std::string out;
   if (a.has("--json")) {
-    out = "[";
-    for (std::size_t i = 0; i < entries.size(); ++i) {
-      const Entry& e = entries[i];
+    Json list = Json::array();
+    for (const Entry& e : entries) {
       const store::EvaluationMetrics& m = e.best.metrics;
-      JsonWriter j;
-      j.string("species", e.species);
-      j.string("species_key", e.species_key);
-      j.integer("run", e.best.run);
-      j.string("optimiser", optimiser_of[e.best.run]);
-      j.integer("generation", e.best.generation);
-      j.integer("index", e.best.index);
-      j.number("fitness", e.best.fitness);
-      service::json_optional(j, "speed_m_s", m.speed_m_s);
-      service::json_optional(j, "cycle_time_s", m.cycle_time_s);
-      service::json_optional(j, "stride_length_m", m.stride_length_m);
-      service::json_optional(j, "distance_m", m.distance_m);
-      if (m.fell) j.boolean("fell", *m.fell); else j.null("fell");
-      service::json_optional(j, "fall_time_s", m.fall_time_s);
-      service::json_optional(j, "metabolic_energy_j", m.metabolic_energy_j);
-      service::json_optional(j, "mechanical_energy_j", m.mechanical_energy_j);
+      Json j = Json::object();
+      j["species"] = e.species;
+      j["species_key"] = e.species_key;
+      j["run"] = e.best.run;
+      j["optimiser"] = optimiser_of[e.best.run];
+      j["generation"] = e.best.generation;
+      j["index"] = e.best.index;
+      j["fitness"] = json_number(e.best.fitness);
+      j["speed_m_s"] = json_number(m.speed_m_s);
+      j["cycle_time_s"] = json_number(m.cycle_time_s);
+      j["stride_length_m"] = json_number(m.stride_length_m);
+      j["distance_m"] = json_number(m.distance_m);
+      if (m.fell) j["fell"] = *m.fell; else j["fell"] = nullptr;
+      j["fall_time_s"] = json_number(m.fall_time_s);
+      j["metabolic_energy_j"] = json_number(m.metabolic_energy_j);
+      j["mechanical_energy_j"] = json_number(m.mechanical_energy_j);
       add_json(j, e.check);
-      std::string cj = "[";
+      Json cj = Json::array();
       for (const auto& t : campaigns_of[e.species]) {
-        JsonWriter tj;
-        tj.integer("campaign", t.campaign);
-        tj.string("name", t.name);
-        service::json_optional(tj, "top_speed_m_s", t.speed);
-        if (t.round >= 0) tj.integer("top_round", t.round); else tj.null("top_round");
-        cj += (cj.size() > 1 ? "," : "") + tj.str();
+        Json tj = Json::object();
+        tj["campaign"] = t.campaign;
+        tj["name"] = t.name;
+        tj["top_speed_m_s"] = json_number(t.speed);
+        if (t.round >= 0) tj["top_round"] = t.round; else tj["top_round"] = nullptr;
+        cj.push_back(std::move(tj));
       }
-      j.raw("campaigns", cj + "]");
-      j.boolean("verified", e.verified);
-      j.string("status", e.best.status);
-      j.raw("genome", service::json_number_array(e.best.genes));
-      out += (i ? "," : "") + j.str();
+      j["campaigns"] = std::move(cj);
+      j["verified"] = e.verified;
+      j["status"] = e.best.status;
+      j["genome"] = e.best.genes;
+      list.push_back(std::move(j));
     }
-    out += "]\n";
+    out = json_text(list) + "\n";
   } else {
     if (entries.empty()) out = "no evaluated genome yet\n";
     for (const Entry& e : entries) {

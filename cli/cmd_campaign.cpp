@@ -13,7 +13,7 @@
 #include "cli/gait_check.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/install_paths.hpp"
-#include "cli/json_writer.hpp"
+#include "cli/json_output.hpp"
 #include "cli/optimiser_flags.hpp"
 #include "cli/run_settings.hpp"
 #include "cli/service_db.hpp"
@@ -149,16 +149,16 @@ int campaign_create(const std::vector<std::string>& args) {
   return 0;
 }
 
-void campaign_json(JsonWriter& j, const store::CampaignInfo& c, const std::vector<store::CampaignRound>& rounds) {
-  j.integer("campaign", c.id);
-  j.string("name", c.name);
-  j.string("state", std::string(store::to_string(c.state)));
-  j.integer("phase", c.phase);
-  service::json_optional(j, "top_speed_m_s", campaign::top_speed(rounds));
-  if (c.outcome) j.string("outcome", *c.outcome); else j.null("outcome");
-  j.string("model_hash", c.model_hash);
-  j.integer("seed", static_cast<long long>(c.seed));
-  j.string("optimiser", c.optimiser_kind);
+void campaign_json(Json& j, const store::CampaignInfo& c, const std::vector<store::CampaignRound>& rounds) {
+  j["campaign"] = c.id;
+  j["name"] = c.name;
+  j["state"] = std::string(store::to_string(c.state));
+  j["phase"] = c.phase;
+  j["top_speed_m_s"] = json_number(campaign::top_speed(rounds));
+  if (c.outcome) j["outcome"] = *c.outcome; else j["outcome"] = nullptr;
+  j["model_hash"] = c.model_hash;
+  j["seed"] = static_cast<long long>(c.seed);
+  j["optimiser"] = c.optimiser_kind;
 }
 
 int campaign_list(const std::vector<std::string>& args) {
@@ -169,16 +169,16 @@ int campaign_list(const std::vector<std::string>& args) {
   auto all = reader.value()->campaigns();
   if (!all.ok()) return fail_diagnostics(all.errors());
   const bool json = a.has("--json");
-  std::string out = json ? "[" : "   id  name                          state      phase  rounds  top speed m/s\n";
-  bool first = true;
+  std::string out = json ? "" : "   id  name                          state      phase  rounds  top speed m/s\n";
+  Json list = Json::array();
   for (const auto& c : all.value()) {
     auto rounds = reader.value()->campaign_rounds(c.id);
     if (!rounds.ok()) return fail_diagnostics(rounds.errors());
     if (json) {
-      JsonWriter j;
+      Json j = Json::object();
       campaign_json(j, c, rounds.value());
-      j.integer("rounds", static_cast<long long>(rounds.value().size()));
-      out += (first ? "" : ",") + j.str();
+      j["rounds"] = rounds.value().size();
+      list.push_back(std::move(j));
     } else {
       char line[512];
       std::snprintf(line, sizeof line, "%5lld  %-28s  %-9s  %5d  %6zu  %s\n", static_cast<long long>(c.id), c.name.c_str(),
@@ -186,9 +186,8 @@ int campaign_list(const std::vector<std::string>& args) {
                     service::fmt(campaign::top_speed(rounds.value())).c_str());
       out += line;
     }
-    first = false;
   }
-  if (json) out += "]\n";
+  if (json) out = json_text(list) + "\n";
   std::fputs(out.c_str(), stdout);
   return 0;
 }
@@ -205,22 +204,22 @@ int campaign_status(const std::vector<std::string>& args) {
   auto rounds = reader.value()->campaign_rounds(*id);
   if (!rounds.ok()) return fail_diagnostics(rounds.errors());
   if (a.has("--json")) {
-    JsonWriter j;
+    Json j = Json::object();
     campaign_json(j, c.value(), rounds.value());
-    std::string list = "[";
+    Json list = Json::array();
     for (const auto& r : rounds.value()) {
-      JsonWriter rj;
-      rj.integer("round", r.round);
-      rj.integer("phase", r.phase);
-      rj.integer("run", r.run);
-      rj.string("model_hash", r.model_hash);
-      service::json_optional(rj, "best_speed_m_s", r.best_speed_m_s);
-      service::json_optional(rj, "best_distance_m", r.best_distance_m);
-      if (r.good_quality) rj.boolean("good_quality", *r.good_quality); else rj.null("good_quality");
-      list += (list.size() > 1 ? "," : "") + rj.str();
+      Json rj = Json::object();
+      rj["round"] = r.round;
+      rj["phase"] = r.phase;
+      rj["run"] = r.run;
+      rj["model_hash"] = r.model_hash;
+      rj["best_speed_m_s"] = json_number(r.best_speed_m_s);
+      rj["best_distance_m"] = json_number(r.best_distance_m);
+      if (r.good_quality) rj["good_quality"] = *r.good_quality; else rj["good_quality"] = nullptr;
+      list.push_back(std::move(rj));
     }
-    j.raw("rounds", list + "]");
-    std::printf("%s\n", j.str().c_str());
+    j["rounds"] = std::move(list);
+    std::printf("%s\n", json_text(j).c_str());
     return 0;
   }
   const store::CampaignInfo& ci = c.value();
@@ -288,37 +287,31 @@ bool write_file(const std::string& path, const std::string& text) {
 
 // The gait's metrics re-simulated on its model (what a reader can check
 // with strider simulate) and its half-step and bound checks.
-void gait_json(JsonWriter& j, const CompiledModel& model, const std::vector<double>& genes) {
+void gait_json(Json& j, const CompiledModel& model, const std::vector<double>& genes) {
   const auto r = sim::evaluate(model, genes);
   if (!r.ok()) {
-    j.string("resimulation_error", to_string(r.errors()));
+    j["resimulation_error"] = to_string(r.errors());
     return;
   }
   const sim::EvaluationResult& e = r.value();
-  JsonWriter m;
-  m.number("fitness", e.fitness);
-  m.boolean("fell", e.fell);
-  m.number("distance_m", e.distance_m);
-  m.number("speed_m_s", e.speed_m_s);
-  m.number("cycle_time_s", e.cycle_time_s);
-  m.number("stride_length_m", e.stride_length_m);
-  m.number("leg_length_m", e.leg_length_m);
-  m.number("relative_stride", e.relative_stride);
-  m.number("froude", e.froude);
-  m.number("duty_factor", e.duty_factor);
-  m.number("metabolic_energy_j", e.metabolic_energy_j);
-  m.number("mechanical_energy_j", e.mechanical_energy_j);
-  m.number("energy_guard_ratio", e.energy_guard_ratio);
-  m.integer("whole_cycles", static_cast<long long>(e.whole_cycles));
-  m.number("dt_s", e.dt_s);
+  Json m = Json::object();
+  m["fitness"] = json_number(e.fitness);
+  m["fell"] = e.fell;
+  m["distance_m"] = json_number(e.distance_m);
+  m["speed_m_s"] = json_number(e.speed_m_s);
+  m["cycle_time_s"] = json_number(e.cycle_time_s);
+  m["stride_length_m"] = json_number(e.stride_length_m);
+  m["leg_length_m"] = json_number(e.leg_length_m);
+  m["relative_stride"] = json_number(e.relative_stride);
+  m["froude"] = json_number(e.froude);
+  m["duty_factor"] = json_number(e.duty_factor);
+  m["metabolic_energy_j"] = json_number(e.metabolic_energy_j);
+  m["mechanical_energy_j"] = json_number(e.mechanical_energy_j);
+  m["energy_guard_ratio"] = json_number(e.energy_guard_ratio);
+  m["whole_cycles"] = static_cast<long long>(e.whole_cycles);
+  m["dt_s"] = json_number(e.dt_s);
   add_json(m, check_gait(model, genes));
-  j.raw("resimulated", m.str());
-}
-
-std::string numbers_json(const std::vector<double>& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + genome::format_number(v[i]);
-  return s + "]";
+  j["resimulated"] = std::move(m);
 }
 
 int campaign_export(const std::vector<std::string>& args) {
@@ -338,16 +331,16 @@ int campaign_export(const std::vector<std::string>& args) {
   std::filesystem::create_directories(dir + "/rounds", ec);
   if (ec) return fail("cannot create '" + dir + "/rounds': " + ec.message());
 
-  JsonWriter j;
+  Json j = Json::object();
   campaign_json(j, c.value(), rounds.value());
-  j.integer("max_tries", c.value().max_tries);
-  j.integer("min_rounds", c.value().min_rounds);
-  j.integer("max_rounds", c.value().max_rounds);
-  j.number("plateau", c.value().plateau);
-  j.string("optimiser_params", c.value().optimiser_params);
-  if (c.value().try_optimiser_params) j.string("try_optimiser_params", *c.value().try_optimiser_params);
-  else j.null("try_optimiser_params");
-  std::string list = "[";
+  j["max_tries"] = c.value().max_tries;
+  j["min_rounds"] = c.value().min_rounds;
+  j["max_rounds"] = c.value().max_rounds;
+  j["plateau"] = json_number(c.value().plateau);
+  j["optimiser_params"] = c.value().optimiser_params;
+  if (c.value().try_optimiser_params) j["try_optimiser_params"] = *c.value().try_optimiser_params;
+  else j["try_optimiser_params"] = nullptr;
+  Json list = Json::array();
   const auto run_best = [&rd](std::int64_t run) { return rd.best_genome(run); };
   long long evaluations = 0;
   double wall_s = 0;
@@ -373,15 +366,15 @@ int campaign_export(const std::vector<std::string>& args) {
     if (!xml.value()) return fail("round " + std::to_string(r.round) + "'s model " + r.model_hash + " is not stored");
     const auto model = load_model_text(*xml.value(), "model " + r.model_hash);
     if (!model.ok()) return fail_diagnostics(model.errors());
-    JsonWriter rj;
-    rj.integer("round", r.round);
-    rj.integer("phase", r.phase);
-    rj.integer("run", r.run);
-    rj.integer("seed", static_cast<long long>(info.seed));
-    rj.string("optimiser", info.optimiser_kind);
-    rj.string("model_hash", r.model_hash);
-    rj.number("dt_s", model.value().world.dt_s);
-    rj.boolean("explicit_start_state", model.value().start_state.has_value());
+    Json rj = Json::object();
+    rj["round"] = r.round;
+    rj["phase"] = r.phase;
+    rj["run"] = r.run;
+    rj["seed"] = static_cast<long long>(info.seed);
+    rj["optimiser"] = info.optimiser_kind;
+    rj["model_hash"] = r.model_hash;
+    rj["dt_s"] = json_number(model.value().world.dt_s);
+    rj["explicit_start_state"] = model.value().start_state.has_value();
     std::optional<double> round_wall_s = r.wall_s;
     std::optional<std::int64_t> round_evaluations = r.evaluations;
     times.value().reset();
@@ -391,11 +384,11 @@ int campaign_export(const std::vector<std::string>& args) {
       round_evaluations = times.value().column_int64(2);
     }
     if (round_wall_s) {
-      rj.number("wall_s", *round_wall_s);
+      rj["wall_s"] = json_number(*round_wall_s);
       wall_s += *round_wall_s;
     }
     if (round_evaluations) {
-      rj.integer("evaluations", *round_evaluations);
+      rj["evaluations"] = *round_evaluations;
       evaluations += *round_evaluations;
     }
     clients.value().reset();
@@ -405,46 +398,41 @@ int campaign_export(const std::vector<std::string>& args) {
       if (!row.ok() || !row.value()) break;
       ++fingerprints[clients.value().column_text(0)];
     }
-    if (r.good_quality) rj.boolean("good_quality", *r.good_quality); else rj.null("good_quality");
-    service::json_optional(rj, "best_speed_m_s", r.best_speed_m_s);
+    if (r.good_quality) rj["good_quality"] = *r.good_quality; else rj["good_quality"] = nullptr;
+    rj["best_speed_m_s"] = json_number(r.best_speed_m_s);
     const std::string stem = dir + "/rounds/round-" + (r.round < 10 ? "0" : "") + std::to_string(r.round);
     if (!write_file(stem + ".xml", *xml.value())) return fail("cannot write " + stem + ".xml");
     auto best = campaign::round_best(r, run_best);
     if (!best.ok()) return fail_diagnostics(best.errors());
     if (best.value()) {
-      rj.number("best_fitness", best.value()->fitness);
-      rj.string("best_status", best.value()->status);
-      rj.raw("best_genome", numbers_json(best.value()->genes));
+      rj["best_fitness"] = json_number(best.value()->fitness);
+      rj["best_status"] = best.value()->status;
+      rj["best_genome"] = best.value()->genes;
       gait_json(rj, model.value(), best.value()->genes);
       const genome::GenomeLayout layout(model.value());
       if (!write_file(stem + ".genome", genome::format_genome(layout, best.value()->genes)))
         return fail("cannot write " + stem + ".genome");
     }
-    list += (list.size() > 1 ? "," : "") + rj.str();
+    list.push_back(std::move(rj));
   }
-  j.raw("rounds", list + "]");
-  j.integer("evaluations", evaluations);
-  j.number("wall_s", wall_s);
-  std::string fp = "[";
-  for (const auto& [f, n] : fingerprints) {
-    JsonWriter fj;
-    fj.string("build_fingerprint", f);
-    fj.integer("rounds", n);
-    fp += (fp.size() > 1 ? "," : "") + fj.str();
-  }
-  j.raw("client_builds", fp + "]");
+  j["rounds"] = std::move(list);
+  j["evaluations"] = evaluations;
+  j["wall_s"] = json_number(wall_s);
+  Json builds = Json::array();
+  for (const auto& [f, n] : fingerprints) builds.push_back(Json{{"build_fingerprint", f}, {"rounds", n}});
+  j["client_builds"] = std::move(builds);
   if (const auto top = campaign::top_round(rounds.value())) {
     const store::CampaignRound& r = rounds.value()[*top];
-    j.integer("top_round", r.round);
+    j["top_round"] = r.round;
     const auto xml = rd.model_xml(r.model_hash);
     const auto model = load_model_text(*xml.value(), "model " + r.model_hash);
     const auto best = campaign::round_best(r, run_best);
     if (!model.ok() || !best.ok() || !best.value()) return fail("the top round's model or best cannot be read");
     std::map<std::string, int> provenance{{"SOURCED", 0}, {"DERIVED", 0}, {"PLACEHOLDER", 0}};
     for (const auto& p : model.value().provenance) ++provenance[p.status];
-    JsonWriter pj;
-    for (const auto& [status, count] : provenance) pj.integer(status, count);
-    j.raw("top_model_provenance", pj.str());
+    Json pj = Json::object();
+    for (const auto& [status, count] : provenance) pj[status] = count;
+    j["top_model_provenance"] = std::move(pj);
     sim::EvaluationOptions o;
     o.kinematics_interval_s = 0.01;
     const auto run = sim::evaluate(model.value(), best.value()->genes, o);
@@ -455,9 +443,9 @@ int campaign_export(const std::vector<std::string>& args) {
         !write_file(dir + "/top-kinematics.csv", sim::kinematics_csv(run.value().kinematics)))
       return fail("cannot write the top round's files in " + dir);
   } else {
-    j.null("top_round");
+    j["top_round"] = nullptr;
   }
-  if (!write_file(dir + "/campaign.json", j.str() + "\n")) return fail("cannot write " + dir + "/campaign.json");
+  if (!write_file(dir + "/campaign.json", json_text(j) + "\n")) return fail("cannot write " + dir + "/campaign.json");
   std::printf("campaign %lld exported to %s: %zu rounds, %lld evaluations, top speed %s m/s\n",
               static_cast<long long>(*id), dir.c_str(), rounds.value().size(), evaluations,
               service::fmt(campaign::top_speed(rounds.value())).c_str());

@@ -7,7 +7,7 @@
 
 #include "cli/args.hpp"
 #include "cli/command_registry.hpp"
-#include "cli/json_writer.hpp"
+#include "cli/json_output.hpp"
 #include "common/genome/genome_layout.hpp"
 #include "common/model/model_loader.hpp"
 
@@ -39,45 +39,43 @@ int run(const std::vector<std::string>& args) {
   for (const char* s : {"SOURCED", "DERIVED", "PLACEHOLDER"}) provenance.emplace(s, 0);
 
   if (a.has("--json")) {
-    JsonWriter j;
-    j.string("name", m.name);
-    j.string("hash", m.content_hash);
-    j.number("total_mass_kg", m.total_mass_kg);
-    j.number("leg_length_m", m.leg_length_m);
-    j.number("trunk_speed_m_s", m.trunk_speed_m_s);
-    j.number("dt_s", m.world.dt_s);
-    j.number("time_limit_s", m.world.time_limit_s);
-    std::string segs = "[";
+    Json j = Json::object();
+    j["name"] = m.name;
+    j["hash"] = m.content_hash;
+    j["total_mass_kg"] = json_number(m.total_mass_kg);
+    j["leg_length_m"] = json_number(m.leg_length_m);
+    j["trunk_speed_m_s"] = json_number(m.trunk_speed_m_s);
+    j["dt_s"] = json_number(m.world.dt_s);
+    j["time_limit_s"] = json_number(m.world.time_limit_s);
+    Json segments = Json::array();
     for (const auto& s : m.segments) {
-      JsonWriter e;
-      e.string("name", s.name);
-      e.number("mass_kg", s.mass_kg);
-      e.number("length_m", s.length_m);
-      e.number("inertia_kg_m2", s.inertia_kg_m2);
-      segs += (segs.size() > 1 ? "," : "") + e.str();
+      Json e = Json::object();
+      e["name"] = s.name;
+      e["mass_kg"] = json_number(s.mass_kg);
+      e["length_m"] = json_number(s.length_m);
+      e["inertia_kg_m2"] = json_number(s.inertia_kg_m2);
+      segments.push_back(std::move(e));
     }
-    j.raw("segments", segs + "]");
-    std::string mus = "[";
+    j["segments"] = std::move(segments);
+    Json muscles = Json::array();
     for (const auto& mu : m.muscles) {
-      JsonWriter e;
-      e.string("name", mu.name);
-      e.number("fmax_n", mu.fmax_n);
-      e.number("fibre_length_m", mu.fibre_length_m);
-      e.number("tendon_length_m", mu.tendon_length_m);
-      e.boolean("wrapped", mu.wrap.has_value());
-      mus += (mus.size() > 1 ? "," : "") + e.str();
+      Json e = Json::object();
+      e["name"] = mu.name;
+      e["fmax_n"] = json_number(mu.fmax_n);
+      e["fibre_length_m"] = json_number(mu.fibre_length_m);
+      e["tendon_length_m"] = json_number(mu.tendon_length_m);
+      e["wrapped"] = mu.wrap.has_value();
+      muscles.push_back(std::move(e));
     }
-    j.raw("muscles", mus + "]");
-    j.integer("genes", static_cast<long long>(layout.gene_count()));
-    std::string bounds = "[";
-    for (const auto& b : layout.all_bounds())
-      bounds += (bounds.size() > 1 ? ",[" : "[") + JsonWriter::format(b.lo) + "," +
-                JsonWriter::format(b.hi) + "]";
-    j.raw("gene_bounds", bounds + "]");
-    JsonWriter prov;
-    for (const auto& [status, count] : provenance) prov.integer(status, count);
-    j.raw("provenance", prov.str());
-    std::printf("%s\n", j.str().c_str());
+    j["muscles"] = std::move(muscles);
+    j["genes"] = layout.gene_count();
+    Json bounds = Json::array();
+    for (const auto& b : layout.all_bounds()) bounds.push_back(Json::array({b.lo, b.hi}));
+    j["gene_bounds"] = std::move(bounds);
+    Json prov = Json::object();
+    for (const auto& [status, count] : provenance) prov[status] = count;
+    j["provenance"] = std::move(prov);
+    std::printf("%s\n", json_text(j).c_str());
     return 0;
   }
   std::printf("model         %s\n", m.name.c_str());

@@ -8,7 +8,7 @@
 
 #include "cli/args.hpp"
 #include "cli/command_registry.hpp"
-#include "cli/json_writer.hpp"
+#include "cli/json_output.hpp"
 #include "common/genome/genome_file.hpp"
 #include "common/model/model_loader.hpp"
 #include "common/sim/evaluation.hpp"
@@ -74,15 +74,15 @@ int run(const std::vector<std::string>& args) {
   }
   const sim::EvaluationResult& r = again.value();
   if (a.has("--json")) {
-    JsonWriter j;
-    j.string("model_hash", m.model.content_hash);
-    j.integer("cycle", static_cast<long long>(m.cycle));
-    j.number("time_s", m.time_s);
-    j.number("phase", m.model.start_state->phase);
-    j.number("gait_distance_m", m.distance_m);
-    j.number("from_new_start_distance_m", r.distance_m);
-    j.boolean("from_new_start_fell", r.fell);
-    std::printf("%s\n", j.str().c_str());
+    Json j = Json::object();
+    j["model_hash"] = m.model.content_hash;
+    j["cycle"] = static_cast<long long>(m.cycle);
+    j["time_s"] = json_number(m.time_s);
+    j["phase"] = json_number(m.model.start_state->phase);
+    j["gait_distance_m"] = json_number(m.distance_m);
+    j["from_new_start_distance_m"] = json_number(r.distance_m);
+    j["from_new_start_fell"] = r.fell;
+    std::printf("%s\n", json_text(j).c_str());
     return 0;
   }
   std::printf("morphed model   %s (%s)\n", out_path.c_str(), m.model.content_hash.substr(0, 12).c_str());

@@ -10,7 +10,7 @@
 
 #include "cli/args.hpp"
 #include "cli/command_registry.hpp"
-#include "cli/json_writer.hpp"
+#include "cli/json_output.hpp"
 #include "cli/optimiser_flags.hpp"
 #include "cli/run_settings.hpp"
 #include "cli/service_db.hpp"
@@ -168,30 +168,28 @@ int run_list(const std::vector<std::string>& args) {
   auto runs = service::list_runs(*reader.value());
   if (!runs.ok()) return fail_diagnostics(runs.errors());
   const bool json = a.has("--json");
-  std::string out = json ? "[" : "";
-  if (!json)
-    out += "   id  name                  species           state       generation   evaluations  best          optimiser\n";
-  bool first = true;
+  std::string out = json ? "" : "   id  name                  species           state       generation   evaluations  best          optimiser\n";
+  Json list = Json::array();
   for (const service::RunRow& r : runs.value()) {
     auto s = reader.value()->run_status(r.id);
     if (!s.ok()) return fail_diagnostics(s.errors());
     const store::RunStatus& st = s.value();
     if (json) {
-      JsonWriter j;
-      j.integer("run", r.id);
-      j.string("name", r.name);
-      j.string("species", r.species);
-      j.string("species_key", r.species_key);
-      j.string("state", std::string(store::to_string(st.state)));
-      j.integer("generation", st.generation);
-      j.string("optimiser", r.optimiser_kind);
-      j.integer("max_generations", r.max_generations);
-      j.integer("population", st.population);  // the current generation's (CMA-ES restarts change it)
-      j.integer("evaluations", st.evaluations);
-      service::json_optional(j, "best_fitness", st.best_fitness);
-      j.integer("seed", static_cast<long long>(r.seed));
-      if (r.parent_run) j.integer("parent_run", *r.parent_run); else j.null("parent_run");
-      out += (first ? "" : ",") + j.str();
+      Json j = Json::object();
+      j["run"] = r.id;
+      j["name"] = r.name;
+      j["species"] = r.species;
+      j["species_key"] = r.species_key;
+      j["state"] = std::string(store::to_string(st.state));
+      j["generation"] = st.generation;
+      j["optimiser"] = r.optimiser_kind;
+      j["max_generations"] = r.max_generations;
+      j["population"] = st.population;  // the current generation's (CMA-ES restarts change it)
+      j["evaluations"] = st.evaluations;
+      j["best_fitness"] = json_number(st.best_fitness);
+      j["seed"] = static_cast<long long>(r.seed);
+      if (r.parent_run) j["parent_run"] = *r.parent_run; else j["parent_run"] = nullptr;
+      list.push_back(std::move(j));
     } else {
       char line[512];
       const std::string gen = std::to_string(st.generation) + "/" + std::to_string(r.max_generations);
@@ -202,9 +200,8 @@ int run_list(const std::vector<std::string>& args) {
                     r.optimiser_kind.c_str());
       out += line;
     }
-    first = false;
   }
-  if (json) out += "]\n";
+  if (json) out = json_text(list) + "\n";
   std::fputs(out.c_str(), stdout);
   return 0;
 }

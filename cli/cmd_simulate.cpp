@@ -7,7 +7,7 @@
 
 #include "cli/args.hpp"
 #include "cli/command_registry.hpp"
-#include "cli/json_writer.hpp"
+#include "cli/json_output.hpp"
 #include "common/core/rng.hpp"
 #include "common/genome/genome_file.hpp"
 #include "common/genome/genome_layout.hpp"
@@ -95,35 +95,35 @@ int run(const std::vector<std::string>& args) {
     if (!out) return fail("cannot write kinematics file '" + *kin_path + "'");
   }
   if (a.has("--json")) {
-    JsonWriter j;
-    j.number("fitness", r.fitness);
-    j.boolean("fell", r.fell);
-    if (r.fell) j.number("fall_time", r.fall_time_s); else j.null("fall_time");
-    if (r.fell) j.string("fall_reason", r.fall_reason); else j.null("fall_reason");
-    j.number("distance_m", r.distance_m);
-    j.number("speed_m_s", r.speed_m_s);
-    j.number("cycle_time_s", r.cycle_time_s);
-    j.number("stride_length_m", r.stride_length_m);
-    j.number("leg_length_m", r.leg_length_m);
-    j.number("relative_stride", r.relative_stride);
-    j.number("froude", r.froude);
-    j.number("duty_factor", r.duty_factor);
-    j.number("metabolic_energy_j", r.metabolic_energy_j);
-    j.number("mechanical_energy_j", r.mechanical_energy_j);
-    j.integer("whole_cycles", static_cast<long long>(r.whole_cycles));
-    j.integer("steps", static_cast<long long>(r.steps));
-    j.number("simulated_time_s", r.duration_s);
-    j.boolean("diverged", r.diverged);
-    if (r.diverged) j.string("diverged_reason", r.diverged_reason); else j.null("diverged_reason");
-    j.number("energy_guard_ratio", r.energy_guard_ratio);
-    j.integer("runs", static_cast<long long>(r.runs));
-    j.number("start_speed_factor", r.start_speed_factor);
+    Json j = Json::object();
+    j["fitness"] = json_number(r.fitness);
+    j["fell"] = r.fell;
+    if (r.fell) j["fall_time"] = json_number(r.fall_time_s); else j["fall_time"] = nullptr;
+    if (r.fell) j["fall_reason"] = r.fall_reason; else j["fall_reason"] = nullptr;
+    j["distance_m"] = json_number(r.distance_m);
+    j["speed_m_s"] = json_number(r.speed_m_s);
+    j["cycle_time_s"] = json_number(r.cycle_time_s);
+    j["stride_length_m"] = json_number(r.stride_length_m);
+    j["leg_length_m"] = json_number(r.leg_length_m);
+    j["relative_stride"] = json_number(r.relative_stride);
+    j["froude"] = json_number(r.froude);
+    j["duty_factor"] = json_number(r.duty_factor);
+    j["metabolic_energy_j"] = json_number(r.metabolic_energy_j);
+    j["mechanical_energy_j"] = json_number(r.mechanical_energy_j);
+    j["whole_cycles"] = static_cast<long long>(r.whole_cycles);
+    j["steps"] = static_cast<long long>(r.steps);
+    j["simulated_time_s"] = json_number(r.duration_s);
+    j["diverged"] = r.diverged;
+    if (r.diverged) j["diverged_reason"] = r.diverged_reason; else j["diverged_reason"] = nullptr;
+    j["energy_guard_ratio"] = json_number(r.energy_guard_ratio);
+    j["runs"] = static_cast<long long>(r.runs);
+    j["start_speed_factor"] = json_number(r.start_speed_factor);
     if (const auto side = sim::cycle_time_bound_binding(model.value(), r.cycle_time_s))
-      j.string("cycle_time_bound_binding", *side == sim::BoundSide::kLower ? "lower" : "upper");
+      j["cycle_time_bound_binding"] = *side == sim::BoundSide::kLower ? "lower" : "upper";
     else
-      j.null("cycle_time_bound_binding");
-    j.string("model_hash", model->content_hash);
-    std::printf("%s\n", j.str().c_str());
+      j["cycle_time_bound_binding"] = nullptr;
+    j["model_hash"] = model->content_hash;
+    std::printf("%s\n", json_text(j).c_str());
     return 0;
   }
   std::printf("model           %s (%s)\n", model->name.c_str(), model->content_hash.substr(0, 12).c_str());

@@ -10,7 +10,7 @@
 #include "cli/args.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/gait_check.hpp"
-#include "cli/json_writer.hpp"
+#include "cli/json_output.hpp"
 #include "cli/service_db.hpp"
 #include "server/campaign/campaign_plan.hpp"
 
@@ -58,9 +58,8 @@ int run(const std::vector<std::string>& args) {
       out += "server: not running (no server has used this database)\n";
     out += "   id  name                  state       generation     done/pop   evaluations  best          mean"
            "          eval/s  clients  leases  optimiser\n";
-  } else {
-    out += "[";
   }
+  Json list = Json::array();
   // Which campaign round each run is (campaigns run their rounds as runs).
   struct RoundOf { std::int64_t campaign; int round; };
   std::map<std::int64_t, RoundOf> round_of;
@@ -82,7 +81,6 @@ int run(const std::vector<std::string>& args) {
                       ", phase " + std::to_string(c.phase) + ", " + std::to_string(rounds.value().size()) +
                       " round(s), top speed " + service::fmt(top) + " m/s" + (c.outcome ? "; " + *c.outcome : "") + "\n";
   }
-  bool first = true;
   std::string checks;
   for (const service::RunRow& r : runs.value()) {
     auto s = reader.value()->run_status(r.id);
@@ -104,34 +102,34 @@ int run(const std::vector<std::string>& args) {
     }
     if (check && !json) checks += "run " + std::to_string(r.id) + " best at half step " + describe_result(*check) + "\n";
     if (json) {
-      JsonWriter j;
-      j.integer("run", r.id);
-      j.string("name", r.name);
-      j.string("species", r.species);
-      j.string("state", state);
-      j.integer("generation", st.generation);
-      j.string("optimiser", r.optimiser_kind);
-      j.integer("max_generations", r.max_generations);
-      j.integer("population", st.population);
-      j.integer("generation_evaluated", st.generation_evaluated);
-      j.integer("evaluations", st.evaluations);
-      service::json_optional(j, "best_fitness", st.best_fitness);
-      service::json_optional(j, "mean_fitness", st.last_mean_fitness);
-      service::json_optional(j, "generation_best_fitness", st.last_best_fitness);
-      j.number("evaluations_per_s", rate);
-      j.integer("clients_connected", clients_connected);
-      j.integer("clients_working", working);
-      j.integer("leases_outstanding", leases);
-      j.boolean("server_running", lv.server_running);
+      Json j = Json::object();
+      j["run"] = r.id;
+      j["name"] = r.name;
+      j["species"] = r.species;
+      j["state"] = state;
+      j["generation"] = st.generation;
+      j["optimiser"] = r.optimiser_kind;
+      j["max_generations"] = r.max_generations;
+      j["population"] = st.population;
+      j["generation_evaluated"] = st.generation_evaluated;
+      j["evaluations"] = st.evaluations;
+      j["best_fitness"] = json_number(st.best_fitness);
+      j["mean_fitness"] = json_number(st.last_mean_fitness);
+      j["generation_best_fitness"] = json_number(st.last_best_fitness);
+      j["evaluations_per_s"] = json_number(rate);
+      j["clients_connected"] = clients_connected;
+      j["clients_working"] = working;
+      j["leases_outstanding"] = leases;
+      j["server_running"] = lv.server_running;
       add_json(j, check);
       if (const auto it = round_of.find(r.id); it != round_of.end()) {
-        j.integer("campaign", it->second.campaign);
-        j.integer("campaign_round", it->second.round);
+        j["campaign"] = it->second.campaign;
+        j["campaign_round"] = it->second.round;
       } else {
-        j.null("campaign");
-        j.null("campaign_round");
+        j["campaign"] = nullptr;
+        j["campaign_round"] = nullptr;
       }
-      out += (first ? "" : ",") + j.str();
+      list.push_back(std::move(j));
     } else {
       char line[512];
       const std::string gen = std::to_string(st.generation) + "/" + std::to_string(r.max_generations);
@@ -142,9 +140,8 @@ int run(const std::vector<std::string>& args) {
                     service::fmt(st.last_mean_fitness).c_str(), rate, working, leases, r.optimiser_kind.c_str());
       out += line;
     }
-    first = false;
   }
-  if (json) out += "]\n";
+  if (json) out = json_text(list) + "\n";
   else out += checks + campaign_lines;
   std::fputs(out.c_str(), stdout);
   return 0;

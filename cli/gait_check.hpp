@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/json_writer.hpp"
+#include "cli/json_output.hpp"
 #include "cli/service_db.hpp"
 #include "common/model/model_loader.hpp"
 #include "common/sim/evaluation.hpp"
@@ -60,18 +60,18 @@ inline std::string describe_result(const GaitCheck& c) {
 // "  at half step (0.0005 s): stays up, 12.9 m[; ...]\n".
 inline std::string describe(const GaitCheck& c) { return "  at half step " + describe_result(c) + "\n"; }
 
-inline void add_json(JsonWriter& j, const std::optional<GaitCheck>& c) {
+inline void add_json(Json& j, const std::optional<GaitCheck>& c) {
   if (!c) {
-    j.null("half_step");
+    j["half_step"] = nullptr;
     return;
   }
-  JsonWriter h;
-  h.number("dt_s", c->half_dt_s);
-  h.boolean("fell", c->half_step_fell);
-  h.number("distance_m", c->half_step_distance_m);
-  j.raw("half_step", h.str());
-  if (c->binding) j.string("cycle_time_bound_binding", c->binding == sim::BoundSide::kLower ? "lower" : "upper");
-  else j.null("cycle_time_bound_binding");
+  Json h = Json::object();
+  h["dt_s"] = json_number(c->half_dt_s);
+  h["fell"] = c->half_step_fell;
+  h["distance_m"] = json_number(c->half_step_distance_m);
+  j["half_step"] = std::move(h);
+  if (c->binding) j["cycle_time_bound_binding"] = c->binding == sim::BoundSide::kLower ? "lower" : "upper";
+  else j["cycle_time_bound_binding"] = nullptr;
 }
 
 }  // namespace strider::cli

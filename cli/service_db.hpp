@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
-#include "cli/json_writer.hpp"
+#include "cli/json_output.hpp"
 #include "common/core/result.hpp"
 #include "server/opt/cmaes_params.hpp"
 #include "server/opt/ga_params.hpp"
@@ -237,16 +237,6 @@ inline std::string fmt(std::optional<double> v, int precision = 6) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.*g", precision, *v);
   return buf;
-}
-
-inline std::string json_number_array(const std::vector<double>& values) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? "," : "") + JsonWriter::format(values[i]);
-  return out + "]";
-}
-
-inline void json_optional(JsonWriter& j, const std::string& key, std::optional<double> v) {
-  if (v) j.number(key, *v); else j.null(key);
 }
 
 inline void print_errors(const char* command, const Diagnostics& errors) {

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "cli/json_writer.hpp"
+#include "cli/json_output.hpp"
 #include "common/core/sha256.hpp"
 #include "common/genome/genome_layout.hpp"
 #include "common/model/model_loader.hpp"
@@ -127,7 +127,9 @@ class ServiceCli : public ::testing::Test {
   std::string db_;
 };
 
-std::string cli_number(double v) { return cli::JsonWriter::format(v); }
+using cli::Json;
+// Numbers as the commands print them (nlohmann-json).
+std::string cli_number(double v) { return Json(v).dump(); }
 
 double sphere(const std::vector<double>& g) { return opt::SyntheticObjective::by_name("sphere").value().fitness(g); }
 
@@ -439,11 +441,21 @@ TEST_F(ServiceCli, ListStatusBestOnFilledDatabase) {
   EXPECT_NE(r.out.find("  12.5        2       5  ga\n"), std::string::npos) << r.out;
   r = strider("status " + db() + " --json");
   ASSERT_EQ(r.status, 0);
-  EXPECT_EQ(r.out.substr(0, 2), "[{");
-  for (const char* key : {"\"state\":\"running\"", "\"generation\":1", "\"evaluations\":10", "\"best_fitness\":",
-                          "\"mean_fitness\":", "\"evaluations_per_s\":12.5", "\"clients_connected\":3",
-                          "\"leases_outstanding\":5", "\"server_running\":true", "\"generation_evaluated\":6"})
-    EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
+  {
+    const Json runs = Json::parse(r.out);
+    ASSERT_TRUE(runs.is_array() && runs.size() == 2) << r.out;
+    const Json& s = runs[0];
+    EXPECT_EQ(s["state"], "running");
+    EXPECT_EQ(s["generation"], 1);
+    EXPECT_EQ(s["evaluations"], 10);
+    EXPECT_TRUE(s["best_fitness"].is_number());
+    EXPECT_TRUE(s["mean_fitness"].is_number());
+    EXPECT_EQ(s["evaluations_per_s"], 12.5);
+    EXPECT_EQ(s["clients_connected"], 3);
+    EXPECT_EQ(s["leases_outstanding"], 5);
+    EXPECT_EQ(s["server_running"], true);
+    EXPECT_EQ(s["generation_evaluated"], 6);
+  }
 
   // A heartbeat 60 s old: the server is not running.
   {
@@ -459,12 +471,23 @@ TEST_F(ServiceCli, ListStatusBestOnFilledDatabase) {
     ASSERT_TRUE(s->update_live_stats(hb).get().ok());
   }
   r = strider("status " + db() + " --json");
-  EXPECT_NE(r.out.find("\"evaluations_per_s\":0,\"clients_connected\":0,\"clients_working\":0,\"leases_outstanding\":0,"
-                       "\"server_running\":false"),
-            std::string::npos)
-      << r.out;
+  {
+    const Json s = Json::parse(r.out).at(0);
+    EXPECT_EQ(s["evaluations_per_s"], 0);
+    EXPECT_EQ(s["clients_connected"], 0);
+    EXPECT_EQ(s["clients_working"], 0);
+    EXPECT_EQ(s["leases_outstanding"], 0);
+    EXPECT_EQ(s["server_running"], false);
+  }
   r = strider("status " + db());
-  EXPECT_NE(r.out.find("server: not running (last heartbeat 60 s ago)"), std::string::npos) << r.out;
+  // 60 s, or a little more on a loaded machine.
+  const std::string not_running = "server: not running (last heartbeat ";
+  const auto at = r.out.find(not_running);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const int age_s = std::stoi(r.out.substr(at + not_running.size()));
+  EXPECT_GE(age_s, 60);
+  EXPECT_LE(age_s, 90);
+  EXPECT_EQ(r.out.find(" s ago)", at), at + not_running.size() + std::to_string(age_s).size()) << r.out;
 
   // best: sphere verified, test-biped only unverified.
   r = strider("best " + db() + " --json");
