@@ -105,17 +105,39 @@ inline Result<CampaignRecord> read_campaign_record(const std::string& dir) {
     if (!j["try_optimiser_params"].is_string()) return error(file, "try_optimiser_params", "not a string or null");
     c.try_optimiser_params = j["try_optimiser_params"].get<std::string>();
   }
-  if (c.optimiser_kind != "ga" && c.optimiser_kind != "cmaes")
-    return error(file, "optimiser", "'" + c.optimiser_kind + "' is not ga or cmaes");
+  // Records from before morph_optimiser have no such keys: the morphing
+  // rounds ran with the campaign's optimiser.
+  if (j.contains("morph_optimiser") && !j["morph_optimiser"].is_null()) {
+    if (!j["morph_optimiser"].is_string()) return error(file, "morph_optimiser", "not a string or null");
+    if (!j.contains("morph_optimiser_params") || !j["morph_optimiser_params"].is_string())
+      return error(file, "morph_optimiser_params", "missing or not a string (morph_optimiser is set)");
+    c.morph_optimiser = store::CampaignInfo::OptimiserSpec{j["morph_optimiser"].get<std::string>(),
+                                                           j["morph_optimiser_params"].get<std::string>()};
+  }
+  const auto kind_errors = [](const std::string& kind) {
+    return kind == "ga" || kind == "cmaes" ? std::optional<std::string>()
+                                           : std::optional<std::string>("'" + kind + "' is not ga or cmaes");
+  };
+  if (const auto e = kind_errors(c.optimiser_kind)) return error(file, "optimiser", *e);
+  if (c.morph_optimiser) {
+    if (const auto e = kind_errors(c.morph_optimiser->kind)) return error(file, "morph_optimiser", *e);
+  }
+  const auto params_errors_of = [](const std::string& kind, const std::string& text, const char* key) {
+    return kind == "ga" ? opt::GaParams::from_text(text, key).errors() : opt::CmaesParams::from_text(text, key).errors();
+  };
   const auto params_errors = [&](const std::string& text, const char* key) {
-    return c.optimiser_kind == "ga" ? opt::GaParams::from_text(text, key).errors()
-                                    : opt::CmaesParams::from_text(text, key).errors();
+    return params_errors_of(c.optimiser_kind, text, key);
   };
   if (const Diagnostics d = params_errors(c.optimiser_params, "optimiser_params"); !d.empty())
     return error(file, "optimiser_params", d.front().message);
   if (c.try_optimiser_params) {
     if (const Diagnostics d = params_errors(*c.try_optimiser_params, "try_optimiser_params"); !d.empty())
       return error(file, "try_optimiser_params", d.front().message);
+  }
+  if (c.morph_optimiser) {
+    if (const Diagnostics d = params_errors_of(c.morph_optimiser->kind, c.morph_optimiser->params, "morph_optimiser_params");
+        !d.empty())
+      return error(file, "morph_optimiser_params", d.front().message);
   }
   if (!(c.plateau >= 0 && c.plateau <= 1)) return error(file, "plateau", "must be a fraction in [0, 1]");
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,8 @@ constexpr const char* kUsage =
     "usage: strider campaign create --db FILE (--species NAME | --model FILE) [--seed S] [--name NAME]\n"
     "                               [--optimiser ga|cmaes] [--population N] [--generations N]\n"
     "                               [--max-tries 5] [--try-generations N] [--min-rounds 20] [--max-rounds 100]\n"
+    "                               [--morph-optimiser ga|cmaes] [--morph-population N] [--morph-generations N]\n"
+    "                               [--morph-sigma0 F] (and --morph- before any optimiser flag)\n"
     "                               [--plateau 0.01]\n"
     "                               [--dt S] [--robust E] [--step-robust] [--fall-penalty F]\n"
     "                               (and the optimiser flags of strider run create)\n"
@@ -46,6 +49,9 @@ constexpr const char* kUsage =
     "          from the last good-quality best's end-of-cycle state (gait morphing), until\n"
     "          at least --min-rounds rounds and the top speed gained < --plateau (fraction)\n"
     "          over the last 3 rounds, or --max-rounds. A running server runs the rounds.\n"
+    "          --morph-FLAG: the morphing rounds' own optimiser (e.g. --morph-optimiser cmaes\n"
+    "          --morph-sigma0 0.05: a local search around the previous best); with the same\n"
+    "          optimiser as the tries, the other optimiser flags carry over.\n"
     "  list    one line per campaign: id, name, state, phase, rounds, top speed\n"
     "  status  the campaign and every round: run, phase, model, best speed and distance\n"
     "  pause, resume, cancel  the campaign together with the run of its open round\n"
@@ -69,14 +75,41 @@ std::optional<long long> parse_id(const std::string& text) {
   return id ? std::optional<long long>(*id) : std::nullopt;
 }
 
+// The flags that choose an optimiser and its parameters; each also has a
+// --morph- twin for the morphing rounds.
+const std::vector<std::string> kOptimiserFlags = {
+    "--optimiser",           "--population",     "--generations",       "--elite",  "--tournament", "--crossover",
+    "--mutation-probability", "--mutation-sigma", "--stall-generations", "--sigma0", "--restarts"};
+
+std::string morph_twin(const std::string& flag) { return "--morph-" + flag.substr(2); }
+
+// The morphing rounds' optimiser flags: the --morph- twins given, over the
+// campaign's own flags when both name the same optimiser; nothing when no
+// twin is given.
+std::optional<ParsedArgs> morph_flags(const ParsedArgs& a) {
+  bool any = false;
+  for (const std::string& f : kOptimiserFlags) any = any || a.has(morph_twin(f));
+  if (!any) return std::nullopt;
+  const std::string kind = a.value("--optimiser").value_or("ga");
+  const std::string morph_kind = a.value(morph_twin("--optimiser")).value_or(kind);
+  ParsedArgs m;
+  for (const std::string& f : kOptimiserFlags) {
+    if (const auto v = a.value(morph_twin(f))) m.values[f] = *v;
+    else if (const auto own = a.value(f); own && morph_kind == kind) m.values[f] = *own;
+  }
+  m.values["--optimiser"] = morph_kind;
+  return m;
+}
+
 int campaign_create(const std::vector<std::string>& args) {
-  const ParsedArgs a = parse_args(
-      args, {{"--db", "--species", "--model", "--seed", "--name", "--optimiser", "--population", "--generations",
-              "--elite", "--tournament", "--crossover", "--mutation-probability", "--mutation-sigma",
-              "--stall-generations", "--sigma0", "--restarts", "--max-tries", "--try-generations", "--min-rounds",
-              "--max-rounds",
-              "--plateau", "--dt", "--robust", "--fall-penalty"},
-             {"--help", "--step-robust"}});
+  FlagSpec flags{{"--db", "--species", "--model", "--seed", "--name", "--max-tries", "--try-generations", "--min-rounds",
+                  "--max-rounds", "--plateau", "--dt", "--robust", "--fall-penalty"},
+                 {"--help", "--step-robust"}};
+  for (const std::string& f : kOptimiserFlags) {
+    flags.with_value.insert(f);
+    flags.with_value.insert(morph_twin(f));
+  }
+  const ParsedArgs a = parse_args(args, flags);
   if (auto stop = service::check_usage(a, kUsage, {"--db"}, fail)) return *stop;
   if (a.has("--species") == a.has("--model")) return fail(std::string("give exactly one of --species and --model\n") + kUsage);
   const auto seed = parse_u64(a.value("--seed").value_or("1"));
@@ -102,6 +135,14 @@ int campaign_create(const std::vector<std::string>& args) {
     if (!error.empty()) return fail(error);
     if (!try_params.ok()) return fail_diagnostics(try_params.errors());
     c.try_optimiser_params = try_params.value();
+  }
+  if (const auto m = morph_flags(a)) {
+    const std::string morph_kind = *m->value("--optimiser");
+    if (morph_kind != "ga" && morph_kind != "cmaes") return fail("--morph-optimiser '" + morph_kind + "' is not ga or cmaes");
+    const Result<std::string> morph_params = optimiser_params(*m, morph_kind, &error);
+    if (!error.empty()) return fail("--morph-" + error.substr(2));
+    if (!morph_params.ok()) return fail_diagnostics(morph_params.errors());
+    c.morph_optimiser = store::CampaignInfo::OptimiserSpec{morph_kind, morph_params.value()};
   }
   if (!int_flag(a, "--max-tries", 1, 1000, &c.max_tries, &error) ||
       !int_flag(a, "--min-rounds", 0, 100000, &c.min_rounds, &error) ||
@@ -226,9 +267,11 @@ int campaign_status(const std::vector<std::string>& args) {
   std::printf("campaign %lld  %s\nstate     %s, phase %d (%s)\n", static_cast<long long>(ci.id), ci.name.c_str(),
               std::string(store::to_string(ci.state)).c_str(), ci.phase,
               ci.phase == 1 ? "repeat until good quality" : "gait morphing");
-  std::printf("settings  %s, seed %llu, max tries %d%s, rounds %d-%d, plateau %.3g\n", ci.optimiser_kind.c_str(),
+  const std::string morph = ci.morph_optimiser ? "; morphing rounds: " + ci.morph_optimiser->kind + " (own parameters)" : "";
+  std::printf("settings  %s, seed %llu, max tries %d%s, rounds %d-%d, plateau %.3g%s\n", ci.optimiser_kind.c_str(),
               static_cast<unsigned long long>(ci.seed), ci.max_tries,
-              ci.try_optimiser_params ? " (own optimiser parameters)" : "", ci.min_rounds, ci.max_rounds, ci.plateau);
+              ci.try_optimiser_params ? " (own optimiser parameters)" : "", ci.min_rounds, ci.max_rounds, ci.plateau,
+              morph.c_str());
   std::printf("top speed %s m/s\n", service::fmt(campaign::top_speed(rounds.value())).c_str());
   if (ci.outcome) std::printf("outcome   %s\n", ci.outcome->c_str());
   std::printf("round  phase    run  model         best m/s  distance m  good quality\n");
@@ -340,6 +383,13 @@ int campaign_export(const std::vector<std::string>& args) {
   j["optimiser_params"] = c.value().optimiser_params;
   if (c.value().try_optimiser_params) j["try_optimiser_params"] = *c.value().try_optimiser_params;
   else j["try_optimiser_params"] = nullptr;
+  if (const auto& m = c.value().morph_optimiser) {
+    j["morph_optimiser"] = m->kind;
+    j["morph_optimiser_params"] = m->params;
+  } else {
+    j["morph_optimiser"] = nullptr;
+    j["morph_optimiser_params"] = nullptr;
+  }
   Json list = Json::array();
   const auto run_best = [&rd](std::int64_t run) { return rd.best_genome(run); };
   long long evaluations = 0;
@@ -355,7 +405,7 @@ int campaign_export(const std::vector<std::string>& args) {
     // rule and its best and costs are kept with the round.
     store::RunInfo info;
     info.seed = c.value().seed + campaign::kRoundSeedStride * static_cast<std::uint64_t>(r.round);
-    info.optimiser_kind = c.value().optimiser_kind;
+    info.optimiser_kind = campaign::round_optimiser(c.value(), r.phase).kind;
     if (r.run != 0) {
       auto i = rd.run_info(r.run);
       if (!i.ok()) return fail_diagnostics(i.errors());

@@ -72,6 +72,12 @@ const std::string& try_params(const store::CampaignInfo& c) {
   return c.try_optimiser_params ? *c.try_optimiser_params : c.optimiser_params;
 }
 
+store::CampaignInfo::OptimiserSpec round_optimiser(const store::CampaignInfo& c, int phase) {
+  if (phase == 1) return {c.optimiser_kind, try_params(c)};
+  if (c.morph_optimiser) return *c.morph_optimiser;
+  return {c.optimiser_kind, c.optimiser_params};
+}
+
 bool good_quality(const std::optional<store::GenomeRecord>& best) {
   if (!best || !best->metrics.fell || *best->metrics.fell) return false;
   const auto d = distance_m(*best);
@@ -217,8 +223,8 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   std::vector<opt::GeneBound> bounds;
   for (const auto& b : layout.all_bounds()) bounds.push_back({b.lo, b.hi});
   const std::uint64_t seed = c.seed + kRoundSeedStride * static_cast<std::uint64_t>(round);
-  const std::string& params = a.phase == 1 ? try_params(c) : c.optimiser_params;
-  auto optimizer = opt::create_optimizer(c.optimiser_kind, params, bounds, seed, initial);
+  const store::CampaignInfo::OptimiserSpec spec = round_optimiser(c, a.phase);
+  auto optimizer = opt::create_optimizer(spec.kind, spec.params, bounds, seed, initial);
   if (!optimizer.ok()) return optimizer.errors();
   plan.optimizer = std::move(optimizer).value();
   store::RunInfo& run = a.next->run;
@@ -226,7 +232,8 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   run.model_hash = model_hash;
   run.state = store::RunState::pending;
   run.seed = seed;
-  run.ga_params = params;
+  run.ga_params = spec.params;
+  run.optimiser_kind = spec.kind;
   run.parent_run = parent;
   return plan;
 }

@@ -76,6 +76,11 @@ Result<bool> stays_up_at_half_step(const CompiledModel& model, const std::vector
 // has them, else the rounds'.
 const std::string& try_params(const store::CampaignInfo& c);
 
+// The optimiser (kind and parameters) of a round in `phase`: phase 1's
+// tries as try_params says; a morphing round the campaign's morph optimiser
+// when it has one, else the campaign's optimiser.
+store::CampaignInfo::OptimiserSpec round_optimiser(const store::CampaignInfo& c, int phase);
+
 // Whether a run's best, as reported, is good quality (no fall, >= 15 m);
 // plan_next adds the half-step check.
 bool good_quality(const std::optional<store::GenomeRecord>& best);

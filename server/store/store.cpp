@@ -249,6 +249,15 @@ Status insert_round(SqliteDb& db, std::int64_t campaign, int round, int phase, s
                     });
 }
 
+// campaigns.morph_optimiser_kind and _params at `first` and first + 1.
+void bind_morph_optimiser(SqliteStatement& st, int first, const CampaignInfo& c) {
+  if (c.morph_optimiser) {
+    st.bind(first, c.morph_optimiser->kind).bind(first + 1, c.morph_optimiser->params);
+  } else {
+    st.bind_null(first).bind_null(first + 1);
+  }
+}
+
 }  // namespace
 
 std::future<WriteResult> Store::create_run(const RunInfo& info, const opt::Optimizer& optimizer, Completion done) {
@@ -272,14 +281,16 @@ std::future<WriteResult> Store::create_campaign(const CampaignInfo& campaign, co
         Status s = exec_bound(
             db,
             "INSERT INTO campaigns (name, model_hash, state, phase, seed, optimiser_kind, optimiser_params, max_tries, "
-            "min_rounds, max_rounds, plateau, created_ms, updated_ms, try_optimiser_params) "
-            "VALUES (?, ?, 'running', 1, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+            "min_rounds, max_rounds, plateau, created_ms, updated_ms, try_optimiser_params, morph_optimiser_kind, "
+            "morph_optimiser_params) "
+            "VALUES (?, ?, 'running', 1, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
             [&](SqliteStatement& st) {
               st.bind(1, c.name).bind(2, c.model_hash).bind(3, static_cast<std::int64_t>(c.seed));
               st.bind(4, snap->kind).bind(5, c.optimiser_params).bind(6, static_cast<std::int64_t>(c.max_tries));
               st.bind(7, static_cast<std::int64_t>(c.min_rounds)).bind(8, static_cast<std::int64_t>(c.max_rounds));
               st.bind(9, c.plateau).bind(10, now).bind(11, now);
               if (c.try_optimiser_params) st.bind(12, *c.try_optimiser_params); else st.bind_null(12);
+              bind_morph_optimiser(st, 13, c);
             });
         if (!s.ok()) return s.errors();
         const std::int64_t id = db.last_insert_rowid();
@@ -366,8 +377,9 @@ std::future<WriteResult> Store::import_campaign(const CampaignInfo& campaign, co
         Status s = exec_bound(
             db,
             "INSERT INTO campaigns (name, model_hash, state, phase, seed, optimiser_kind, optimiser_params, max_tries, "
-            "min_rounds, max_rounds, plateau, outcome, created_ms, updated_ms, try_optimiser_params) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+            "min_rounds, max_rounds, plateau, outcome, created_ms, updated_ms, try_optimiser_params, "
+            "morph_optimiser_kind, morph_optimiser_params) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
             [&](SqliteStatement& st) {
               st.bind(1, c.name).bind(2, c.model_hash).bind(3, std::string(to_string(c.state)));
               st.bind(4, static_cast<std::int64_t>(c.phase)).bind(5, static_cast<std::int64_t>(c.seed));
@@ -377,6 +389,7 @@ std::future<WriteResult> Store::import_campaign(const CampaignInfo& campaign, co
               if (c.outcome) st.bind(12, *c.outcome); else st.bind_null(12);
               st.bind(13, now).bind(14, now);
               if (c.try_optimiser_params) st.bind(15, *c.try_optimiser_params); else st.bind_null(15);
+              bind_morph_optimiser(st, 16, c);
             });
         if (!s.ok()) return s.errors();
         const std::int64_t id = db.last_insert_rowid();

@@ -377,7 +377,7 @@ std::string export_genome_text(const GenomeRecord& g) {
 namespace {
 constexpr const char* kCampaignColumns =
     "SELECT id, name, model_hash, state, phase, seed, optimiser_kind, optimiser_params, max_tries, min_rounds, "
-    "max_rounds, plateau, outcome, try_optimiser_params FROM campaigns";
+    "max_rounds, plateau, outcome, try_optimiser_params, morph_optimiser_kind, morph_optimiser_params FROM campaigns";
 
 CampaignInfo campaign_row(const SqliteStatement& r) {
   CampaignInfo c;
@@ -395,6 +395,7 @@ CampaignInfo campaign_row(const SqliteStatement& r) {
   c.plateau = r.column_double(11);
   if (!r.is_null(12)) c.outcome = r.column_text(12);
   if (!r.is_null(13)) c.try_optimiser_params = r.column_text(13);
+  if (!r.is_null(14)) c.morph_optimiser = CampaignInfo::OptimiserSpec{r.column_text(14), r.column_text(15)};
   return c;
 }
 }  // namespace

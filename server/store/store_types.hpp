@@ -151,6 +151,14 @@ struct CampaignInfo {
   // Phase 1's tries: their own parameters (e.g. more generations), or the
   // rounds' optimiser_params when unset.
   std::optional<std::string> try_optimiser_params;
+  // Phase 2's morphing rounds: their own optimiser (kind and parameters'
+  // text), or optimiser_kind and optimiser_params when unset.
+  struct OptimiserSpec {
+    std::string kind;
+    std::string params;
+    bool operator==(const OptimiserSpec&) const = default;
+  };
+  std::optional<OptimiserSpec> morph_optimiser;
   int max_tries = 5;
   int min_rounds = 20;
   int max_rounds = 100;

@@ -11,6 +11,7 @@
 #include "common/genome/genome_file.hpp"
 #include "common/model/model_loader.hpp"
 #include "common/model/model_variant.hpp"
+#include "server/opt/cmaes_params.hpp"
 #include "server/opt/ga_params.hpp"
 
 namespace strider::campaign {
@@ -162,6 +163,38 @@ TEST(CampaignPlan, TriesRunWithTheirOwnParametersAndMorphingRoundsWithTheRounds)
   EXPECT_EQ(morph.value().advance.next->run.ga_params, c.optimiser_params);
   // Without their own, the tries use the rounds' parameters.
   EXPECT_EQ(try_params(campaign(1)), campaign(1).optimiser_params);
+}
+
+// The morphing rounds may run with their own optimiser (e.g. CMA-ES as a
+// local search around the previous best) while the tries keep theirs.
+TEST(CampaignPlan, MorphingRoundsRunWithTheirOwnOptimiserAndTheTriesWithTheCampaigns) {
+  store::CampaignInfo c = campaign(1);
+  opt::CmaesParams local;
+  local.population_size = 8;
+  local.sigma0_fraction = 0.05;
+  local.max_generations = 5;
+  c.morph_optimiser = store::CampaignInfo::OptimiserSpec{"cmaes", local.to_text()};
+  Fakes f;
+  f.best[100] = record(true, 9.5, 3.2);
+  const auto retry = plan_next(c, {round(0, 1, 100, fixture().model.content_hash)}, f.inputs());
+  ASSERT_TRUE(retry.ok()) << to_string(retry.errors());
+  ASSERT_TRUE(retry.value().advance.next.has_value());
+  EXPECT_EQ(retry.value().advance.next->run.ga_params, c.optimiser_params);
+  EXPECT_EQ(retry.value().optimizer->kind(), "ga");
+  f.best[100] = record(false, 15.26, 5.04, fixture().gait);
+  const auto morph = plan_next(c, {round(0, 1, 100, fixture().model.content_hash)}, f.inputs());
+  ASSERT_TRUE(morph.ok()) << to_string(morph.errors());
+  ASSERT_TRUE(morph.value().advance.next.has_value());
+  EXPECT_EQ(morph.value().advance.next->run.ga_params, local.to_text());
+  EXPECT_EQ(morph.value().advance.next->run.optimiser_kind, "cmaes");
+  const opt::Optimizer& o = *morph.value().optimizer;
+  EXPECT_EQ(o.kind(), "cmaes");
+  // CMA-ES's first mean, and its individual 0, is the best it morphed from.
+  ASSERT_EQ(o.ask().size(), 8u);
+  EXPECT_EQ(o.ask().front().genes, fixture().gait);
+  EXPECT_EQ(round_optimiser(c, 1).kind, "ga");
+  EXPECT_EQ(round_optimiser(c, 2).kind, "cmaes");
+  EXPECT_EQ(round_optimiser(campaign(1), 2).params, campaign(1).optimiser_params);
 }
 
 TEST(CampaignPlan, AGoodQualityBestStartsMorphingFromItsEndOfCycleState) {

@@ -21,7 +21,8 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
   const std::string db = path("c.db");
   const auto created = strider({"campaign", "create", "--db", db, "--model", kModelsDir + "/test-biped.xml", "--population",
                                 "10", "--generations", "2", "--try-generations", "3", "--stall-generations", "0",
-                                "--max-tries", "2", "--seed", "3"});
+                                "--max-tries", "2", "--seed", "3", "--morph-optimiser", "cmaes", "--morph-population",
+                                "6", "--morph-sigma0", "0.05"});
   ASSERT_EQ(created.status, 0) << created.err;
   ASSERT_EQ(created.out, "1\n");
   const ServerProcess server = start_server(db);
@@ -81,6 +82,14 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
     EXPECT_EQ(copy_rounds.value()[1].run, 0);  // imported rounds have no run here
     EXPECT_EQ(copy_reader->campaign(1).value().try_optimiser_params, reader->campaign(1).value().try_optimiser_params);
     EXPECT_TRUE(reader->campaign(1).value().try_optimiser_params.has_value());
+    // The morphing rounds' own optimiser (never used here: no try was good
+    // quality) is kept in the record and comes back on import.
+    const auto morph = reader->campaign(1).value().morph_optimiser;
+    ASSERT_TRUE(morph.has_value());
+    EXPECT_EQ(morph->kind, "cmaes");
+    EXPECT_NE(morph->params.find("sigma0_fraction = 0.05\n"), std::string::npos) << morph->params;
+    EXPECT_NE(morph->params.find("population_size = 6\n"), std::string::npos) << morph->params;
+    EXPECT_EQ(copy_reader->campaign(1).value().morph_optimiser, morph);
   }
   // The imported campaign exports the same record (rounds without runs keep
   // their bests and costs).

@@ -31,7 +31,8 @@ struct Campaign {
   std::int64_t id = 0;
 };
 
-Campaign make(const std::string& db, std::optional<std::string> try_params = std::nullopt) {
+Campaign make(const std::string& db, std::optional<std::string> try_params = std::nullopt,
+             std::optional<CampaignInfo::OptimiserSpec> morph = std::nullopt) {
   Campaign c;
   c.store = std::move(Store::open(db)).value();
   EXPECT_TRUE(c.store->put_model("h0", "homo", "<model/>").get().ok());
@@ -42,6 +43,7 @@ Campaign make(const std::string& db, std::optional<std::string> try_params = std
   info.optimiser_kind = "ga";
   info.optimiser_params = params().to_text();
   info.try_optimiser_params = try_params;
+  info.morph_optimiser = morph;
   RunInfo run;
   run.name = "homo campaign round 0";
   run.model_hash = "h0";
@@ -97,6 +99,17 @@ TEST(CampaignStore, KeepsTheTriesOwnOptimiserParameters) {
   const auto info = c.reader->campaign(c.id);
   ASSERT_TRUE(info.ok()) << to_string(info.errors());
   EXPECT_EQ(info.value().try_optimiser_params, std::optional<std::string>("max_generations = 600\n"));
+  EXPECT_FALSE(info.value().morph_optimiser.has_value());
+}
+
+TEST(CampaignStore, KeepsTheMorphingRoundsOwnOptimiser) {
+  testing::TempDir dir;
+  const CampaignInfo::OptimiserSpec local{"cmaes", "population_size = 16\nsigma0_fraction = 0.05\n"};
+  Campaign c = make(dir.file("c.db"), std::nullopt, local);
+  const auto info = c.reader->campaign(c.id);
+  ASSERT_TRUE(info.ok()) << to_string(info.errors());
+  EXPECT_EQ(info.value().morph_optimiser, std::optional<CampaignInfo::OptimiserSpec>(local));
+  EXPECT_EQ(info.value().optimiser_kind, "ga");
 }
 
 TEST(CampaignStore, AdvanceClosesTheRoundAndStartsTheNextExactlyOnce) {
