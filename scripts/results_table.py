@@ -9,8 +9,8 @@ import sys
 
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "results")
 print("| record | species model | state | top speed m/s | cycle time s | stride m | l/h | Froude | rounds (good quality) "
-      "| evaluations | wall h | stays up at half step | S/D/P |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+      "| morphing rounds by | evaluations | wall h | stays up at half step | S/D/P |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for path in sorted(glob.glob(os.path.join(root, "*", "campaign.json"))):
     c = json.load(open(path))
     name = os.path.basename(os.path.dirname(path))
@@ -29,5 +29,7 @@ for path in sorted(glob.glob(os.path.join(root, "*", "campaign.json"))):
     p = c.get("top_model_provenance", {})
     sdp = f"{p.get('SOURCED', '-')}/{p.get('DERIVED', '-')}/{p.get('PLACEHOLDER', '-')}"
     state = c["state"] + ("" if not c.get("outcome") else ": " + c["outcome"])
+    # Records from before morph_optimiser ran every round with the campaign's optimiser.
+    morph = c.get("morph_optimiser") or c["optimiser"]
     print(f"| {name} | {c['name']} | {state} | {gait[0]} | {gait[1]} | {gait[2]} | {gait[3]} | {gait[4]} "
-          f"| {len(rounds)} ({good}) | {c['evaluations']:,} | {c['wall_s'] / 3600:.2f} | {half} | {sdp} |")
+          f"| {len(rounds)} ({good}) | {morph} | {c['evaluations']:,} | {c['wall_s'] / 3600:.2f} | {half} | {sdp} |")
