@@ -29,7 +29,7 @@ constexpr const char* kUsage =
     "usage: strider run create --db FILE (--model FILE | --objective NAME) --seed S\n"
     "                          [--optimiser ga|cmaes] [--population N] [--generations N]\n"
     "                          [--name NAME] [--from RUN] [--dt S] [--robust E] [--step-robust]\n"
-    "                          [--fall-penalty F]\n"
+    "                          [--fall-penalty F] [--spot-check-fraction F]\n"
     "                          GA: [--elite K] [--tournament K] [--crossover uniform|blend]\n"
     "                              [--mutation-probability P] [--mutation-sigma F] [--stall-generations G]\n"
     "                          CMA-ES: [--sigma0 F] [--restarts R]\n"
@@ -46,6 +46,8 @@ constexpr const char* kUsage =
     "          model's), fitness = worst over start speeds x(1-E), x1, x(1+E), and/or worst at the\n"
     "          step and half the step; --fall-penalty F: a fall scores its distance minus F x start\n"
     "          speed x time limit; written into a variant of the model the run then uses\n"
+    "  --spot-check-fraction F  share of a trusted client's results another client re-evaluates\n"
+    "          (default 0.03; every result of a new or disputed client; 0 disables spot checks)\n"
     "  --from RUN  generation 0 starts from RUN's last completed generation, best first\n"
     "          (GA: all of it, up to the population; CMA-ES: its best is the first mean and\n"
     "          individual 0; genes clamped into this model's bounds)\n"
@@ -68,7 +70,8 @@ int run_create(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(
       args, {{"--db", "--model", "--objective", "--population", "--generations", "--seed", "--name", "--from", "--elite",
               "--tournament", "--crossover", "--mutation-probability", "--mutation-sigma", "--stall-generations",
-              "--optimiser", "--sigma0", "--restarts", "--dt", "--robust", "--fall-penalty"},
+              "--optimiser", "--sigma0", "--restarts", "--dt", "--robust", "--fall-penalty",
+              "--spot-check-fraction"},
              {"--help", "--step-robust"}});
   if (auto stop = service::check_usage(a, kUsage, {"--db"}, fail)) return *stop;
   if (a.has("--model") == a.has("--objective"))
@@ -92,6 +95,9 @@ int run_create(const std::vector<std::string>& args) {
   store::RunInfo info;
   info.seed = *seed;
   info.ga_params = params_text.value();
+  if (!double_flag(a, "--spot-check-fraction", &info.spot_check_fraction, &error)) return fail(error);
+  if (!(info.spot_check_fraction >= 0 && info.spot_check_fraction <= 1))
+    return fail("--spot-check-fraction must be from 0 to 1, got '" + *a.value("--spot-check-fraction") + "'");
   std::string model_hash, model_name, model_text;
   std::vector<opt::GeneBound> bounds;
   const auto settings = run_settings(a, "strider run create");

@@ -49,6 +49,7 @@ RunHooks Coordinator::hooks() {
     self->poll_campaigns();  // a campaign's next round starts without waiting for the poll
   };
   h.flag = [this](std::int64_t client, const std::string& reason) { flag(client, reason); };
+  h.trust = &trust_;
   return h;
 }
 
@@ -208,6 +209,9 @@ void Coordinator::load_run(std::int64_t id) {
       std::to_string(rc->optimizer().pending().size()) + " genomes to evaluate)");
   dropped_.erase(id);
   RunCoordinator& ref = *rc;
+  // A client flagged while this run was not loaded (or a rewind lost in a
+  // crash after the flag was committed): its unchecked results go again.
+  for (const auto& [client, reason] : flagged_) ref.discard_client(client, *reader_, true);
   runs_[id] = std::move(rc);
   ref.expire(Clock::now());  // a generation complete before the restart advances now
   wake_parked();
@@ -287,7 +291,7 @@ void Coordinator::flag(std::int64_t client, const std::string& reason) {
   for (const auto& [ptr, weak] : links_)
     if (auto l = weak.lock(); l && l->client_id() == client) victims.push_back(l);
   for (const LinkPtr& l : victims) l->fail(protocol::ErrorCode::kUnauthenticated, "client '" + l->client_name() + "' is flagged: " + reason);
-  for (auto& [id, run] : runs_) run->discard_client(client);
+  for (auto& [id, run] : runs_) run->discard_client(client, *reader_);
   wake_parked();
 }
 
@@ -302,7 +306,7 @@ bool Coordinator::try_issue(const LinkPtr& link, std::size_t max_items, Clock::t
   if (flagged_.count(client) || runs_.empty()) return false;
   // Verifications first: they gate the generation advance.
   for (auto& [id, run] : runs_) {
-    if (auto lease = run->issue_verification(client, now)) {
+    if (auto lease = run->issue_verification(client, max_items, now)) {
       link->send(*lease);
       return true;
     }

@@ -66,7 +66,8 @@ class Coordinator : public std::enable_shared_from_this<Coordinator> {
   void on_result_batch(const LinkPtr& link, const protocol::ResultBatch& batch);
   void on_model_request(const LinkPtr& link, const protocol::ModelRequest& request);
   // Marks a client untrustworthy (store + memory), closes its connections
-  // and discards its results of every run's current generation.
+  // and has every run evaluate again its results since its last passed
+  // check (RunCoordinator::discard_client).
   void flag(std::int64_t client, const std::string& reason);
 
   std::size_t clients_connected() const { return links_.size(); }
@@ -113,6 +114,7 @@ class Coordinator : public std::enable_shared_from_this<Coordinator> {
   std::set<std::int64_t> campaigns_failed_;     // plan failed (logged once)
   std::int64_t round_robin_ = 0;    // last run served
   std::unordered_map<std::int64_t, std::string> flagged_;
+  ClientTrust trust_;  // spot-check rates, shared by every run
   std::unordered_map<const ClientLink*, std::weak_ptr<ClientLink>> links_;
   std::unordered_map<std::int64_t, int> connected_;  // client id -> open connections
   // Per client: results accepted since start, and at the last statistics tick.

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "common/core/sha256.hpp"
+#include "server/coordinator/spot_check_draw.hpp"
 #include "server/coordinator/wire_ids.hpp"
 
 namespace strider::server {
@@ -55,29 +56,20 @@ Result<std::unique_ptr<RunCoordinator>> RunCoordinator::load(store::Store& store
   } else {
     return R::failure(run_error(run, "has neither a model nor an objective"));
   }
+  rc->seed_ = info->seed;
+  rc->spot_check_fraction_ = info->spot_check_fraction;
   auto point = reader.resume_point(run);
   if (!point.ok()) return point.errors();
-  auto restored = opt::Optimizer::restore(point->optimiser_state);
-  if (!restored.ok()) return restored.errors();
-  rc->optimizer_ = std::move(restored).value();
+  std::vector<store::StoredResult> results;
+  for (std::size_t k = 0; k < point->results.size(); ++k)
+    results.push_back({point->results[k].first, point->results[k].second, point->evaluated_by[k], point->verified[k]});
+  if (auto adopted = rc->adopt_generation(point->optimiser_state, results, 0); !adopted.ok()) return adopted.errors();
   opt::Optimizer& o = *rc->optimizer_;
   if (o.generation() != point->generation)
     return R::failure(run_error(run, "saved optimiser is at generation " + std::to_string(o.generation()) +
                                          ", run row says " + std::to_string(point->generation)));
   if (static_cast<std::uint64_t>(o.generation()) > kMaxGeneration || o.ask().size() > kMaxIndex + 1)
     return R::failure(run_error(run, "generation or population does not fit a wire id"));
-  rc->generation_start_state_ = point->optimiser_state;
-  if (auto b = o.best()) rc->best_before_generation_ = b->fitness;
-  rc->fitness_.assign(o.ask().size(), std::nullopt);
-  rc->evaluator_.assign(o.ask().size(), 0);
-  rc->item_lease_.assign(o.ask().size(), 0);
-  for (std::size_t k = 0; k < point->results.size(); ++k) {
-    const auto [index, fitness] = point->results[k];
-    if (auto t = o.tell(index, fitness); !t.ok()) return t.errors();
-    rc->fitness_[static_cast<std::size_t>(index)] = fitness;
-    rc->evaluator_[static_cast<std::size_t>(index)] = point->evaluated_by[k].value_or(0);
-    if (!rc->running_best_ || fitness > rc->running_best_->first) rc->running_best_ = {fitness, index};
-  }
   // Lease ids continue after the highest one stored for this run.
   const auto lo = static_cast<std::int64_t>(first_lease_id(run));
   auto max_id = reader.max_lease_id(lo, lo + static_cast<std::int64_t>(kLeaseCounterMask) - 1);
@@ -123,6 +115,40 @@ Result<std::unique_ptr<RunCoordinator>> RunCoordinator::load(store::Store& store
   }
   if (info->state == store::RunState::pending) store.set_run_state(run, store::RunState::running);
   return rc;
+}
+
+store::Status RunCoordinator::adopt_generation(const std::vector<std::uint8_t>& state,
+                                               const std::vector<store::StoredResult>& results,
+                                               std::int64_t skip_client) {
+  // Built aside and swapped in whole: on any error the run is left as it was.
+  auto restored = opt::Optimizer::restore(state);
+  if (!restored.ok()) return restored.errors();
+  std::unique_ptr<opt::Optimizer> o = std::move(restored).value();
+  std::optional<double> best_before;
+  if (auto b = o->best()) best_before = b->fitness;
+  const std::size_t n = o->ask().size();
+  std::vector<std::optional<double>> fitness(n);
+  std::vector<std::int64_t> evaluator(n, 0);
+  std::vector<char> verified(n, 0);
+  std::optional<std::pair<double, int>> running_best;
+  for (const store::StoredResult& r : results) {
+    if (skip_client != 0 && r.evaluated_by == skip_client && !r.verified) continue;
+    if (auto t = o->tell(r.index, r.fitness); !t.ok()) return t.errors();
+    const auto i = static_cast<std::size_t>(r.index);
+    fitness[i] = r.fitness;
+    evaluator[i] = r.evaluated_by.value_or(0);
+    verified[i] = r.verified;
+    if (!running_best || r.fitness > running_best->first) running_best = {r.fitness, r.index};
+  }
+  optimizer_ = std::move(o);
+  generation_start_state_ = state;
+  best_before_generation_ = best_before;
+  fitness_ = std::move(fitness);
+  evaluator_ = std::move(evaluator);
+  verified_ = std::move(verified);
+  item_lease_.assign(n, 0);
+  running_best_ = running_best;
+  return store::Ok{};
 }
 
 void RunCoordinator::enqueue_pending() {
@@ -206,18 +232,32 @@ std::optional<protocol::WorkLease> RunCoordinator::issue_duplicates(std::int64_t
   return make_lease(lease, std::move(items));
 }
 
-std::optional<protocol::WorkLease> RunCoordinator::issue_verification(std::int64_t client, Clock::time_point now) {
+std::optional<protocol::WorkLease> RunCoordinator::issue_verification(std::int64_t client, std::size_t max_items,
+                                                                      Clock::time_point now) {
   if (finishing_) return std::nullopt;
-  for (Verification& v : verifications_) {
-    if (v.settled || v.side_lease != 0 || v.evaluator == client) continue;
-    if (std::any_of(v.votes.begin(), v.votes.end(), [&](const auto& p) { return p.first == client; })) continue;
-    const std::uint64_t lease = next_side_id_++;
-    const std::uint64_t id = encode_individual({run_, v.generation, v.index, true});
-    v.side_lease = lease;
-    side_leases_[lease] = SideLease{client, SideKind::verification, now + options_.lease_duration, {id}};
-    return make_lease(lease, {protocol::LeaseItem{id, v.genes}});
+  std::vector<Verification*> picked;
+  // Candidate bests first (they hold the generation back), then spot checks.
+  for (bool spot : {false, true}) {
+    for (Verification& v : verifications_) {
+      if (picked.size() >= max_items) break;
+      if (v.spot != spot || v.settled || v.side_lease != 0 || v.evaluator == client) continue;
+      if (std::any_of(v.votes.begin(), v.votes.end(), [&](const auto& p) { return p.first == client; })) continue;
+      picked.push_back(&v);
+    }
   }
-  return std::nullopt;
+  if (picked.empty()) return std::nullopt;
+  const std::uint64_t lease = next_side_id_++;
+  std::vector<protocol::LeaseItem> items;
+  std::vector<std::uint64_t> ids;
+  for (Verification* v : picked) {
+    const std::uint64_t id = encode_individual({run_, v->generation, v->index, true});
+    v->side_lease = lease;
+    ids.push_back(id);
+    items.push_back({id, v->genes});
+  }
+  std::sort(ids.begin(), ids.end());
+  side_leases_[lease] = SideLease{client, SideKind::verification, now + options_.lease_duration, std::move(ids)};
+  return make_lease(lease, std::move(items));
 }
 
 bool RunCoordinator::heartbeat(std::uint64_t lease, std::int64_t client, Clock::time_point now) {
@@ -406,6 +446,37 @@ void RunCoordinator::tell(int index, double fitness, std::int64_t client) {
   evaluator_[i] = client;
   ++results_since_stats_;
   consider_candidate(index, fitness, client);
+  draw_spot_check(index, fitness, client);
+}
+
+void RunCoordinator::draw_spot_check(int index, double fitness, std::int64_t client) {
+  if (!hooks_.trust || client == 0) return;
+  const int g = optimizer_->generation();
+  if (!spot_check_drawn(seed_, g, index, hooks_.trust->check_rate(client, spot_check_fraction_))) return;
+  if (Verification* v = find_verification(g, index)) {  // a candidate best already
+    if (!v->settled && !v->spot) ++spot_checks_drawn_;
+    v->spot = true;
+    return;
+  }
+  const auto waiting = std::count_if(verifications_.begin(), verifications_.end(), [&](const Verification& v) {
+    return v.spot && !v.settled && v.evaluator == client;
+  });
+  if (static_cast<std::size_t>(waiting) >= options_.max_pending_checks_per_client) return;
+  Verification v;
+  v.generation = g;
+  v.index = index;
+  v.genes = optimizer_->ask()[static_cast<std::size_t>(index)].genes;
+  v.claimed = fitness;
+  v.evaluator = client;
+  v.spot = true;
+  verifications_.push_back(std::move(v));
+  ++spot_checks_drawn_;
+  if (hooks_.work_available) hooks_.work_available();
+}
+
+bool RunCoordinator::spot_checks_pending() const {
+  return std::any_of(verifications_.begin(), verifications_.end(),
+                     [](const Verification& v) { return v.spot && !v.settled; });
 }
 
 void RunCoordinator::consider_candidate(int index, double fitness, std::int64_t client) {
@@ -416,7 +487,8 @@ void RunCoordinator::consider_candidate(int index, double fitness, std::int64_t 
   // A new best of the run: re-evaluate it elsewhere. Superseded candidates
   // not yet out are dropped (the generation's best is what must be checked).
   const int g = optimizer_->generation();
-  std::erase_if(verifications_, [&](const Verification& v) { return v.generation == g && !v.settled && v.side_lease == 0; });
+  std::erase_if(verifications_,
+                [&](const Verification& v) { return v.generation == g && !v.settled && v.side_lease == 0 && !v.spot; });
   Verification v;
   v.generation = g;
   v.index = index;
@@ -434,6 +506,7 @@ RunCoordinator::Verification* RunCoordinator::find_verification(int generation, 
 }
 
 void RunCoordinator::vote(Verification& v, std::int64_t client, double fitness) {
+  ++reevaluations_;
   v.votes.emplace_back(client, fitness);
   v.side_lease = 0;
   v.waiting_since = Clock::now();  // a mismatch waits for a third opinion
@@ -442,7 +515,13 @@ void RunCoordinator::vote(Verification& v, std::int64_t client, double fitness) 
     if (same_bits(fitness, v.claimed)) {
       v.settled = v.verified = true;
       store_.mark_verified(run_, v.generation, v.index, client);
+      if (hooks_.trust) hooks_.trust->passed(v.evaluator);
+      if (v.generation == optimizer_->generation()) verified_[static_cast<std::size_t>(v.index)] = 1;
     } else {
+      if (hooks_.trust) {  // both are checked at every result until the dispute is forgotten
+        hooks_.trust->disputed(v.evaluator);
+        hooks_.trust->disputed(client);
+      }
       log(who + ": client " + std::to_string(v.evaluator) + " reported fitness " + num(v.claimed) + ", client " +
           std::to_string(client) + " reported " + num(fitness) + "; asking a third client");
       if (hooks_.work_available) hooks_.work_available();
@@ -459,6 +538,8 @@ void RunCoordinator::vote(Verification& v, std::int64_t client, double fitness) 
                " reported " + num(v.claimed);
       v.verified = true;
       store_.mark_verified(run_, v.generation, v.index, client);
+      if (hooks_.trust) hooks_.trust->passed(v.evaluator);
+      if (v.generation == optimizer_->generation()) verified_[static_cast<std::size_t>(v.index)] = 1;
     } else if (same_bits(fitness, first_fitness)) {
       liar = v.evaluator;
       reason = "fitness of " + who + " not reproduced: client " + std::to_string(v.evaluator) + " reported " +
@@ -489,7 +570,7 @@ void RunCoordinator::try_advance() {
       v = &verifications_.back();
       if (hooks_.work_available) hooks_.work_available();
     }
-    if (!v->settled) {
+    if (!v->settled && !v->released) {
       std::set<std::int64_t> excluded{v->evaluator};
       for (const auto& p : v->votes) excluded.insert(p.first);
       if (v->side_lease != 0) return;  // out with a verifier: wait for its answer (or its lease's expiry)
@@ -498,7 +579,8 @@ void RunCoordinator::try_advance() {
       const bool verifier = hooks_.verifier_available && hooks_.verifier_available(excluded);
       const bool waited_too_long = Clock::now() - v->waiting_since >= options_.verification_wait;
       if (verifier && !waited_too_long) return;  // wait for one to ask for work
-      v->settled = true;
+      v->released = true;
+      if (!v->spot) v->settled = true;  // a spot check still waits for a client
       log(name() + " generation " + std::to_string(g) + ": best individual " + std::to_string(index) + " (fitness " +
           num(v->claimed) + ") left unverified: " +
           (verifier ? "no other client took the verification within " +
@@ -508,12 +590,27 @@ void RunCoordinator::try_advance() {
   }
   const opt::GenerationSummary summary = *optimizer_->summary();
   if (optimizer_->done()) {
+    // A run finished on unchecked results can no longer be corrected: wait
+    // for its spot checks, even with no other client connected yet (one may
+    // come), but at most verification_wait once none is out.
+    if (spot_checks_pending()) {
+      if (finish_waiting_since_ == Clock::time_point{}) finish_waiting_since_ = Clock::now();
+      const bool out = std::any_of(verifications_.begin(), verifications_.end(),
+                                   [](const Verification& v) { return v.spot && !v.settled && v.side_lease != 0; });
+      if (out || Clock::now() - finish_waiting_since_ < options_.verification_wait) return;
+      const auto left = std::count_if(verifications_.begin(), verifications_.end(),
+                                      [](const Verification& v) { return v.spot && !v.settled; });
+      log(name() + ": " + std::to_string(left) + " spot check(s) left undone: no other client took them within " +
+          std::to_string(options_.verification_wait.count()) + " ms");
+    }
     finishing_ = true;
     std::vector<std::uint64_t> open;
     for (const auto& [id, m] : leases_) if (!m.closed) open.push_back(id);
     close_leases(std::move(open), "completed");
     const auto best = optimizer_->best();
-    log(name() + ": done after generation " + std::to_string(g) + ", best fitness " + (best ? num(best->fitness) : "-"));
+    log(name() + ": done after generation " + std::to_string(g) + ", best fitness " + (best ? num(best->fitness) : "-") +
+        "; " + std::to_string(optimizer_->evaluations()) + " evaluations, " + std::to_string(reevaluations_) +
+        " re-evaluations by other clients (" + std::to_string(spot_checks_drawn_) + " spot checks drawn)");
     auto post = hooks_.post;
     auto finished = hooks_.finished;
     auto log_sink = hooks_.log;
@@ -548,7 +645,7 @@ void RunCoordinator::try_advance() {
   issue_order_.clear();
   duplicated_.clear();
   std::erase_if(side_leases_, [](const auto& kv) { return kv.second.kind == SideKind::duplicate; });
-  std::erase_if(verifications_, [](const Verification& v) { return v.settled || v.side_lease == 0; });
+  std::erase_if(verifications_, [](const Verification& v) { return v.settled || (v.side_lease == 0 && !v.spot); });
   start_generation();
   if (hooks_.work_available) hooks_.work_available();
 }
@@ -556,14 +653,19 @@ void RunCoordinator::try_advance() {
 // Precondition: generation_start_state_ holds the optimiser saved at the
 // start of this generation.
 void RunCoordinator::start_generation() {
+  reset_generation_tables();
+  enqueue_pending();
+}
+
+void RunCoordinator::reset_generation_tables() {
   best_before_generation_.reset();
   if (auto b = optimizer_->best()) best_before_generation_ = b->fitness;
   const std::size_t n = optimizer_->ask().size();
   fitness_.assign(n, std::nullopt);
   evaluator_.assign(n, 0);
+  verified_.assign(n, 0);
   item_lease_.assign(n, 0);
   running_best_.reset();
-  enqueue_pending();
 }
 
 void RunCoordinator::close_leases(std::vector<std::uint64_t> ids, const char* state) {
@@ -608,37 +710,44 @@ void RunCoordinator::expire(Clock::time_point now) {
   try_advance();
 }
 
-void RunCoordinator::discard_client(std::int64_t client) {
+void RunCoordinator::discard_client(std::int64_t client, store::StoreReader& reader, bool at_load) {
   if (finishing_) return;
   const int g = optimizer_->generation();
-  store_.discard_results(run_, g, client);
-  std::erase_if(verifications_, [&](const Verification& v) { return v.generation == g && v.evaluator == client; });
+  // Its checks are moot (its results go again) and its votes do not count;
+  // what another client reproduced stays.
+  std::erase_if(verifications_, [&](const Verification& v) { return v.evaluator == client && !v.verified; });
   for (Verification& v : verifications_) {
     if (v.settled) continue;
     std::erase_if(v.votes, [&](const auto& p) { return p.first == client; });
   }
-  std::vector<sched::ItemId> ids;
-  for (std::size_t i = 0; i < fitness_.size(); ++i) {
-    if (fitness_[i] && evaluator_[i] == client) {
-      fitness_[i].reset();
-      evaluator_[i] = 0;
-      ids.push_back(encode_individual({run_, g, static_cast<int>(i), false}));
-    }
-  }
-  if (ids.empty()) return;
-  auto restored = opt::Optimizer::restore(generation_start_state_);
-  if (!restored.ok()) {
-    log(name() + ": " + to_string(restored.errors()));
+  // Its results since its last passed check: the committed ones tell the
+  // earliest generation; this generation's are known here.
+  auto earliest = reader.first_unchecked_generation(run_, client);
+  if (!earliest.ok()) log(name() + ": " + to_string(earliest.errors()));
+  if (earliest.ok() && earliest.value() && *earliest.value() < g) {
+    rewind(*earliest.value(), client, reader);
     return;
   }
-  optimizer_ = std::move(restored).value();
-  running_best_.reset();
-  for (std::size_t i = 0; i < fitness_.size(); ++i) {
-    if (!fitness_[i]) continue;
-    (void)optimizer_->tell(static_cast<int>(i), *fitness_[i]);
-    const double f = *fitness_[i];
-    if (!running_best_ || f > running_best_->first) running_best_ = {f, static_cast<int>(i)};
+  std::vector<sched::ItemId> ids;
+  for (std::size_t i = 0; i < fitness_.size(); ++i)
+    if (fitness_[i] && evaluator_[i] == client && !verified_[i])
+      ids.push_back(encode_individual({run_, g, static_cast<int>(i), false}));
+  if (at_load && ids.empty()) return;
+  finish_waiting_since_ = {};
+  // Always written: results of the client still in the writer's queue are
+  // reset by it too (on_recorded queues them again).
+  store_.rewind_run(run_, g, client, generation_start_state_);
+  if (ids.empty()) return;
+  std::vector<store::StoredResult> kept;
+  for (std::size_t i = 0; i < fitness_.size(); ++i)
+    if (fitness_[i]) kept.push_back({static_cast<int>(i), *fitness_[i], evaluator_[i], verified_[i] != 0});
+  const std::vector<std::uint8_t> state = generation_start_state_;
+  std::vector<std::uint64_t> item_lease = item_lease_;  // the same generation: its leases stay
+  if (auto adopted = adopt_generation(state, kept, client); !adopted.ok()) {
+    log(name() + ": " + to_string(adopted.errors()));
+    return;
   }
+  item_lease_ = std::move(item_lease);
   log(name() + ": discarded " + std::to_string(ids.size()) + " result(s) of flagged client " + std::to_string(client) +
       " in generation " + std::to_string(g));
   table_.forget(ids);
@@ -646,6 +755,45 @@ void RunCoordinator::discard_client(std::int64_t client) {
     const int index = decode_individual(id).index;
     table_.enqueue({id, static_cast<std::uint64_t>(run_), model_hash_, optimizer_->ask()[static_cast<std::size_t>(index)].genes, 0});
   }
+  if (hooks_.work_available) hooks_.work_available();
+}
+
+void RunCoordinator::rewind(int generation, std::int64_t client, store::StoreReader& reader) {
+  const int from = optimizer_->generation();
+  auto state = reader.generation_state(run_, generation);
+  auto results = reader.generation_results(run_, generation);
+  if (!state.ok() || !results.ok() || !state.value()) {
+    log(name() + ": cannot rewind to generation " + std::to_string(generation) + " for flagged client " +
+        std::to_string(client) + ": " +
+        (!state.ok() ? to_string(state.errors())
+                     : !results.ok() ? to_string(results.errors()) : std::string("its start state is not stored")));
+    return;
+  }
+  const std::size_t old_population = optimizer_->ask().size();
+  if (auto adopted = adopt_generation(*state.value(), results.value(), client); !adopted.ok()) {
+    log(name() + ": cannot rewind to generation " + std::to_string(generation) + ": " + to_string(adopted.errors()));
+    return;
+  }
+  // One transaction: later generations go, the client's results of
+  // `generation` become pending, outstanding leases expire.
+  store_.rewind_run(run_, generation, client, generation_start_state_);
+  // Forget the abandoned generation's work; late results for it are
+  // rejected as of unknown leases.
+  for (const auto& [id, meta] : leases_) table_.reclaim_now(id);
+  table_.drop_run(static_cast<std::uint64_t>(run_));
+  std::vector<sched::ItemId> old;
+  old.reserve(old_population);
+  for (std::size_t i = 0; i < old_population; ++i) old.push_back(encode_individual({run_, from, static_cast<int>(i), false}));
+  table_.forget(old);
+  leases_.clear();
+  issue_order_.clear();
+  duplicated_.clear();
+  std::erase_if(side_leases_, [](const auto& kv) { return kv.second.kind == SideKind::duplicate; });
+  std::erase_if(verifications_, [&](const Verification& v) { return v.generation > generation; });
+  finish_waiting_since_ = {};
+  enqueue_pending();
+  log(name() + ": rewound from generation " + std::to_string(from) + " to generation " + std::to_string(generation) +
+      " to evaluate again the results of flagged client " + std::to_string(client) + " since its last passed check");
   if (hooks_.work_available) hooks_.work_available();
 }
 

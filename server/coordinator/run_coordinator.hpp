@@ -16,8 +16,13 @@
 // - verification: a result that would become the run's best is re-evaluated
 //   by a different client; the generation advances only once its best is
 //   verified (or no other eligible client is connected). A mismatch is
-//   decided by a third client; the client in the minority is flagged and its
-//   results in the current generation are discarded and evaluated again.
+//   decided by a third client; the client in the minority is flagged.
+// - spot checks: a seeded draw (spot_check_draw.hpp) picks results of every
+//   client to re-evaluate the same way, at the rate ClientTrust gives; they
+//   do not hold the generation back but the run's end waits for them.
+// - rewind: a flagged client's results since its last passed check are
+//   evaluated again; if some lie in earlier generations the run goes back
+//   to the earliest of them (its saved start state) and breeds again.
 #include <chrono>
 #include <cstdint>
 #include <deque>
@@ -33,6 +38,7 @@
 #include "common/core/result.hpp"
 #include "common/protocol/messages.hpp"
 #include "server/coordinator/client_link.hpp"
+#include "server/coordinator/client_trust.hpp"
 #include "server/opt/optimizer.hpp"
 #include "server/sched/lease_table.hpp"
 #include "server/store/store.hpp"
@@ -50,6 +56,10 @@ struct RunOptions {
   // verification (a connected client may never ask for work); after that the
   // generation advances with the best left unverified.
   std::chrono::milliseconds verification_wait{10000};
+  // Spot checks waiting per evaluating client and run; further draws for it
+  // are skipped (one wrong result is enough to catch a liar, and a lone
+  // client's checks would otherwise pile up).
+  std::size_t max_pending_checks_per_client = 64;
 };
 
 // What a run needs from the coordinator that owns it.
@@ -67,6 +77,8 @@ struct RunHooks {
   std::function<void(std::int64_t run)> finished;
   // Two verifications established that `client` returned a wrong fitness.
   std::function<void(std::int64_t client, const std::string& reason)> flag;
+  // Trust in each client (spot-check rates); null: no spot checks.
+  ClientTrust* trust = nullptr;
 };
 
 // The outcome of a ResultBatch before it is written.
@@ -91,9 +103,11 @@ class RunCoordinator {
   const opt::Optimizer& optimizer() const { return *optimizer_; }
   bool finishing() const { return finishing_; }
 
-  // A verification lease for `client`, if one of this run's candidates may
-  // go to it.
-  std::optional<protocol::WorkLease> issue_verification(std::int64_t client, Clock::time_point now);
+  // A verification lease for `client` of up to max_items re-evaluations
+  // (candidate bests first, then spot checks, oldest first), if any may go
+  // to it.
+  std::optional<protocol::WorkLease> issue_verification(std::int64_t client, std::size_t max_items,
+                                                        Clock::time_point now);
   // A regular lease of up to max_items queued genomes.
   std::optional<protocol::WorkLease> issue(std::int64_t client, std::size_t max_items, Clock::time_point now);
   // A duplicate lease of stragglers (only once the queue is empty).
@@ -109,9 +123,14 @@ class RunCoordinator {
   void on_record_failed(const std::vector<store::EvaluationResult>& results);
   // Reclaims expired leases (regular and side).
   void expire(Clock::time_point now);
-  // A client was flagged: its results of the current generation are
-  // discarded (store and optimiser) and its genomes queued again.
-  void discard_client(std::int64_t client);
+  // A client was flagged: its results since its last passed check in this
+  // run (store and optimiser) are discarded and evaluated again, rewinding
+  // the run if some lie in earlier generations. `reader` sees what is
+  // committed; results of the client still being written are reset by the
+  // store's rewind, which is queued after them. With `at_load` (a run loaded
+  // after the client was flagged: nothing in flight) nothing is written if
+  // there is nothing to discard.
+  void discard_client(std::int64_t client, store::StoreReader& reader, bool at_load = false);
   // Paused or cancelled: closes outstanding leases in the store.
   void shutdown();
 
@@ -119,6 +138,10 @@ class RunCoordinator {
   std::int64_t take_result_count();
   std::size_t leases_outstanding() const;
   std::size_t clients_working() const;
+  // Re-evaluations by a second or third client (candidate bests and spot
+  // checks) and spot checks drawn, since the run was loaded.
+  std::int64_t reevaluations() const { return reevaluations_; }
+  std::int64_t spot_checks_drawn() const { return spot_checks_drawn_; }
 
  private:
   struct LeaseMeta {
@@ -149,10 +172,20 @@ class RunCoordinator {
     Clock::time_point waiting_since;
     bool settled = false;
     bool verified = false;
+    bool spot = false;      // drawn as a spot check: survives the generation advance
+    bool released = false;  // a candidate best the advance stopped waiting for
   };
 
   RunCoordinator(store::Store& store, RunOptions options, RunHooks hooks);
   void start_generation();
+  void reset_generation_tables();
+  // Restores the optimiser saved at the start of its generation and tells
+  // `results`, skipping the unverified ones of `skip_client` (0: none).
+  store::Status adopt_generation(const std::vector<std::uint8_t>& state, const std::vector<store::StoredResult>& results,
+                          std::int64_t skip_client);
+  void rewind(int generation, std::int64_t client, store::StoreReader& reader);
+  void draw_spot_check(int index, double fitness, std::int64_t client);
+  bool spot_checks_pending() const;
   void enqueue_pending();
   void tell(int index, double fitness, std::int64_t client);
   void consider_candidate(int index, double fitness, std::int64_t client);
@@ -168,6 +201,8 @@ class RunCoordinator {
   RunOptions options_;
   RunHooks hooks_;
   std::int64_t run_ = 0;
+  std::uint64_t seed_ = 0;
+  double spot_check_fraction_ = 0;
   std::string model_hash_;
   std::string model_text_;
   std::unique_ptr<opt::Optimizer> optimizer_;
@@ -175,6 +210,7 @@ class RunCoordinator {
   std::optional<double> best_before_generation_;
   std::vector<std::optional<double>> fitness_;  // told results of the current generation
   std::vector<std::int64_t> evaluator_;         // who returned each (0 unknown)
+  std::vector<char> verified_;                  // reproduced by another client
   std::optional<std::pair<double, int>> running_best_;  // (fitness, index) in this generation
   sched::LeaseTable table_;
   std::unordered_map<std::uint64_t, LeaseMeta> leases_;  // regular leases of this generation
@@ -188,7 +224,10 @@ class RunCoordinator {
   std::optional<std::pair<std::int64_t, std::string>> liar_;  // found by a vote, flagged after it
   bool advancing_ = false;
   bool finishing_ = false;
+  Clock::time_point finish_waiting_since_{};  // the optimiser is done; spot checks still pending
   std::int64_t results_since_stats_ = 0;
+  std::int64_t reevaluations_ = 0;
+  std::int64_t spot_checks_drawn_ = 0;
 };
 
 }  // namespace strider::server

@@ -126,6 +126,12 @@ Status save_optimiser_state(SqliteDb& db, std::int64_t run, const std::vector<st
                     [&](SqliteStatement& st) { st.bind_blob(1, state).bind(2, run); });
 }
 
+// Kept for every generation: a run may be rewound to it (rewind_run).
+Status save_generation_state(SqliteDb& db, std::int64_t run, int generation, const std::vector<std::uint8_t>& state) {
+  return exec_bound(db, "INSERT OR REPLACE INTO generation_states (run, generation, state) VALUES (?, ?, ?)",
+                    [&](SqliteStatement& st) { st.bind(1, run).bind(2, generation).bind_blob(3, state); });
+}
+
 // Crash recovery, in one transaction: whatever was out when the previous
 // server died becomes re-issuable. Its results, if they arrive, are still
 // accepted (record_result accepts pending individuals).
@@ -223,19 +229,20 @@ WriteResult insert_run(SqliteDb& db, const NewRun& n, std::int64_t now) {
   Status s = exec_bound(
       db,
       "INSERT INTO runs (name, model_hash, objective, state, seed, ga_params, optimiser_kind, "
-      "generation, parent_run, created_ms, updated_ms) VALUES (?, ?, ?, ?, ?, ?, ?, 0, ?, ?, ?)",
+      "generation, parent_run, created_ms, updated_ms, spot_check_fraction) VALUES (?, ?, ?, ?, ?, ?, ?, 0, ?, ?, ?, ?)",
       [&](SqliteStatement& st) {
         st.bind(1, r.name);
         if (r.model_hash) st.bind(2, *r.model_hash); else st.bind_null(2);
         if (r.objective) st.bind(3, *r.objective); else st.bind_null(3);
         st.bind(4, to_string(r.state)).bind(5, static_cast<std::int64_t>(r.seed)).bind(6, r.ga_params);
-        st.bind(7, n.kind).bind(8, r.parent_run).bind(9, now).bind(10, now);
+        st.bind(7, n.kind).bind(8, r.parent_run).bind(9, now).bind(10, now).bind(11, r.spot_check_fraction);
       });
   if (!s.ok()) return s.errors();
   const std::int64_t run = db.last_insert_rowid();
   s = exec_bound(db, "INSERT INTO optimiser_states (run, state) VALUES (?, ?)",
                  [&](SqliteStatement& st) { st.bind(1, run).bind_blob(2, n.state); });
   if (!s.ok()) return s.errors();
+  if (s = save_generation_state(db, run, 0, n.state); !s.ok()) return s.errors();
   if (Status g = insert_generation(db, run, 0, n.copy->ask(), now); !g.ok()) return g.errors();
   return run;
 }
@@ -534,6 +541,7 @@ std::future<WriteResult> Store::advance_generation(std::int64_t run, const opt::
               store_error(who, exists ? "is not at generation " + std::to_string(completed.generation) : "no such run"));
         }
         if (Status o = save_optimiser_state(db, run, state); !o.ok()) return o.errors();
+        if (Status o = save_generation_state(db, run, generation, state); !o.ok()) return o.errors();
         if (Status c = complete_generation(db, run, completed, now); !c.ok()) return c.errors();
         if (Status g = insert_generation(db, run, generation, *candidates, now); !g.ok()) return g.errors();
         return std::int64_t{1};
@@ -712,6 +720,84 @@ std::future<WriteResult> Store::discard_results(std::int64_t run, int generation
                          st.bind(5, now).bind(6, run);
                        });
         if (!s.ok()) return s.errors();
+        return discarded;
+      },
+      std::move(done));
+}
+
+namespace {
+// The run's evaluation count and best from its rows (rare: after a rewind),
+// best ties as record_result orders them.
+Status recount_run(SqliteDb& db, std::int64_t run, std::int64_t now) {
+  auto q = db.cached(
+      "SELECT fitness, generation, idx FROM individuals WHERE run = ? AND fitness IS NOT NULL "
+      "ORDER BY fitness DESC, generation ASC, idx ASC LIMIT 1");
+  if (!q.ok()) return q.errors();
+  auto row = q.value()->bind(1, run).step();
+  if (!row.ok()) return row.errors();
+  std::optional<double> best;
+  std::optional<std::int64_t> best_generation, best_index;
+  if (row.value()) {
+    best = q.value()->column_double(0);
+    best_generation = q.value()->column_int64(1);
+    best_index = q.value()->column_int64(2);
+  }
+  q.value()->reset();
+  return exec_bound(db,
+                    "UPDATE runs SET evaluations = (SELECT count(*) FROM individuals WHERE run = ?1 AND carried = 0 "
+                    "AND fitness IS NOT NULL), best_fitness = ?2, best_generation = ?3, best_index = ?4, "
+                    "updated_ms = ?5 WHERE id = ?1",
+                    [&](SqliteStatement& st) {
+                      st.bind(1, run).bind(2, best).bind(3, best_generation).bind(4, best_index).bind(5, now);
+                    });
+}
+}  // namespace
+
+std::future<WriteResult> Store::rewind_run(std::int64_t run, int generation, std::int64_t client,
+                                           std::vector<std::uint8_t> state, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  return writer_->submit(
+      [run, generation, client, state = std::move(state), now](SqliteDb& db) -> WriteResult {
+        auto current = db.cached("SELECT generation FROM runs WHERE id = ?");
+        if (!current.ok()) return current.errors();
+        auto row = current.value()->bind(1, run).step();
+        if (!row.ok()) return row.errors();
+        if (!row.value()) return WriteResult::failure(store_error("run " + std::to_string(run), "no such run"));
+        const std::int64_t at = current.value()->column_int64(0);
+        current.value()->reset();
+        if (generation < 0 || generation > at)
+          return WriteResult::failure(store_error("run " + std::to_string(run), "cannot rewind to generation " +
+                                                                                    std::to_string(generation) +
+                                                                                    " from " + std::to_string(at)));
+        auto bound = [&](const char* sql) {
+          return exec_bound(db, sql, [&](SqliteStatement& st) { st.bind(1, run).bind(2, generation); });
+        };
+        if (generation < at) {
+          for (const char* sql : {"DELETE FROM individuals WHERE run = ? AND generation > ?",
+                                  "DELETE FROM generations WHERE run = ? AND idx > ?",
+                                  "DELETE FROM generation_states WHERE run = ? AND generation > ?",
+                                  "UPDATE generations SET best_fitness = NULL, mean_fitness = NULL, completed_ms = NULL "
+                                  "WHERE run = ? AND idx = ?",
+                                  "UPDATE runs SET generation = ?2 WHERE id = ?1"})
+            if (Status s = bound(sql); !s.ok()) return s.errors();
+          // Leases of the deleted generations: nothing to recover after a restart.
+          if (Status s = exec_bound(db, "UPDATE leases SET state = 'expired' WHERE run = ? AND state = 'outstanding'",
+                                    [&](SqliteStatement& st) { st.bind(1, run); });
+              !s.ok())
+            return s.errors();
+          if (Status s = save_optimiser_state(db, run, state); !s.ok()) return s.errors();
+        }
+        Status s = exec_bound(db,
+                              "UPDATE individuals SET status = 'pending', lease = NULL, fitness = NULL, fell = NULL, "
+                              "fall_time_s = NULL, distance_m = NULL, speed_m_s = NULL, cycle_time_s = NULL, "
+                              "stride_length_m = NULL, metabolic_energy_j = NULL, mechanical_energy_j = NULL, "
+                              "evaluated_by = NULL, verified_by = NULL, evaluated_ms = NULL "
+                              "WHERE run = ? AND generation = ? AND evaluated_by = ? AND carried = 0 "
+                              "AND status IN ('done', 'rejected')",
+                              [&](SqliteStatement& st) { st.bind(1, run).bind(2, generation).bind(3, client); });
+        if (!s.ok()) return s.errors();
+        const std::int64_t discarded = db.changes();
+        if (Status c = recount_run(db, run, now); !c.ok()) return c.errors();
         return discarded;
       },
       std::move(done));

@@ -15,7 +15,9 @@
 //   advance_generation: completed generation's summary + next generation's
 //                      individuals + optimiser state + runs.generation, all
 //                      in one transaction (never half-advanced);
-//   finish_run:        last summary + final state + state 'done'.
+//   finish_run:        last summary + final state + state 'done';
+//   rewind_run:        back to a generation's saved start state (a liar).
+// Every generation's start state is kept in generation_states too.
 // On open, outstanding leases expire and leased individuals become pending.
 #include <chrono>
 #include <functional>
@@ -138,6 +140,16 @@ class Store {
   // count and best are corrected. Returns the number of results discarded.
   std::future<WriteResult> discard_results(std::int64_t run, int generation, std::int64_t client,
                                            Completion done = {});
+
+  // A caught liar's unchecked results are evaluated again. The run goes back
+  // to the start of `generation` (at most its current one) with the
+  // optimiser state `state` saved then: later generations' individuals,
+  // summaries and states are deleted, their outstanding leases expire,
+  // `client`'s unverified results in `generation` become pending, and the
+  // run's generation, evaluation count and best are recomputed. One
+  // transaction. Returns the number of results of `generation` discarded.
+  std::future<WriteResult> rewind_run(std::int64_t run, int generation, std::int64_t client,
+                                      std::vector<std::uint8_t> state, Completion done = {});
 
   // Replaces the server heartbeat and the given runs' live statistics
   // (updated_ms is taken from the store's clock).

@@ -74,7 +74,8 @@ Result<int> StoreReader::schema_version() { return store::schema_version(db_); }
 Result<RunInfo> StoreReader::run_info(std::int64_t run) {
   ReadTransaction tx(db_);
   auto st = db_.cached(
-      "SELECT name, model_hash, objective, state, seed, ga_params, parent_run, optimiser_kind FROM runs WHERE id = ?");
+      "SELECT name, model_hash, objective, state, seed, ga_params, parent_run, optimiser_kind, spot_check_fraction "
+      "FROM runs WHERE id = ?");
   if (!st.ok()) return st.errors();
   auto row = st.value()->bind(1, run).step();
   if (!row.ok()) return row.errors();
@@ -89,8 +90,57 @@ Result<RunInfo> StoreReader::run_info(std::int64_t run) {
   info.ga_params = r.column_text(5);
   info.parent_run = optional_int(r, 6);
   info.optimiser_kind = r.column_text(7);
+  info.spot_check_fraction = r.column_double(8);
   r.reset();
   return info;
+}
+
+Result<std::optional<std::vector<std::uint8_t>>> StoreReader::generation_state(std::int64_t run, int generation) {
+  ReadTransaction tx(db_);
+  auto st = db_.cached("SELECT state FROM generation_states WHERE run = ? AND generation = ?");
+  if (!st.ok()) return st.errors();
+  auto row = st.value()->bind(1, run).bind(2, generation).step();
+  if (!row.ok()) return row.errors();
+  std::optional<std::vector<std::uint8_t>> state;
+  if (row.value()) state = st.value()->column_blob(0);
+  st.value()->reset();
+  return state;
+}
+
+Result<std::vector<StoredResult>> StoreReader::generation_results(std::int64_t run, int generation) {
+  ReadTransaction tx(db_);
+  auto st = db_.cached(
+      "SELECT idx, fitness, evaluated_by, status FROM individuals WHERE run = ? AND generation = ? AND carried = 0 "
+      "AND status IN ('done', 'verified') ORDER BY idx");
+  if (!st.ok()) return st.errors();
+  st.value()->bind(1, run).bind(2, generation);
+  std::vector<StoredResult> out;
+  for (;;) {
+    auto row = st.value()->step();
+    if (!row.ok()) return row.errors();
+    if (!row.value()) break;
+    out.push_back({static_cast<int>(st.value()->column_int64(0)), st.value()->column_double(1),
+                   optional_int(*st.value(), 2), st.value()->column_text(3) == "verified"});
+  }
+  st.value()->reset();
+  return out;
+}
+
+Result<std::optional<int>> StoreReader::first_unchecked_generation(std::int64_t run, std::int64_t client) {
+  ReadTransaction tx(db_);
+  // Scans the run's rows (no index on evaluated_by): asked only when a
+  // client is caught, or for flagged clients when a run is loaded.
+  auto st = db_.cached(
+      "SELECT min(generation) FROM individuals WHERE run = ?1 AND evaluated_by = ?2 AND carried = 0 "
+      "AND status = 'done' AND generation >= (SELECT coalesce(max(generation), 0) FROM individuals "
+      "WHERE run = ?1 AND evaluated_by = ?2 AND status = 'verified')");
+  if (!st.ok()) return st.errors();
+  auto row = st.value()->bind(1, run).bind(2, client).step();
+  if (!row.ok()) return row.errors();
+  std::optional<int> g;
+  if (auto v = optional_int(*st.value(), 0)) g = static_cast<int>(*v);
+  st.value()->reset();
+  return g;
 }
 
 Result<std::optional<std::string>> StoreReader::model_xml(const std::string& hash) {

@@ -32,6 +32,14 @@ class StoreReader {
   Result<int> schema_version();
   // The run's definition (name, model hash or objective, state, seed, params).
   Result<RunInfo> run_info(std::int64_t run);
+  // The optimiser state saved at the start of a generation, if kept.
+  Result<std::optional<std::vector<std::uint8_t>>> generation_state(std::int64_t run, int generation);
+  // The results recorded in a generation (carried elites excluded), index order.
+  Result<std::vector<StoredResult>> generation_results(std::int64_t run, int generation);
+  // The earliest generation holding a result of `client` that no other
+  // client has verified, counted from the generation of its last verified
+  // result in the run ("since its last passed check"); nothing if none.
+  Result<std::optional<int>> first_unchecked_generation(std::int64_t run, std::int64_t client);
   // The model text stored under a hash, or nothing.
   Result<std::optional<std::string>> model_xml(const std::string& hash);
   // Every client flagged as untrustworthy, in id order.

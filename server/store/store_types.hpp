@@ -13,6 +13,10 @@ enum class RunState { pending, running, paused, done, cancelled };
 std::string_view to_string(RunState state);
 std::optional<RunState> parse_run_state(std::string_view text);
 
+// About one result in 33 of a trusted client: a client lying on every
+// result is caught after ~33 of them, for ~3 % more evaluations.
+inline constexpr double kDefaultSpotCheckFraction = 0.03;
+
 struct RunInfo {
   std::string name;
   // Exactly one of the two: a species model (models.hash) or a synthetic
@@ -28,6 +32,9 @@ struct RunInfo {
   // the kind() of the optimiser it is given and ignores this field.
   std::string optimiser_kind;
   std::optional<std::int64_t> parent_run;
+  // Share of a trusted client's results re-evaluated by another client
+  // (docs/server.md "Verification"); 0 disables spot checks.
+  double spot_check_fraction = kDefaultSpotCheckFraction;
 };
 
 // What a simulator reports beside fitness; all optional.
@@ -201,6 +208,14 @@ struct CampaignAdvance {
   };
   std::optional<Next> next;
   std::string outcome;
+};
+
+// One recorded result of a generation (StoreReader::generation_results).
+struct StoredResult {
+  int index = 0;
+  double fitness = 0.0;
+  std::optional<std::int64_t> evaluated_by;
+  bool verified = false;
 };
 
 struct FlaggedClient {

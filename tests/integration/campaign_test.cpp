@@ -181,7 +181,9 @@ TEST_F(CampaignLoopback, ImportedRecordContinuesFromItsLastCompletedRound) {
                      "--generations", "3", "--stall-generations", "0", "--max-tries", "3", "--seed", "4"})
                 .status,
             0);
-  ServerProcess server = start_server(db);
+  // One client per server: each round's end waits --verification-seconds
+  // for another client to take its spot checks.
+  ServerProcess server = start_server(db, "127.0.0.1:0", {"--verification-seconds", "1"});
   ASSERT_TRUE(server.process);
   start_client(server.address, "alpha", {"--eval-delay-ms", "20"});
   auto reader = open_reader(db);
@@ -195,7 +197,7 @@ TEST_F(CampaignLoopback, ImportedRecordContinuesFromItsLastCompletedRound) {
   ASSERT_EQ(im.status, 0) << im.err;
   EXPECT_NE(im.err.find("with 1 completed round(s); a running server continues from the last one"), std::string::npos)
       << im.err;
-  ServerProcess there = start_server(other);
+  ServerProcess there = start_server(other, "127.0.0.1:0", {"--verification-seconds", "1"});
   ASSERT_TRUE(there.process);
   start_client(there.address, "beta");
   std::string st;

@@ -210,32 +210,27 @@ TEST_F(Faults, ClientWithWrongResultsIsFlaggedAndHonestOnesAreNot) {
   const ServerProcess server = start_server(db, "127.0.0.1:0", {"--lease-seconds", "2"});
   ASSERT_TRUE(server.process);
   // Honest clients first: a candidate best can always be re-evaluated.
-  start_client(server.address, "honest-1");
-  start_client(server.address, "honest-2");
+  // Slowed a little so that the run is still going when the liar comes.
+  start_client(server.address, "honest-1", {"--eval-delay-ms", "20"});
+  start_client(server.address, "honest-2", {"--eval-delay-ms", "20"});
   ASSERT_TRUE(wait_until([&] { return count(server.process->output(), "authenticated as client") >= 2; }, seconds(10),
                          {server.process}));
   ASSERT_TRUE(start_client(server.address, "liar", {"--corrupt-fitness"}));
   ASSERT_TRUE(wait_for_state(db, run, store::RunState::done, seconds(90), {server.process}));
-  // Not expect_reference: only candidate bests are re-evaluated, so a wrong
-  // result that never is one stays in the run (docs/server.md, reported).
-  // The liar took part and was caught (if one of its results was ever a
-  // candidate best, which with a third of the work it nearly always is).
-  const auto flagged = query_int(db, "SELECT count(*) FROM clients WHERE name = 'liar' AND flagged = 1");
-  const auto honest_flagged = query_int(db, "SELECT count(*) FROM clients WHERE name LIKE 'honest-%' AND flagged = 1");
-  EXPECT_EQ(honest_flagged, 0);
-  if (flagged == 1) {
-    EXPECT_NE(server.process->output().find("client 'liar' is flagged"), std::string::npos) << server.process->output();
-  } else {
-    std::cerr << "note: the lying client was never re-evaluated (none of its results was a candidate best)\n";
-  }
+  // A new client's results are all spot-checked: the liar is caught on its
+  // first checked result, and everything it returned is evaluated again.
+  EXPECT_EQ(query_int(db, "SELECT count(*) FROM clients WHERE name = 'liar' AND flagged = 1"), 1);
+  EXPECT_EQ(query_int(db, "SELECT count(*) FROM clients WHERE name LIKE 'honest-%' AND flagged = 1"), 0);
+  EXPECT_NE(server.process->output().find("client 'liar' is flagged"), std::string::npos) << server.process->output();
+  expect_reference(db, run);
 }
 
-// Server bug (reported): a lying client that works alone during a
-// generation has its candidate best "left unverified: no other client
-// connected", the generation advances on its wrong numbers, and when it is
-// flagged later only the *current* generation's results are discarded, so
-// the run is no longer that of its seed. Enable once fixed.
-TEST_F(Faults, DISABLED_LiarAloneForAGenerationDoesNotChangeTheRun) {
+// A lying client alone during a generation: its candidate best is "left
+// unverified: no other client connected" and the generation advances on
+// its wrong numbers; its spot checks wait (the run's end too) until the
+// honest clients come, catch it, and the run is rewound to the earliest
+// generation it touched.
+TEST_F(Faults, LiarAloneForAGenerationDoesNotChangeTheRun) {
   const std::string db = path("run.db");
   const std::int64_t run = sphere_run(db, 20, 4, 55);
   const ServerProcess server = start_server(db, "127.0.0.1:0", {"--lease-seconds", "2"});
@@ -250,6 +245,9 @@ TEST_F(Faults, DISABLED_LiarAloneForAGenerationDoesNotChangeTheRun) {
   start_client(server.address, "honest-1");
   start_client(server.address, "honest-2");
   ASSERT_TRUE(wait_for_state(db, run, store::RunState::done, seconds(90), {server.process}));
+  EXPECT_EQ(query_int(db, "SELECT count(*) FROM clients WHERE name = 'liar' AND flagged = 1"), 1);
+  EXPECT_NE(server.process->output().find("to generation 0 to evaluate again"), std::string::npos)
+      << server.process->output();
   expect_reference(db, run);
 }
 

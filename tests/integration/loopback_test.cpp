@@ -3,6 +3,8 @@
 // biped, with the GA and with CMA-ES; the CLI reports it (status, best,
 // export) and the result is the in-process optimiser's for the same seed,
 // bit for bit.
+#include <cstdio>
+
 #include "tests/integration/integration_fixture.hpp"
 
 namespace strider::integration {
@@ -71,6 +73,36 @@ TEST_F(Loopback, SphereRunWithThreeClientsMatchesInProcessGa) {
   }
   EXPECT_TRUE(same_bits(json_numbers(genes_only), json_numbers(json_raw(best, "genome").value_or(""))))
       << text;
+}
+
+// What spot checks cost at the default rate (docs/server.md "Verification"):
+// three honest clients, 2972 evaluations; the server's last line for the run
+// counts the re-evaluations.
+TEST_F(Loopback, SpotChecksAtTheDefaultRateCostAFewPerCent) {
+  const std::string db = path("run.db");
+  const std::int64_t run = create_run(db, {"--objective", "sphere", "--population", "200", "--generations", "15",
+                                           "--seed", "12", "--stall-generations", "0"});
+  const ServerProcess server = start_server(db);
+  ASSERT_TRUE(server.process);
+  for (const char* id : {"alpha", "beta", "gamma"}) start_client(server.address, id);
+  ASSERT_TRUE(wait_for_state(db, run, store::RunState::done, seconds(120), {server.process}));
+  const RunHistory stored = stored_history(db, run);
+  expect_same_run(stored, reference_for(db, run));
+  std::string out = server.process->output();
+  ASSERT_TRUE(wait_until([&] { return (out = server.process->output()).find("re-evaluations") != std::string::npos; },
+                         seconds(5)));
+  const auto at = out.find(": done after generation");
+  ASSERT_NE(at, std::string::npos) << out;
+  const std::string line = out.substr(at, out.find('\n', at) - at);
+  std::printf("run %lld%s\n", static_cast<long long>(run), line.c_str());
+  long long evaluations = 0, reevaluations = 0, drawn = 0;
+  ASSERT_EQ(std::sscanf(line.c_str() + line.find(';'), "; %lld evaluations, %lld re-evaluations by other clients (%lld",
+                        &evaluations, &reevaluations, &drawn),
+            3)
+      << line;
+  EXPECT_EQ(evaluations, stored.evaluations) << line;  // 200 + 14 x 198 (two elites carried)
+  EXPECT_GT(reevaluations, 0) << line;
+  EXPECT_LT(static_cast<double>(reevaluations) / static_cast<double>(evaluations), 0.15) << line;
 }
 
 TEST_F(Loopback, SphereCmaesRunWithThreeClientsMatchesInProcessCmaes) {

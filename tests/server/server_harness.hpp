@@ -37,7 +37,8 @@ inline opt::GaParams small_params(int population = 20, int generations = 5) {
 
 // Creates a synthetic-objective run; returns its id.
 inline std::int64_t create_run(const std::string& path, const opt::GaParams& params, std::uint64_t seed,
-                               const std::string& objective = "sphere") {
+                               const std::string& objective = "sphere",
+                               double spot_check_fraction = store::kDefaultSpotCheckFraction) {
   auto store = std::move(store::Store::open(path)).value();
   auto ga = opt::GeneticAlgorithm::create(params, opt::synthetic_genome_bounds(), seed).value();
   store::RunInfo info;
@@ -45,6 +46,7 @@ inline std::int64_t create_run(const std::string& path, const opt::GaParams& par
   info.objective = objective;
   info.seed = seed;
   info.ga_params = params.to_text();
+  info.spot_check_fraction = spot_check_fraction;
   return store->create_run(info, ga).get().value();
 }
 
@@ -93,6 +95,8 @@ inline ServerOptions test_options() {
   o.coordinator.park_limit = std::chrono::milliseconds(200);
   o.coordinator.retry_after_ms = 20;
   o.coordinator.run.lease_duration = std::chrono::milliseconds(5000);
+  // A lone client's spot checks hold the run's end this long.
+  o.coordinator.run.verification_wait = std::chrono::milliseconds(1000);
   return o;
 }
 

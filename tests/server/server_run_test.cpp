@@ -347,7 +347,7 @@ struct ChildServer {
       if (err) dup2(fileno(err), 2);
       close(out[0]);
       execl(STRIDER_SERVER_EXE, STRIDER_SERVER_EXE, "--db", db.c_str(), "--listen", "127.0.0.1:0", "--lease-seconds", "2",
-            static_cast<char*>(nullptr));
+            "--verification-seconds", "1", static_cast<char*>(nullptr));
       _exit(127);
     }
     close(out[1]);

@@ -220,6 +220,19 @@ TEST_F(ServiceCli, CreateForObjectiveUsesMethodDefaults) {
   EXPECT_EQ(g.value().genes.size(), 61u);
 }
 
+TEST_F(ServiceCli, CreateStoresTheSpotCheckFraction) {
+  EXPECT_EQ(create("--objective sphere --seed 3 --population 10"), 1);
+  EXPECT_EQ(query_text("SELECT spot_check_fraction FROM runs WHERE id = 1"), "0.03");
+  EXPECT_EQ(create("--objective sphere --seed 3 --population 10 --spot-check-fraction 0.25"), 2);
+  EXPECT_EQ(query_text("SELECT spot_check_fraction FROM runs WHERE id = 2"), "0.25");
+  EXPECT_EQ(create("--objective sphere --seed 3 --population 10 --spot-check-fraction 0"), 3);
+  for (const char* bad : {"1.5", "-0.1", "x"}) {
+    const CmdRun r = strider("run create " + db() + " --objective sphere --seed 1 --spot-check-fraction " + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find("--spot-check-fraction"), std::string::npos) << r.err;
+  }
+}
+
 TEST_F(ServiceCli, CreateCmaesStoresItsKindAndParams) {
   EXPECT_EQ(create("--objective sphere --seed 4 --optimiser cmaes --sigma0 0.2 --restarts 3 --generations 50"), 1);
   EXPECT_EQ(query_text("SELECT optimiser_kind FROM runs WHERE id = 1"), "cmaes");
