@@ -286,7 +286,16 @@ void Coordinator::flag(std::int64_t client, const std::string& reason) {
   if (flagged_.count(client)) return;
   flagged_[client] = reason;
   log("client " + std::to_string(client) + " flagged: " + reason);
-  store_.flag_client(client, reason);
+  std::weak_ptr<Coordinator> weak = weak_from_this();
+  store_.flag_client(client, reason, [weak, client](const store::WriteResult& w) {
+    if (w.ok()) return;
+    if (auto self = weak.lock())
+      self->post([self, client, why = to_string(w.errors())] {
+        // Still refused and discarded by this server; a restarted one would
+        // accept it again.
+        self->log("client " + std::to_string(client) + ": the flag could not be stored: " + why);
+      });
+  });
   std::vector<LinkPtr> victims;
   for (const auto& [ptr, weak] : links_)
     if (auto l = weak.lock(); l && l->client_id() == client) victims.push_back(l);

@@ -113,7 +113,8 @@ Result<std::unique_ptr<RunCoordinator>> RunCoordinator::load(store::Store& store
     v.settled = v.verified = point->verified[static_cast<std::size_t>(k)];
     rc->verifications_.push_back(std::move(v));
   }
-  if (info->state == store::RunState::pending) store.set_run_state(run, store::RunState::running);
+  if (info->state == store::RunState::pending)
+    store.set_run_state(run, store::RunState::running, rc->watch("its state 'running'"));
   return rc;
 }
 
@@ -151,6 +152,25 @@ store::Status RunCoordinator::adopt_generation(const std::vector<std::uint8_t>& 
   return store::Ok{};
 }
 
+store::Store::Completion RunCoordinator::watch(std::string what) const {
+  auto failed = write_failed_;
+  auto post = hooks_.post;
+  auto log_sink = hooks_.log;
+  const std::int64_t run = run_;
+  return [failed, post, log_sink, run, what = std::move(what)](const store::WriteResult& w) {
+    if (w.ok() || !post) return;
+    std::string why = to_string(w.errors());
+    while (!why.empty() && why.back() == '\n') why.pop_back();
+    const std::string text = "run " + std::to_string(run) + ": " + what +
+                             " could not be stored; no more work is handed out for this run until it is loaded "
+                             "again (pause and resume it): " + why;
+    post([failed, log_sink, text] {
+      if (!*failed && log_sink) log_sink(text);
+      *failed = true;
+    });
+  };
+}
+
 void RunCoordinator::enqueue_pending() {
   const auto& pop = optimizer_->ask();
   for (const opt::Candidate& c : pop) {
@@ -171,7 +191,7 @@ protocol::WorkLease RunCoordinator::make_lease(std::uint64_t id, std::vector<pro
 
 std::optional<protocol::WorkLease> RunCoordinator::issue(std::int64_t client, std::size_t max_items,
                                                          Clock::time_point now) {
-  if (finishing_ || advancing_) return std::nullopt;
+  if (finishing_ || advancing_ || *write_failed_) return std::nullopt;
   auto lease = table_.issue(static_cast<sched::ClientId>(client), max_items, now);
   if (!lease) return std::nullopt;
   LeaseMeta meta{client, optimizer_->generation(), {}, now, lease->items.size(), false};
@@ -189,14 +209,14 @@ std::optional<protocol::WorkLease> RunCoordinator::issue(std::int64_t client, st
   }
   std::sort(meta.items.begin(), meta.items.end());
   leases_.emplace(lease->id, std::move(meta));
-  store_.record_lease(std::move(record));
+  store_.record_lease(std::move(record), watch("lease " + std::to_string(lease->id)));
   return make_lease(lease->id, std::move(items));
 }
 
 std::optional<protocol::WorkLease> RunCoordinator::issue_duplicates(std::int64_t client, std::size_t max_items,
                                                                     Clock::time_point now) {
   // Called only when issue() found the queue empty.
-  if (!options_.duplicate_stragglers || finishing_ || advancing_) return std::nullopt;
+  if (!options_.duplicate_stragglers || finishing_ || advancing_ || *write_failed_) return std::nullopt;
   const auto age = std::max<Clock::duration>(
       options_.min_straggler_age,
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(4 * mean_turnaround_s_)));
@@ -234,7 +254,7 @@ std::optional<protocol::WorkLease> RunCoordinator::issue_duplicates(std::int64_t
 
 std::optional<protocol::WorkLease> RunCoordinator::issue_verification(std::int64_t client, std::size_t max_items,
                                                                       Clock::time_point now) {
-  if (finishing_) return std::nullopt;
+  if (finishing_ || *write_failed_) return std::nullopt;
   std::vector<Verification*> picked;
   // Candidate bests first (they hold the generation back), then spot checks.
   for (bool spot : {false, true}) {
@@ -514,7 +534,7 @@ void RunCoordinator::vote(Verification& v, std::int64_t client, double fitness) 
   if (v.votes.size() == 1) {
     if (same_bits(fitness, v.claimed)) {
       v.settled = v.verified = true;
-      store_.mark_verified(run_, v.generation, v.index, client);
+      store_.mark_verified(run_, v.generation, v.index, client, watch("the verdict on " + who));
       if (hooks_.trust) hooks_.trust->passed(v.evaluator);
       if (v.generation == optimizer_->generation()) verified_[static_cast<std::size_t>(v.index)] = 1;
     } else {
@@ -537,7 +557,7 @@ void RunCoordinator::vote(Verification& v, std::int64_t client, double fitness) 
                num(first_fitness) + ", clients " + std::to_string(v.evaluator) + " and " + std::to_string(client) +
                " reported " + num(v.claimed);
       v.verified = true;
-      store_.mark_verified(run_, v.generation, v.index, client);
+      store_.mark_verified(run_, v.generation, v.index, client, watch("the verdict on " + who));
       if (hooks_.trust) hooks_.trust->passed(v.evaluator);
       if (v.generation == optimizer_->generation()) verified_[static_cast<std::size_t>(v.index)] = 1;
     } else if (same_bits(fitness, first_fitness)) {
@@ -616,8 +636,8 @@ void RunCoordinator::try_advance() {
     auto log_sink = hooks_.log;
     const std::int64_t run = run_;
     store_.finish_run(run_, summary, *optimizer_, store::RunState::done,
-                      [post, finished, log_sink, run](const store::WriteResult& w) {
-                        if (!w.ok() && log_sink) log_sink("run " + std::to_string(run) + ": finish failed: " + to_string(w.errors()));
+                      [post, finished, log_sink, run, watched = watch("its end")](const store::WriteResult& w) {
+                        watched(w);
                         post([finished, run] { if (finished) finished(run); });
                       });
     return;
@@ -627,12 +647,9 @@ void RunCoordinator::try_advance() {
     log(name() + ": " + to_string(a.errors()));
     return;
   }
-  auto log_sink = hooks_.log;
-  const std::int64_t run = run_;
   generation_start_state_ = optimizer_->save_state();  // kept for discarding a liar's results
-  store_.advance_generation(run_, summary, *optimizer_, generation_start_state_, [log_sink, run](const store::WriteResult& w) {
-    if (!w.ok() && log_sink) log_sink("run " + std::to_string(run) + ": advance failed: " + to_string(w.errors()));
-  });
+  store_.advance_generation(run_, summary, *optimizer_, generation_start_state_,
+                            watch("the advance to generation " + std::to_string(optimizer_->generation())));
   // Forget the completed generation.
   std::vector<std::uint64_t> open;
   for (const auto& [id, m] : leases_) if (!m.closed) open.push_back(id);
@@ -678,7 +695,10 @@ void RunCoordinator::close_leases(std::vector<std::uint64_t> ids, const char* st
     }
     to_close.push_back(static_cast<std::int64_t>(id));
   }
-  if (!to_close.empty()) store_.close_leases(std::move(to_close), state);
+  if (!to_close.empty()) {
+    const std::string what = "closing " + std::to_string(to_close.size()) + " lease(s) as " + state;
+    store_.close_leases(std::move(to_close), state, watch(what));
+  }
 }
 
 void RunCoordinator::expire(Clock::time_point now) {
@@ -720,6 +740,20 @@ void RunCoordinator::discard_client(std::int64_t client, store::StoreReader& rea
     if (v.settled) continue;
     std::erase_if(v.votes, [&](const auto& p) { return p.first == client; });
   }
+  // Re-evaluations it holds go to others now (its connections are closed).
+  for (auto it = side_leases_.begin(); it != side_leases_.end();) {
+    if (it->second.client != client) {
+      ++it;
+      continue;
+    }
+    for (std::uint64_t id : it->second.items) {
+      const IndividualKey k = decode_individual(id);
+      if (!k.verification) duplicated_.erase(k.index);
+      else if (Verification* v = find_verification(k.generation, k.index); v && v->side_lease == it->first)
+        v->side_lease = 0;
+    }
+    it = side_leases_.erase(it);
+  }
   // Its results since its last passed check: the committed ones tell the
   // earliest generation; this generation's are known here.
   auto earliest = reader.first_unchecked_generation(run_, client);
@@ -736,7 +770,7 @@ void RunCoordinator::discard_client(std::int64_t client, store::StoreReader& rea
   finish_waiting_since_ = {};
   // Always written: results of the client still in the writer's queue are
   // reset by it too (on_recorded queues them again).
-  store_.rewind_run(run_, g, client, generation_start_state_);
+  store_.rewind_run(run_, g, client, generation_start_state_, watch("the discard of client " + std::to_string(client) + "'s results"));
   if (ids.empty()) return;
   std::vector<store::StoredResult> kept;
   for (std::size_t i = 0; i < fitness_.size(); ++i)
@@ -776,7 +810,8 @@ void RunCoordinator::rewind(int generation, std::int64_t client, store::StoreRea
   }
   // One transaction: later generations go, the client's results of
   // `generation` become pending, outstanding leases expire.
-  store_.rewind_run(run_, generation, client, generation_start_state_);
+  store_.rewind_run(run_, generation, client, generation_start_state_,
+                    watch("the rewind to generation " + std::to_string(generation)));
   // Forget the abandoned generation's work; late results for it are
   // rejected as of unknown leases.
   for (const auto& [id, meta] : leases_) table_.reclaim_now(id);

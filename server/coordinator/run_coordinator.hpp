@@ -23,6 +23,8 @@
 // - rewind: a flagged client's results since its last passed check are
 //   evaluated again; if some lie in earlier generations the run goes back
 //   to the earliest of them (its saved start state) and breeds again.
+// - store failures: a failed write (lease, verdict, closing, advance, rewind,
+//   end) is logged and the run hands out no more work (watch()).
 #include <chrono>
 #include <cstdint>
 #include <deque>
@@ -102,6 +104,8 @@ class RunCoordinator {
   int generation() const { return optimizer_->generation(); }
   const opt::Optimizer& optimizer() const { return *optimizer_; }
   bool finishing() const { return finishing_; }
+  // A watched write failed: the run hands out no more work.
+  bool write_failed() const { return *write_failed_; }
 
   // A verification lease for `client` of up to max_items re-evaluations
   // (candidate bests first, then spot checks, oldest first), if any may go
@@ -187,6 +191,10 @@ class RunCoordinator {
   void draw_spot_check(int index, double fitness, std::int64_t client);
   bool spot_checks_pending() const;
   void enqueue_pending();
+  // The completion of a write whose failure must not go unnoticed: it logs
+  // the failure and stops this run's work (a lease, verdict or advance the
+  // database does not have would be lost or contradicted after a restart).
+  store::Store::Completion watch(std::string what) const;
   void tell(int index, double fitness, std::int64_t client);
   void consider_candidate(int index, double fitness, std::int64_t client);
   void try_advance();
@@ -228,6 +236,9 @@ class RunCoordinator {
   std::int64_t results_since_stats_ = 0;
   std::int64_t reevaluations_ = 0;
   std::int64_t spot_checks_drawn_ = 0;
+  // Set on the io thread once a watched write failed; shared with the
+  // completions, which may outlive the run.
+  std::shared_ptr<bool> write_failed_ = std::make_shared<bool>(false);
 };
 
 }  // namespace strider::server

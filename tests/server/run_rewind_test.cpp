@@ -160,6 +160,30 @@ TEST(RunRewind, LiarAloneForGenerationsIsCaughtAndTheRunRewoundToItsSeed) {
   EXPECT_EQ(d.sql_int("SELECT count(*) FROM individuals WHERE evaluated_by = " + std::to_string(liar)), 0);
 }
 
+TEST(RunRewind, AFlaggedClientsResultsAreRewoundWhenTheRunIsLoaded) {
+  // The flag was committed but the server died before the rewind (or the
+  // run was paused when the client was caught): loading the run repairs it.
+  const auto params = small_params(10, 5);
+  Driver d(params, 65, store::kDefaultSpotCheckFraction);
+  const auto liar = d.client("liar"), a = d.client("a"), b = d.client("b");
+  ASSERT_TRUE(d.load());
+  d.connected = {liar};
+  for (int k = 0; k < 200 && d.rc->generation() < 2; ++k) d.serve(liar, 1.0);
+  ASSERT_EQ(d.rc->generation(), 2);
+  ASSERT_TRUE(d.store->flag_client(liar, "caught elsewhere").get().ok());
+  d.rc.reset();
+  d.flagged = {liar};
+  ASSERT_TRUE(d.load());
+  d.rc->discard_client(liar, *d.reader, true);  // as Coordinator::load_run does
+  EXPECT_EQ(d.rc->generation(), 0) << d.log.all();
+  // An honest client's run is not touched by it.
+  d.rc->discard_client(a, *d.reader, true);
+  EXPECT_FALSE(d.log.contains("flagged client " + std::to_string(a))) << d.log.all();
+  d.connected = {a, b};
+  d.serve_until_done(liar);
+  d.expect_direct_run();
+}
+
 TEST(RunRewind, LiarJoiningTrustedClientsIsCaughtOnItsFirstCheckedResult) {
   const auto params = small_params(12, 6);
   Driver d(params, 62, store::kDefaultSpotCheckFraction);
@@ -206,6 +230,47 @@ TEST(RunRewind, FractionZeroChecksNothingButTheBests) {
   d.serve_until_done(0);
   EXPECT_EQ(d.rc->spot_checks_drawn(), 0);
   d.expect_direct_run();
+}
+
+// Writes the coordinator used to drop (a lease, a verdict, closing leases)
+// fail through a trigger the test adds: the failure is logged and the run
+// hands out no more work.
+TEST(RunWrites, AFailedWriteIsLoggedAndStopsTheRunsWork) {
+  struct Case {
+    std::string name, trigger;
+  };
+  for (const Case& c : std::initializer_list<Case>{
+           {"lease", "CREATE TRIGGER fail BEFORE INSERT ON leases BEGIN SELECT RAISE(ABORT, 'injected'); END"},
+           {"verification",
+            "CREATE TRIGGER fail BEFORE UPDATE OF status ON individuals WHEN NEW.status = 'verified' "
+            "BEGIN SELECT RAISE(ABORT, 'injected'); END"},
+           {"closing", "CREATE TRIGGER fail BEFORE UPDATE OF state ON leases BEGIN SELECT RAISE(ABORT, 'injected'); END"},
+       }) {
+    SCOPED_TRACE(c.name);
+    Driver d(small_params(10, 5), 66, store::kDefaultSpotCheckFraction);
+    const auto a = d.client("a"), b = d.client("b");
+    {
+      auto db = std::move(store::SqliteDb::open(d.path, false, store::Durability::full, false)).value();
+      ASSERT_TRUE(db.exec(c.trigger).ok());
+    }
+    ASSERT_TRUE(d.load());
+    d.connected = {a, b};
+    const auto end = Clock::now() + std::chrono::seconds(20);
+    while (!d.rc->write_failed() && Clock::now() < end) {
+      d.serve(a, 0.0);
+      d.serve(b, 0.0);
+      (void)d.store->set_run_state(d.run, store::RunState::running).get();  // what was queued before is done
+      d.drain();
+    }
+    ASSERT_TRUE(d.rc->write_failed()) << d.log.all();
+    EXPECT_TRUE(d.log.contains("could not be stored")) << d.log.all();
+    EXPECT_TRUE(d.log.contains("injected")) << d.log.all();
+    EXPECT_TRUE(d.log.contains("no more work is handed out for this run")) << d.log.all();
+    const auto now = Clock::now();
+    EXPECT_FALSE(d.rc->issue(a, 8, now));
+    EXPECT_FALSE(d.rc->issue_verification(b, 8, now));
+    EXPECT_FALSE(d.rc->issue_duplicates(b, 8, now));
+  }
 }
 
 }  // namespace
