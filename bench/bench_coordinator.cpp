@@ -12,7 +12,8 @@
 // lease, and the CPU time the server used. Prints "name: value" lines.
 //
 // usage: strider-bench-coordinator [--clients N] [--eval-ms T] [--seconds S] [--warmup S]
-//          [--threads K] [--batch B] [--population P] [--server PATH] [--keep-db]
+//          [--threads K] [--batch B] [--population P] [--spot-check-fraction F] [--server PATH]
+//          [--keep-db]
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -59,6 +60,7 @@ struct Options {
   int population = 0;
   std::string server = STRIDER_SERVER_BIN;
   bool keep_db = false;
+  double spot_check_fraction = store::kDefaultSpotCheckFraction;  // the run's
 };
 
 struct Counters {
@@ -286,9 +288,11 @@ bool parse_args(int argc, char** argv, Options& o) {
     else if (a == "--batch") o.batch = std::atoi(v);
     else if (a == "--population") o.population = std::atoi(v);
     else if (a == "--server") o.server = v;
+    else if (a == "--spot-check-fraction") o.spot_check_fraction = std::atof(v);
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return false; }
   }
-  if (o.clients < 1 || o.eval_ms < 0 || o.seconds <= 0 || o.threads < 1 || o.batch < 1 || (o.population != 0 && o.population < 4)) {
+  if (o.clients < 1 || o.eval_ms < 0 || o.seconds <= 0 || o.threads < 1 || o.batch < 1 || (o.population != 0 && o.population < 4) ||
+      !(o.spot_check_fraction >= 0 && o.spot_check_fraction <= 1)) {
     std::fprintf(stderr, "bad option value\n");
     return false;
   }
@@ -318,7 +322,7 @@ int main(int argc, char** argv) {
   if (!parse_args(argc, argv, o)) {
     std::fprintf(stderr,
                  "usage: strider-bench-coordinator [--clients N] [--eval-ms T] [--seconds S] [--warmup S] "
-                 "[--threads K] [--batch B] [--population P] [--server PATH] [--keep-db]\n");
+                 "[--threads K] [--batch B] [--population P] [--spot-check-fraction F] [--server PATH] [--keep-db]\n");
     return 2;
   }
   if (o.population == 0) o.population = std::max(1000, 8 * o.clients * o.threads * o.batch);
@@ -349,6 +353,7 @@ int main(int argc, char** argv) {
     info.objective = "sphere";
     info.seed = 1;
     info.ga_params = p.to_text();
+    info.spot_check_fraction = o.spot_check_fraction;
     if (!ga.ok() || !store.value()->create_run(info, ga.value()).get().ok()) {
       std::fprintf(stderr, "cannot create the run\n");
       return 1;
