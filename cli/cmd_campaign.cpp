@@ -34,7 +34,7 @@ constexpr const char* kUsage =
     "                               [--max-tries 5] [--try-generations N] [--min-rounds 20] [--max-rounds 100]\n"
     "                               [--morph-optimiser ga|cmaes] [--morph-population N] [--morph-generations N]\n"
     "                               [--morph-sigma0 F] (and --morph- before any optimiser flag)\n"
-    "                               [--plateau 0.01]\n"
+    "                               [--plateau 0.01] [--spot-check-fraction 0.03]\n"
     "                               [--dt S] [--robust E] [--step-robust] [--fall-penalty F]\n"
     "                               (and the optimiser flags of strider run create)\n"
     "       strider campaign list --db FILE [--json]\n"
@@ -48,7 +48,8 @@ constexpr const char* kUsage =
     "          generations (default: --generations, as every round); phase 2: each round starts\n"
     "          from the last good-quality best's end-of-cycle state (gait morphing), until\n"
     "          at least --min-rounds rounds and the top speed gained < --plateau (fraction)\n"
-    "          over the last 3 rounds, or --max-rounds. A running server runs the rounds.\n"
+    "          over the last 3 rounds, or --max-rounds. A running server runs the rounds, each\n"
+    "          with --spot-check-fraction (as strider run create).\n"
     "          --morph-FLAG: the morphing rounds' own optimiser (e.g. --morph-optimiser cmaes\n"
     "          --morph-sigma0 0.05: a local search around the previous best); with the same\n"
     "          optimiser as the tries, the other optimiser flags carry over.\n"
@@ -103,7 +104,7 @@ std::optional<ParsedArgs> morph_flags(const ParsedArgs& a) {
 
 int campaign_create(const std::vector<std::string>& args) {
   FlagSpec flags{{"--db", "--species", "--model", "--seed", "--name", "--max-tries", "--try-generations", "--min-rounds",
-                  "--max-rounds", "--plateau", "--dt", "--robust", "--fall-penalty"},
+                  "--max-rounds", "--plateau", "--dt", "--robust", "--fall-penalty", "--spot-check-fraction"},
                  {"--help", "--step-robust"}};
   for (const std::string& f : kOptimiserFlags) {
     flags.with_value.insert(f);
@@ -149,6 +150,9 @@ int campaign_create(const std::vector<std::string>& args) {
       !int_flag(a, "--max-rounds", 0, 100000, &c.max_rounds, &error) || !double_flag(a, "--plateau", &c.plateau, &error))
     return fail(error);
   if (!(c.plateau >= 0 && c.plateau <= 1)) return fail("--plateau must be a fraction in [0, 1]");
+  if (!double_flag(a, "--spot-check-fraction", &c.spot_check_fraction, &error)) return fail(error);
+  if (!(c.spot_check_fraction >= 0 && c.spot_check_fraction <= 1))
+    return fail("--spot-check-fraction must be from 0 to 1, got '" + *a.value("--spot-check-fraction") + "'");
   if (c.max_rounds < c.min_rounds) return fail("--max-rounds must be at least --min-rounds");
 
   std::string path;
@@ -178,6 +182,7 @@ int campaign_create(const std::vector<std::string>& args) {
   first.state = store::RunState::pending;
   first.seed = c.seed;
   first.ga_params = campaign::try_params(c);
+  first.spot_check_fraction = c.spot_check_fraction;
   auto optimiser = opt::create_optimizer(kind, first.ga_params, bounds, c.seed);
   if (!optimiser.ok()) return fail_diagnostics(optimiser.errors());
   auto store = service::open_store(*a.value("--db"));

@@ -4,6 +4,9 @@
 -- client re-evaluates (new or disputed clients: every result). 0 disables.
 ALTER TABLE runs ADD COLUMN spot_check_fraction REAL NOT NULL DEFAULT 0.03
   CHECK (spot_check_fraction >= 0 AND spot_check_fraction <= 1);
+-- A campaign's rounds are runs created with its fraction.
+ALTER TABLE campaigns ADD COLUMN spot_check_fraction REAL NOT NULL DEFAULT 0.03
+  CHECK (spot_check_fraction >= 0 AND spot_check_fraction <= 1);
 -- The optimiser state at the start of every generation, so that a run can
 -- be rewound to the earliest generation holding a caught liar's unchecked
 -- results. optimiser_states keeps the current one (read on every resume).

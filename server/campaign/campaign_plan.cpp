@@ -235,6 +235,7 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   run.ga_params = spec.params;
   run.optimiser_kind = spec.kind;
   run.parent_run = parent;
+  run.spot_check_fraction = c.spot_check_fraction;
   return plan;
 }
 

@@ -289,8 +289,8 @@ std::future<WriteResult> Store::create_campaign(const CampaignInfo& campaign, co
             db,
             "INSERT INTO campaigns (name, model_hash, state, phase, seed, optimiser_kind, optimiser_params, max_tries, "
             "min_rounds, max_rounds, plateau, created_ms, updated_ms, try_optimiser_params, morph_optimiser_kind, "
-            "morph_optimiser_params) "
-            "VALUES (?, ?, 'running', 1, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+            "morph_optimiser_params, spot_check_fraction) "
+            "VALUES (?, ?, 'running', 1, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
             [&](SqliteStatement& st) {
               st.bind(1, c.name).bind(2, c.model_hash).bind(3, static_cast<std::int64_t>(c.seed));
               st.bind(4, snap->kind).bind(5, c.optimiser_params).bind(6, static_cast<std::int64_t>(c.max_tries));
@@ -298,6 +298,7 @@ std::future<WriteResult> Store::create_campaign(const CampaignInfo& campaign, co
               st.bind(9, c.plateau).bind(10, now).bind(11, now);
               if (c.try_optimiser_params) st.bind(12, *c.try_optimiser_params); else st.bind_null(12);
               bind_morph_optimiser(st, 13, c);
+              st.bind(15, c.spot_check_fraction);
             });
         if (!s.ok()) return s.errors();
         const std::int64_t id = db.last_insert_rowid();

@@ -427,7 +427,8 @@ std::string export_genome_text(const GenomeRecord& g) {
 namespace {
 constexpr const char* kCampaignColumns =
     "SELECT id, name, model_hash, state, phase, seed, optimiser_kind, optimiser_params, max_tries, min_rounds, "
-    "max_rounds, plateau, outcome, try_optimiser_params, morph_optimiser_kind, morph_optimiser_params FROM campaigns";
+    "max_rounds, plateau, outcome, try_optimiser_params, morph_optimiser_kind, morph_optimiser_params, "
+    "spot_check_fraction FROM campaigns";
 
 CampaignInfo campaign_row(const SqliteStatement& r) {
   CampaignInfo c;
@@ -446,6 +447,7 @@ CampaignInfo campaign_row(const SqliteStatement& r) {
   if (!r.is_null(12)) c.outcome = r.column_text(12);
   if (!r.is_null(13)) c.try_optimiser_params = r.column_text(13);
   if (!r.is_null(14)) c.morph_optimiser = CampaignInfo::OptimiserSpec{r.column_text(14), r.column_text(15)};
+  c.spot_check_fraction = r.column_double(16);
   return c;
 }
 }  // namespace

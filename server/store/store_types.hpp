@@ -167,6 +167,7 @@ struct CampaignInfo {
   };
   std::optional<OptimiserSpec> morph_optimiser;
   int max_tries = 5;
+  double spot_check_fraction = kDefaultSpotCheckFraction;  // every round's run's
   int min_rounds = 20;
   int max_rounds = 100;
   double plateau = 0.01;

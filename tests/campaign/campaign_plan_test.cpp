@@ -122,6 +122,7 @@ TEST(CampaignPlan, PhaseOneTriesAgainWithTheNextSeedOnTheSameModel) {
   EXPECT_EQ(a.next->model_hash, fixture().model.content_hash);
   EXPECT_EQ(a.next->run.seed, 11u + kRoundSeedStride);
   EXPECT_EQ(a.next->run.name, "homo campaign round 1 (try 2)");
+  EXPECT_EQ(a.next->run.spot_check_fraction, store::kDefaultSpotCheckFraction);
   EXPECT_FALSE(a.next->run.parent_run.has_value());
   ASSERT_NE(plan.value().optimizer, nullptr);
   EXPECT_EQ(plan.value().optimizer->generation(), 0);
@@ -161,6 +162,11 @@ TEST(CampaignPlan, TriesRunWithTheirOwnParametersAndMorphingRoundsWithTheRounds)
   ASSERT_TRUE(morph.ok()) << to_string(morph.errors());
   ASSERT_TRUE(morph.value().advance.next.has_value());
   EXPECT_EQ(morph.value().advance.next->run.ga_params, c.optimiser_params);
+  // Every round's run is spot-checked at the campaign's fraction.
+  c.spot_check_fraction = 0.2;
+  const auto checked = plan_next(c, {round(0, 1, 100, fixture().model.content_hash)}, f.inputs());
+  ASSERT_TRUE(checked.ok() && checked.value().advance.next.has_value());
+  EXPECT_EQ(checked.value().advance.next->run.spot_check_fraction, 0.2);
   // Without their own, the tries use the rounds' parameters.
   EXPECT_EQ(try_params(campaign(1)), campaign(1).optimiser_params);
 }

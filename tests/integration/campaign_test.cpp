@@ -22,7 +22,7 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
   const auto created = strider({"campaign", "create", "--db", db, "--model", kModelsDir + "/test-biped.xml", "--population",
                                 "10", "--generations", "2", "--try-generations", "3", "--stall-generations", "0",
                                 "--max-tries", "2", "--seed", "3", "--morph-optimiser", "cmaes", "--morph-population",
-                                "6", "--morph-sigma0", "0.05"});
+                                "6", "--morph-sigma0", "0.05", "--spot-check-fraction", "0.5"});
   ASSERT_EQ(created.status, 0) << created.err;
   ASSERT_EQ(created.out, "1\n");
   const ServerProcess server = start_server(db);
@@ -55,6 +55,7 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
     EXPECT_EQ(info.value().seed, 3u + 7919u * r);
     // Each try ran with the tries' own generation limit.
     EXPECT_NE(info.value().ga_params.find("max_generations = 3\n"), std::string::npos) << info.value().ga_params;
+    EXPECT_EQ(info.value().spot_check_fraction, 0.5);  // the campaign's, for every round
     EXPECT_EQ(info.value().state, store::RunState::done);
     expect_same_run(stored_history(db, round.run), reference_for(db, round.run));
   }

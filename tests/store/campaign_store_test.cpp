@@ -86,6 +86,7 @@ TEST(CampaignStore, CreatesTheCampaignWithItsFirstRound) {
   EXPECT_EQ(info.value().phase, 1);
   EXPECT_EQ(info.value().max_tries, 5);
   EXPECT_FALSE(info.value().try_optimiser_params.has_value());
+  EXPECT_EQ(info.value().spot_check_fraction, kDefaultSpotCheckFraction);
   const auto rounds = c.reader->campaign_rounds(c.id).value();
   ASSERT_EQ(rounds.size(), 1u);
   EXPECT_EQ(rounds[0].phase, 1);
@@ -110,6 +111,30 @@ TEST(CampaignStore, KeepsTheMorphingRoundsOwnOptimiser) {
   ASSERT_TRUE(info.ok()) << to_string(info.errors());
   EXPECT_EQ(info.value().morph_optimiser, std::optional<CampaignInfo::OptimiserSpec>(local));
   EXPECT_EQ(info.value().optimiser_kind, "ga");
+}
+
+TEST(CampaignStore, KeepsTheSpotCheckFraction) {
+  testing::TempDir dir;
+  auto store = std::move(Store::open(dir.file("c.db"))).value();
+  ASSERT_TRUE(store->put_model("h0", "homo", "<model/>").get().ok());
+  CampaignInfo info;
+  info.name = "checked";
+  info.model_hash = "h0";
+  info.optimiser_kind = "ga";
+  info.optimiser_params = params().to_text();
+  info.spot_check_fraction = 0.5;
+  RunInfo run;
+  run.name = "checked round 0";
+  run.model_hash = "h0";
+  run.ga_params = info.optimiser_params;
+  run.spot_check_fraction = 0.5;
+  const auto id = store->create_campaign(info, run, *ga(5)).get();
+  ASSERT_TRUE(id.ok()) << to_string(id.errors());
+  auto reader = std::move(StoreReader::open(dir.file("c.db"))).value();
+  EXPECT_EQ(reader->campaign(id.value()).value().spot_check_fraction, 0.5);
+  const auto rounds = reader->campaign_rounds(id.value()).value();
+  ASSERT_EQ(rounds.size(), 1u);
+  EXPECT_EQ(reader->run_info(rounds[0].run).value().spot_check_fraction, 0.5);
 }
 
 TEST(CampaignStore, AdvanceClosesTheRoundAndStartsTheNextExactlyOnce) {
