@@ -152,13 +152,8 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
       a.outcome = "round limit: " + std::to_string(morph_rounds) + " morphing rounds (max_rounds)";
       return plan;
     }
-    // Morph from the top round: the fastest good-quality best so far (this
-    // round, if it is). A slower good-quality round does not take the
-    // campaign back; the next round searches from the top gait again, with
-    // its own seed.
-    const auto top = top_round(rounds);
-    if (!top) return Result<Plan>::failure(error(c, "has no good-quality round with a speed to morph from"));
-    const store::CampaignRound* source = &rounds[*top];
+    // Morph from the latest good-quality round (this one, unless it fell).
+    auto source = std::find_if(rounds.rbegin(), rounds.rend(), [](const auto& r) { return r.good_quality.value_or(false); });
     const auto source_best = source->round == last.round ? best : round_best(*source, inputs.best_genome);
     if (!source_best.ok()) return source_best.errors();
     if (!source_best.value()) return Result<Plan>::failure(error(c, "round " + std::to_string(source->round) + " has no best"));
@@ -172,8 +167,7 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
                               source->model_hash.substr(0, 12);
     // Each round since the source that was not good quality steps one whole
     // cycle back along the source gait: an earlier, usually slower state.
-    const auto cycles_back = static_cast<std::size_t>(std::count_if(
-        rounds.begin() + (source - rounds.data()) + 1, rounds.end(), [](const auto& r) { return !r.good_quality.value_or(false); }));
+    const auto cycles_back = static_cast<std::size_t>(last.round - source->round);
     auto morphed = sim::morph_model(model.value(), source_best.value()->genes, label, cycles_back);
     if (!morphed.ok()) {
       if (cycles_back == 0) return morphed.errors();

@@ -248,28 +248,6 @@ TEST(CampaignPlan, AFallenMorphRoundMorphsAgainFromTheLastGoodQualityBest) {
   EXPECT_TRUE(sixth);
 }
 
-// A good-quality round slower than the top does not take the campaign back:
-// the next round morphs from the top round's best again, from the same
-// state (no cycle back: nothing fell).
-TEST(CampaignPlan, ASlowerGoodQualityRoundMorphsAgainFromTheTopRound) {
-  Fakes f;
-  f.best[100] = record(false, 15.26, 5.04, fixture().gait);
-  f.best[101] = record(false, 15.1, 4.5, fixture().gait);
-  const std::string h = fixture().model.content_hash;
-  const auto plan = plan_next(campaign(2), {round(0, 1, 100, h, true, 5.04), round(1, 2, 101, h)}, f.inputs());
-  ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
-  EXPECT_TRUE(plan.value().advance.good_quality);
-  ASSERT_TRUE(plan.value().advance.next.has_value());
-  EXPECT_EQ(plan.value().advance.next->run.parent_run, 100);
-  const auto morphed = load_model_text(plan.value().advance.next->model_xml, "morphed");
-  ASSERT_TRUE(morphed.ok());
-  bool last_cycle = false;
-  for (const auto& p : morphed.value().provenance)
-    last_cycle = last_cycle || (p.what == "start_state" && p.note.find("end of whole cycle 7 ") != std::string::npos &&
-                                p.note.find("campaign round 0 ") != std::string::npos);
-  EXPECT_TRUE(last_cycle);
-}
-
 TEST(CampaignPlan, MorphingEndsWhenNoCycleOfTheSourceGaitIsLeft) {
   Fakes f;
   f.best[100] = record(false, 15.26, 5.04, fixture().gait);  // 7 whole cycles in 3 s
