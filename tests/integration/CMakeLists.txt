@@ -5,7 +5,7 @@ function(strider_integration_test name)
   strider_test(${name} ${ARGN})
   add_dependencies(${name} strider strider-server strider-client strider-client-faults)
   target_link_libraries(${name} PRIVATE strider_store strider_opt strider_objective strider_model strider_genome
-                        strider_sim strider_protocol)
+                        strider_sim strider_protocol nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE
     STRIDER_BIN="$<TARGET_FILE:strider>"
     STRIDER_SERVER_BIN="$<TARGET_FILE:strider-server>"

@@ -32,14 +32,14 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
   const bool ended = wait_until(
       [&] {
         status = strider({"campaign", "status", "--db", db, "--campaign", "1", "--json"}).out;
-        return json_raw(status, "state").value_or("") == "\"done\"";
+        return parse_json(status).value("state", "") == "done";
       },
       seconds(90), {server.process});
   ASSERT_TRUE(ended) << status;
-  EXPECT_EQ(json_raw(status, "rounds").value_or("?").substr(0, 1), "[") << status;
+  EXPECT_TRUE(parse_json(status)["rounds"].is_array()) << status;
   EXPECT_NE(status.find("\"outcome\":\"no good-quality gait (no fall, at least 15 m) in 2 tries"), std::string::npos)
       << status;
-  EXPECT_EQ(json_raw(status, "top_speed_m_s").value_or("?"), "null") << status;
+  EXPECT_TRUE(parse_json(status)["top_speed_m_s"].is_null()) << status;
   // Two rounds, each a run of its own seed, each the reference run.
   auto reader = open_reader(db);
   ASSERT_TRUE(reader);
@@ -69,8 +69,8 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
   const auto im = strider({"campaign", "import", rec, "--db", path("copy.db")});
   ASSERT_EQ(im.status, 0) << im.err;
   const auto copied = strider({"campaign", "status", "--db", path("copy.db"), "--campaign", "1", "--json"});
-  EXPECT_EQ(json_raw(copied.out, "state").value_or("?"), "\"done\"") << copied.out;
-  EXPECT_EQ(json_raw(copied.out, "outcome"), json_raw(status, "outcome")) << copied.out;
+  EXPECT_EQ(parse_json(copied.out).value("state", "?"), "done") << copied.out;
+  EXPECT_EQ(parse_json(copied.out)["outcome"], parse_json(status)["outcome"]) << copied.out;
   {
     auto copy_reader = open_reader(path("copy.db"));
     ASSERT_TRUE(copy_reader);
@@ -97,9 +97,11 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
   const auto again = strider({"campaign", "export", "--db", path("copy.db"), "--campaign", "1", "-o", path("record2")});
   ASSERT_EQ(again.status, 0) << again.err;
   const std::string original = read_file(rec + "/campaign.json"), copy = read_file(path("record2") + "/campaign.json");
-  EXPECT_EQ(json_raw(copy, "evaluations", copy.rfind("\"evaluations\":")),
-            json_raw(original, "evaluations", original.rfind("\"evaluations\":")));
-  EXPECT_EQ(json_raw(copy, "best_genome"), json_raw(original, "best_genome"));
+  const Json original_record = parse_json(original), copy_record = parse_json(copy);
+  EXPECT_EQ(copy_record["evaluations"], original_record["evaluations"]);
+  ASSERT_EQ(copy_record["rounds"].size(), original_record["rounds"].size());
+  for (std::size_t r = 0; r < original_record["rounds"].size(); ++r)
+    EXPECT_EQ(copy_record["rounds"][r]["best_genome"], original_record["rounds"][r]["best_genome"]) << "round " << r;
   std::string json = read_file(rec + "/campaign.json");
   const auto at = json.find("\"best_fitness\":");
   ASSERT_NE(at, std::string::npos);
@@ -157,7 +159,7 @@ TEST_F(CampaignLoopback, ServerKilledMidCampaignAndRestartedEndsTheSame) {
   ASSERT_TRUE(wait_until(
       [&] {
         status_json = strider({"campaign", "status", "--db", db, "--campaign", "1", "--json"}).out;
-        return json_raw(status_json, "state").value_or("") == "\"done\"";
+        return parse_json(status_json).value("state", "") == "done";
       },
       seconds(90), {server.process}))
       << status_json;
@@ -205,7 +207,7 @@ TEST_F(CampaignLoopback, ImportedRecordContinuesFromItsLastCompletedRound) {
   ASSERT_TRUE(wait_until(
       [&] {
         st = strider({"campaign", "status", "--db", other, "--campaign", "1", "--json"}).out;
-        return json_raw(st, "state").value_or("") == "\"done\"";
+        return parse_json(st).value("state", "") == "done";
       },
       seconds(90), {there.process}))
       << st;

@@ -6,6 +6,7 @@
 // computed in-process with strider_opt (the run's optimiser, GA or CMA-ES)
 // and the objective or the simulator.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -230,51 +231,25 @@ inline RunHistory reference_for(const std::string& db, std::int64_t run) {
                            });
 }
 
-// ---------------------------------------------------------------- JSON bits
+// ---------------------------------------------------------------- JSON
 
-// The raw text of `"key":VALUE` in flat JSON (first occurrence after `from`).
-inline std::optional<std::string> json_raw(const std::string& json, const std::string& key, std::size_t from = 0) {
-  const std::string needle = "\"" + key + "\":";
-  const auto at = json.find(needle, from);
-  if (at == std::string::npos) return std::nullopt;
-  std::size_t i = at + needle.size(), depth = 0;
-  bool in_string = false;
-  const std::size_t begin = i;
-  for (; i < json.size(); ++i) {
-    const char c = json[i];
-    if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
-      continue;
-    }
-    if (c == '"') in_string = true;
-    else if (c == '[' || c == '{') ++depth;
-    else if (c == ']' || c == '}') {
-      if (depth == 0) break;
-      --depth;
-    } else if (c == ',' && depth == 0) break;
+using Json = nlohmann::ordered_json;
+
+// A command's JSON output, parsed; anything else fails the test (showing
+// the text) and reads as an empty object.
+inline Json parse_json(const std::string& text) {
+  Json j = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) {
+    ADD_FAILURE() << "not JSON: " << text;
+    return Json::object();
   }
-  return json.substr(begin, i - begin);
+  return j;
 }
 
-inline std::vector<double> json_numbers(const std::string& array) {
-  std::vector<double> out;
-  const char* p = array.c_str();
-  while (*p) {
-    if (*p == '-' || (*p >= '0' && *p <= '9')) {
-      char* end = nullptr;
-      out.push_back(std::strtod(p, &end));
-      p = end;
-    } else {
-      ++p;
-    }
-  }
-  return out;
-}
-
-inline double json_number(const std::string& json, const std::string& key) {
-  const auto raw = json_raw(json, key);
-  return raw ? std::strtod(raw->c_str(), nullptr) : std::nan("");
+// The first object of a list output (strider status/best/run list --json).
+inline Json first_of(const std::string& text) {
+  const Json j = parse_json(text);
+  return j.is_array() && !j.empty() ? j[0] : Json::object();
 }
 
 // ---------------------------------------------------------------- fixture

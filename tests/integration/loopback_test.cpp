@@ -5,6 +5,7 @@
 // bit for bit.
 #include <cstdio>
 
+#include "common/genome/genome_file.hpp"
 #include "tests/integration/integration_fixture.hpp"
 
 namespace strider::integration {
@@ -28,8 +29,8 @@ class Loopback : public IntegrationTest {
     // strider status --json: the run is done.
     const auto st = strider({"status", "--db", db, "--json"});
     EXPECT_EQ(st.status, 0) << st.err;
-    EXPECT_EQ(json_raw(st.out, "state").value_or("?"), "\"done\"") << st.out;
-    EXPECT_EQ(json_raw(st.out, "run").value_or("?"), std::to_string(run)) << st.out;
+    EXPECT_EQ(first_of(st.out).value("state", "?"), "done") << st.out;
+    EXPECT_EQ(first_of(st.out).value("run", std::int64_t{0}), run) << st.out;
 
     // Determinism: the stored run is the in-process reference run.
     const RunHistory reference = reference_for(db, run);
@@ -39,13 +40,13 @@ class Loopback : public IntegrationTest {
     // strider best --json: the species, verified, with the reference's best genome.
     const auto best = strider({"best", "--db", db, "--json"});
     EXPECT_EQ(best.status, 0) << best.err;
-    EXPECT_EQ(json_raw(best.out, "species").value_or("?"), "\"" + species + "\"") << best.out;
-    EXPECT_EQ(json_raw(best.out, "verified").value_or("?"), "true") << best.out;
-    EXPECT_EQ(json_raw(best.out, "run").value_or("?"), std::to_string(run)) << best.out;
+    const Json b = first_of(best.out);
+    EXPECT_EQ(b.value("species", "?"), species) << best.out;
+    EXPECT_EQ(b.value("verified", false), true) << best.out;
+    EXPECT_EQ(b.value("run", std::int64_t{0}), run) << best.out;
     if (reference.best_fitness) {
-      EXPECT_TRUE(same_bits(json_number(best.out, "fitness"), *reference.best_fitness)) << best.out;
-      EXPECT_TRUE(same_bits(json_numbers(json_raw(best.out, "genome").value_or("")), reference.best_genes))
-          << best.out;
+      EXPECT_TRUE(same_bits(b.value("fitness", std::nan("")), *reference.best_fitness)) << best.out;
+      EXPECT_TRUE(same_bits(b.value("genome", std::vector<double>{}), reference.best_genes)) << best.out;
     }
     // The server logged who verified it: two different clients took part.
     EXPECT_NE(server.process->output().find("authenticated as client"), std::string::npos);
@@ -64,15 +65,9 @@ TEST_F(Loopback, SphereRunWithThreeClientsMatchesInProcessGa) {
   const auto ex = strider({"export", "--db", path("run.db"), "--run", std::to_string(run), "-o", file});
   ASSERT_EQ(ex.status, 0) << ex.err;
   const std::string text = read_file(file);
-  std::string genes_only;
-  for (std::size_t at = 0; at < text.size();) {
-    const auto eol = text.find('\n', at);
-    const std::string line = text.substr(at, eol == std::string::npos ? std::string::npos : eol - at);
-    if (!line.empty() && line[0] != '#') genes_only += line + "\n";
-    at = eol == std::string::npos ? text.size() : eol + 1;
-  }
-  EXPECT_TRUE(same_bits(json_numbers(genes_only), json_numbers(json_raw(best, "genome").value_or(""))))
-      << text;
+  const auto genes = genome::parse_genome_text(text, file);
+  ASSERT_TRUE(genes.ok()) << to_string(genes.errors());
+  EXPECT_TRUE(same_bits(genes.value(), first_of(best).value("genome", std::vector<double>{}))) << text;
 }
 
 // What spot checks cost at the default rate (docs/server.md "Verification"):
@@ -111,11 +106,11 @@ TEST_F(Loopback, SphereCmaesRunWithThreeClientsMatchesInProcessCmaes) {
                                             "--seed", "11"},
                                            "sphere", &run);
   ASSERT_FALSE(best.empty());
-  EXPECT_EQ(json_raw(best, "optimiser").value_or("?"), "\"cmaes\"") << best;
+  EXPECT_EQ(first_of(best).value("optimiser", "?"), "cmaes") << best;
   // 12 generations of the default 16 for 61 genes, every one evaluated.
   EXPECT_EQ(stored_history(path("run.db"), run).evaluations, 12 * 16);
   const auto st = strider({"status", "--db", path("run.db"), "--json"});
-  EXPECT_EQ(json_raw(st.out, "optimiser").value_or("?"), "\"cmaes\"") << st.out;
+  EXPECT_EQ(first_of(st.out).value("optimiser", "?"), "cmaes") << st.out;
 }
 
 TEST_F(Loopback, TestBipedRunWithThreeClientsReproducesWithSimulate) {
@@ -131,10 +126,10 @@ TEST_F(Loopback, TestBipedRunWithThreeClientsReproducesWithSimulate) {
   ASSERT_EQ(ex.status, 0) << ex.err;
   const auto sim = strider({"simulate", "--model", model, "--genome", file, "--json"});
   ASSERT_EQ(sim.status, 0) << sim.err;
-  const double stored = json_number(best, "fitness");
-  EXPECT_TRUE(same_bits(json_number(sim.out, "fitness"), stored))
+  const Json stored = first_of(best), simulated = parse_json(sim.out);
+  EXPECT_TRUE(same_bits(simulated.value("fitness", std::nan("")), stored.value("fitness", std::nan(""))))
       << "simulate: " << sim.out << "\nbest: " << best;
-  EXPECT_TRUE(same_bits(json_number(sim.out, "speed_m_s"), json_number(best, "speed_m_s")))
+  EXPECT_TRUE(same_bits(simulated.value("speed_m_s", std::nan("")), stored.value("speed_m_s", std::nan(""))))
       << "simulate: " << sim.out << "\nbest: " << best;
 }
 
