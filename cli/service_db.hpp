@@ -24,8 +24,6 @@
 #include "cli/args.hpp"
 #include "cli/json_output.hpp"
 #include "common/core/result.hpp"
-#include "server/opt/cmaes_params.hpp"
-#include "server/opt/ga_params.hpp"
 #include "server/store/genome_blob.hpp"
 #include "server/store/store.hpp"
 #include "server/store/store_reader.hpp"
@@ -99,70 +97,11 @@ inline std::string lower(std::string s) {
   return s;
 }
 
-struct RunRow {
-  std::int64_t id = 0;
-  std::string name;
-  std::optional<std::string> model_hash;
-  std::optional<std::string> objective;
-  std::string species;       // model name, or objective name
-  std::string species_key;   // model hash, or "objective:<name>" (as SpeciesBest::species)
-  store::RunState state = store::RunState::pending;
-  std::uint64_t seed = 0;
-  std::string optimiser_kind;  // "ga" or "cmaes"
-  std::string params_text;     // runs.ga_params: the optimiser's parameters
-  // From the parameters (their defaults if the stored text does not parse).
-  int max_generations = 0;
-  int population_size = 0;  // GA: every generation; CMA-ES: the first (0 = default)
-  std::optional<std::int64_t> parent_run;
-};
-
-// The limits shown for a run, read from its parameters by kind.
-inline void read_params(RunRow& r) {
-  if (r.optimiser_kind == "cmaes") {
-    const auto parsed = opt::CmaesParams::from_text(r.params_text);
-    const opt::CmaesParams p = parsed.ok() ? parsed.value() : opt::CmaesParams{};
-    r.max_generations = p.max_generations;
-    r.population_size = p.population_size;
-  } else {
-    const auto parsed = opt::GaParams::from_text(r.params_text);
-    const opt::GaParams p = parsed.ok() ? parsed.value() : opt::GaParams{};
-    r.max_generations = p.max_generations;
-    r.population_size = p.population_size;
-  }
-}
+using RunRow = store::RunRow;
 
 // Every run (or only `only`), in id order.
 inline Result<std::vector<RunRow>> list_runs(store::StoreReader& reader, std::optional<std::int64_t> only = {}) {
-  std::string sql =
-      "SELECT r.id, r.name, r.model_hash, r.objective, r.state, r.seed, r.ga_params, r.parent_run, "
-      "coalesce(m.name, r.objective, ''), r.optimiser_kind FROM runs r LEFT JOIN models m ON m.hash = r.model_hash";
-  if (only) sql += " WHERE r.id = ?";
-  sql += " ORDER BY r.id";
-  auto st = reader.db().prepare(sql);
-  if (!st.ok()) return st.errors();
-  if (only) st.value().bind(1, *only);
-  std::vector<RunRow> rows;
-  for (;;) {
-    auto row = st.value().step();
-    if (!row.ok()) return row.errors();
-    if (!row.value()) break;
-    const store::SqliteStatement& s = st.value();
-    RunRow r;
-    r.id = s.column_int64(0);
-    r.name = s.column_text(1);
-    if (!s.is_null(2)) r.model_hash = s.column_text(2);
-    if (!s.is_null(3)) r.objective = s.column_text(3);
-    r.state = store::parse_run_state(s.column_text(4)).value_or(store::RunState::pending);
-    r.seed = static_cast<std::uint64_t>(s.column_int64(5));
-    r.params_text = s.column_text(6);
-    if (!s.is_null(7)) r.parent_run = s.column_int64(7);
-    r.species = s.column_text(8);
-    r.optimiser_kind = s.column_text(9);
-    read_params(r);
-    r.species_key = r.model_hash ? *r.model_hash : "objective:" + r.objective.value_or("");
-    rows.push_back(std::move(r));
-  }
-  return rows;
+  return reader.run_rows(only);
 }
 
 inline Result<RunRow> find_run(store::StoreReader& reader, std::int64_t id) {

@@ -88,7 +88,7 @@ HttpResponse DashboardApi::get(std::string_view path) {
 }
 
 Result<json> DashboardApi::runs_json() {
-  auto runs = list_runs(*reader_);
+  auto runs = reader_->run_rows();
   if (!runs.ok()) return runs.errors();
   auto campaigns = reader_->campaigns();
   if (!campaigns.ok()) return campaigns.errors();
@@ -101,7 +101,7 @@ Result<json> DashboardApi::runs_json() {
   }
   const auto live = live_ ? live_->latest() : nullptr;
   json out = json::array();
-  for (const RunRow& r : runs.value()) {
+  for (const store::RunRow& r : runs.value()) {
     json j{{"id", r.id},
            {"name", r.name},
            {"species", r.species},

@@ -32,6 +32,8 @@ class StoreReader {
   Result<int> schema_version();
   // The run's definition (name, model hash or objective, state, seed, params).
   Result<RunInfo> run_info(std::int64_t run);
+  // Every run (or only `only`) in id order, in one query.
+  Result<std::vector<RunRow>> run_rows(std::optional<std::int64_t> only = std::nullopt);
   // The optimiser state saved at the start of a generation, if kept.
   Result<std::optional<std::vector<std::uint8_t>>> generation_state(std::int64_t run, int generation);
   // The results recorded in a generation (carried elites excluded), index order.

@@ -58,6 +58,30 @@ struct EvaluationResult {
   std::optional<std::int64_t> client;  // clients.id
 };
 
+// One run as the listings show it (strider run list, status, best, the
+// dashboard): its settings and where it stands, from the runs row.
+struct RunRow {
+  std::int64_t id = 0;
+  std::string name;
+  std::optional<std::string> model_hash;
+  std::optional<std::string> objective;
+  std::string species;      // the model's name, or the objective's
+  std::string species_key;  // the model hash, or "objective:<name>" (as SpeciesBest::species)
+  RunState state = RunState::pending;
+  std::uint64_t seed = 0;
+  std::string optimiser_kind;  // "ga" or "cmaes"
+  std::string params_text;     // runs.ga_params: the optimiser's parameters
+  // From the parameters (their defaults if the stored text does not parse).
+  int max_generations = 0;
+  int population_size = 0;  // GA: every generation; CMA-ES: the first (0 = default)
+  std::optional<std::int64_t> parent_run;
+  int generation = 0;
+  std::int64_t evaluations = 0;
+  std::optional<double> best_fitness;
+  std::int64_t created_ms = 0;
+  std::int64_t updated_ms = 0;
+};
+
 struct RunStatus {
   std::int64_t run = 0;
   std::string name;
