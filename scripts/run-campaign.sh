@@ -11,11 +11,13 @@
 #       # Vmax 4 and 12 fibre lengths/s), one campaign per variant, each
 #       # continued from results/tyrannosaurus-VARIANT/ when that exists
 #
-# New campaigns use the settings in docs/campaigns.md: tries by the GA
-# (population 100, 150 generations), morphing rounds by CMA-ES as a local
-# search around the previous best (population 16, step 0.05, 100
-# generations, no restarts), 1 ms step, fall penalty 1, seed 1. CAMPAIGN_ARGS,
-# when set, replaces them with its own flags of `strider campaign create`.
+# New campaigns use the settings in docs/campaigns.md (GA population 100,
+# 150 generations a round, 1 ms step, fall penalty 1, seed 1); CAMPAIGN_ARGS,
+# when set, replaces them with its own flags of `strider campaign create`,
+# e.g. adding local CMA-ES morphing rounds (--morph-optimiser cmaes
+# --morph-population 16 --morph-sigma0 0.05 --morph-generations 100
+# --morph-restarts 0: about 10 times cheaper, measured good on Homo and
+# worse on Tyrannosaurus; docs/campaigns.md "Rounds").
 #
 # When the time is up, a round that is running is let finish (at most
 # GRACE_MINUTES more, default 30), because an exported record re-runs its
@@ -48,8 +50,7 @@ fi
 work=$(mktemp -d /tmp/strider-campaign-XXXXXX)
 db=$work/campaign.db
 # shellcheck disable=SC2206  # the flags are words
-create_args=(${CAMPAIGN_ARGS:---population 100 --generations 150 --dt 0.001 --fall-penalty 1 --seed 1
-  --morph-optimiser cmaes --morph-population 16 --morph-sigma0 0.05 --morph-generations 100 --morph-restarts 0})
+create_args=(${CAMPAIGN_ARGS:---population 100 --generations 150 --dt 0.001 --fall-penalty 1 --seed 1})
 ids=()   # campaign ids in $db
 outs=()  # the record folder of each
 if [ "$sweep" = 1 ]; then

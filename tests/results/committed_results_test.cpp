@@ -1,6 +1,7 @@
-// Every committed campaign record (results/*/campaign.json and
-// results/experiments/*/campaign.json) re-simulates on this build to what it
-// records, bit for bit; the campaign records (not the experiments) also pass
+// Every committed campaign record (results/*/campaign.json,
+// results/seed-spread/*/campaign.json and results/experiments/*/campaign.json)
+// re-simulates on this build to what it records, bit for bit; the campaign
+// records (not the experiments) also pass
 // the checks `strider campaign import` makes (cli/campaign_record.hpp:
 // model hashes, genome files, fitness, the good-quality rule); the recorded
 // metrics (distance, speed, cycle time, stride length, duty
@@ -19,12 +20,13 @@
 namespace strider {
 namespace {
 
-// Campaign records; with experiments, also the historical ones under
-// results/experiments (made under earlier rules: they re-simulate, but are
-// not records a campaign can continue from).
+// Campaign records (the species' and the seed-spread campaigns); with
+// experiments, also the historical ones under results/experiments (made
+// under earlier rules: they re-simulate, but are not records a campaign can
+// continue from).
 std::vector<std::string> records(bool experiments) {
   std::vector<std::string> out;
-  for (const char* root : {STRIDER_RESULTS_DIR, STRIDER_RESULTS_DIR "/experiments"}) {
+  for (const char* root : {STRIDER_RESULTS_DIR, STRIDER_RESULTS_DIR "/seed-spread", STRIDER_RESULTS_DIR "/experiments"}) {
     if (!experiments && std::string(root).ends_with("/experiments")) continue;
     if (!std::filesystem::is_directory(root)) continue;
     for (const auto& d : std::filesystem::directory_iterator(root))
