@@ -529,7 +529,7 @@ void RunCoordinator::vote(Verification& v, std::int64_t client, double fitness) 
   ++reevaluations_;
   v.votes.emplace_back(client, fitness);
   v.side_lease = 0;
-  v.waiting_since = Clock::now();  // a mismatch waits for a third opinion
+  v.waiting_since = now();  // a mismatch waits for a third opinion
   const std::string who = name() + " generation " + std::to_string(v.generation) + " individual " + std::to_string(v.index);
   if (v.votes.size() == 1) {
     if (same_bits(fitness, v.claimed)) {
@@ -595,9 +595,9 @@ void RunCoordinator::try_advance() {
       for (const auto& p : v->votes) excluded.insert(p.first);
       if (v->side_lease != 0) return;  // out with a verifier: wait for its answer (or its lease's expiry)
       // The wait is counted from when the generation first waits on it.
-      if (v->waiting_since == Clock::time_point{}) v->waiting_since = Clock::now();
+      if (v->waiting_since == Clock::time_point{}) v->waiting_since = now();
       const bool verifier = hooks_.verifier_available && hooks_.verifier_available(excluded);
-      const bool waited_too_long = Clock::now() - v->waiting_since >= options_.verification_wait;
+      const bool waited_too_long = now() - v->waiting_since >= options_.verification_wait;
       if (verifier && !waited_too_long) return;  // wait for one to ask for work
       v->released = true;
       if (!v->spot) v->settled = true;  // a spot check still waits for a client
@@ -614,10 +614,10 @@ void RunCoordinator::try_advance() {
     // for its spot checks, even with no other client connected yet (one may
     // come), but at most verification_wait once none is out.
     if (spot_checks_pending()) {
-      if (finish_waiting_since_ == Clock::time_point{}) finish_waiting_since_ = Clock::now();
+      if (finish_waiting_since_ == Clock::time_point{}) finish_waiting_since_ = now();
       const bool out = std::any_of(verifications_.begin(), verifications_.end(),
                                    [](const Verification& v) { return v.spot && !v.settled && v.side_lease != 0; });
-      if (out || Clock::now() - finish_waiting_since_ < options_.verification_wait) return;
+      if (out || now() - finish_waiting_since_ < options_.verification_wait) return;
       const auto left = std::count_if(verifications_.begin(), verifications_.end(),
                                       [](const Verification& v) { return v.spot && !v.settled; });
       log(name() + ": " + std::to_string(left) + " spot check(s) left undone: no other client took them within " +

@@ -81,6 +81,9 @@ struct RunHooks {
   std::function<void(std::int64_t client, const std::string& reason)> flag;
   // Trust in each client (spot-check rates); null: no spot checks.
   ClientTrust* trust = nullptr;
+  // The time the waits are measured by (verification, the run's end); the
+  // steady clock when unset. Tests give a fake one.
+  std::function<Clock::time_point()> now;
 };
 
 // The outcome of a ResultBatch before it is written.
@@ -204,6 +207,7 @@ class RunCoordinator {
   protocol::WorkLease make_lease(std::uint64_t id, std::vector<protocol::LeaseItem> items) const;
   std::string name() const { return "run " + std::to_string(run_); }
   void log(const std::string& line) const { if (hooks_.log) hooks_.log(line); }
+  Clock::time_point now() const { return hooks_.now ? hooks_.now() : Clock::now(); }
 
   store::Store& store_;
   RunOptions options_;

@@ -8,8 +8,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <mutex>
 #include <set>
+#include <thread>
 
 #include "server/coordinator/run_coordinator.hpp"
 #include "server/store/sqlite_db.hpp"
@@ -33,7 +35,7 @@ class Driver {
   bool load() {
     RunOptions options;
     options.lease_duration = std::chrono::milliseconds(5000);
-    options.verification_wait = std::chrono::milliseconds(200);
+    options.verification_wait = verification_wait;
     RunHooks h;
     h.log = log.sink();
     h.post = [this](std::function<void()> fn) {
@@ -54,7 +56,8 @@ class Driver {
       rc->discard_client(c, *reader);
     };
     h.trust = &trust;
-    auto loaded = RunCoordinator::load(*store, *reader, run, options, std::move(h), Clock::now());
+    h.now = clock;
+    auto loaded = RunCoordinator::load(*store, *reader, run, options, std::move(h), time());
     if (!loaded.ok()) ADD_FAILURE() << to_string(loaded.errors());
     else rc = std::move(loaded).value();
     return rc != nullptr;
@@ -62,7 +65,7 @@ class Driver {
   // One WorkRequest of `c` served as the coordinator does: verifications,
   // then queued genomes, then straggler duplicates. False: no work.
   bool serve(std::int64_t c, double lie) {
-    const auto now = Clock::now();
+    const auto now = time();
     auto lease = rc->issue_verification(c, 8, now);
     if (!lease) lease = rc->issue(c, 8, now);
     if (!lease) lease = rc->issue_duplicates(c, 8, now);
@@ -124,6 +127,11 @@ class Driver {
       }
     }
   }
+
+  // The run's clock and its verification wait: a test may set them before load().
+  std::function<Clock::time_point()> clock;
+  std::chrono::milliseconds verification_wait{200};
+  Clock::time_point time() const { return clock ? clock() : Clock::now(); }
 
   TempDir dir;
   std::string path = dir.file("rc.db");
@@ -235,6 +243,41 @@ TEST(RunRewind, FractionZeroChecksNothingButTheBests) {
 // Writes the coordinator used to drop (a lease, a verdict, closing leases)
 // fail through a trigger the test adds: the failure is logged and the run
 // hands out no more work.
+// With the run's time injected: a generation's best that no connected client
+// takes for verification holds the generation back exactly the
+// verification wait of that clock (60 s here, which real time never
+// reaches in this test), then is left unverified.
+TEST(RunWaits, AnUntakenVerificationHoldsTheGenerationExactlyTheWaitOnTheRunsClock) {
+  Driver d(small_params(8, 3), 67, 0.0);
+  Clock::time_point t = Clock::time_point{} + std::chrono::hours(1);
+  d.clock = [&t] { return t; };
+  d.verification_wait = std::chrono::seconds(60);
+  const auto a = d.client("a"), b = d.client("b");
+  d.connected = {a, b};  // b is connected but never asks for work
+  ASSERT_TRUE(d.load());
+  for (int k = 0; k < 50 && d.serve(a, 0.0);) ++k;
+  // Store completions arrive on the writer thread: drain for a while, or
+  // until the generation advances.
+  const auto settle = [&](std::chrono::milliseconds at_most) {
+    const auto end = std::chrono::steady_clock::now() + at_most;
+    while (d.rc->generation() == 0 && std::chrono::steady_clock::now() < end) {
+      d.drain();
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  };
+  settle(std::chrono::milliseconds(30));
+  ASSERT_EQ(d.rc->generation(), 0) << d.log.all();
+  t += std::chrono::milliseconds(59999);
+  d.rc->expire(t);
+  settle(std::chrono::milliseconds(30));
+  EXPECT_EQ(d.rc->generation(), 0) << "advanced before the wait was over\n" << d.log.all();
+  t += std::chrono::milliseconds(2);
+  d.rc->expire(t);
+  settle(std::chrono::milliseconds(2000));
+  EXPECT_EQ(d.rc->generation(), 1) << d.log.all();
+  EXPECT_TRUE(d.log.contains("left unverified: no other client took the verification within 60000 ms")) << d.log.all();
+}
+
 TEST(RunWrites, AFailedWriteIsLoggedAndStopsTheRunsWork) {
   struct Case {
     std::string name, trigger;
