@@ -63,8 +63,8 @@
     <item what="input swing_passive_torque_fraction = 0.5" status="PLACEHOLDER" note="builder rule: the swing hip and knee start flexed until the stretched extensor's passive torque is half what its flexor holds at full activation, leaving the flexor the other half to drive the swing (issue 7: the start state may not put more passive torque on a joint than its antagonist can hold)" />
     <item what="world dt_s" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model tyrannosaurus 656decb35a899dd005227241a23b60a67d17da582079fd2929265b9473872c5b, whose step is 1e-04 s" />
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model tyrannosaurus 656decb35a899dd005227241a23b60a67d17da582079fd2929265b9473872c5b: a fall costs this fraction of a whole time limit at the start speed" />
-    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model tyrannosaurus f685b9b4b763792806f090f3337a9f6a768303c23161e53c2985335ab4735484: the state at the end of whole cycle 5 (t = 4.667 s, cycle time 0.933497 s) of genome the best gait of campaign round 0 on model f685b9b4b763" />
     <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model tyrannosaurus e0fc01beeb35c683ac23d04f48a9b63740e452d4ab1477c68b662347f18dc88f: fitness is the worst distance over these fractions of the time step" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model tyrannosaurus 70c65e9d71d1bad74d03bff06f1fb93d0a6a64e173fb6884b1034b01c8072e08: the state at the end of whole cycle 6 (t = 4.286 s, cycle time 0.857198 s) of genome the best gait of campaign round 1 on model 70c65e9d71d1" />
   </provenance>
   <!-- Tyrannosaurus rex: body mass 6000 kg, leg length 3.089 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
@@ -73,26 +73,26 @@
   <genome cycle_time_min_s="0.7051406526645883" cycle_time_max_s="1.4102813053291765" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
   <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
-  <start_state phase="0.9994813013264636" note="the state at the end of whole cycle 5 (t = 4.667 s, cycle time 0.933497 s) of genome the best gait of campaign round 0 on model f685b9b4b763">
-    <body segment="trunk" x_m="0" y_m="2.414876832056344" angle_rad="-0.02103749019742677" vx_m_s="5.935521759806043" vy_m_s="1.1360198842832583" omega_rad_s="-0.09176399858195597" />
-    <body segment="thigh_left" x_m="-0.1159856647487949" y_m="2.0215747544872515" angle_rad="-0.8268935770173956" vx_m_s="4.609344670716269" vy_m_s="-0.044429719991146484" omega_rad_s="-3.29332329415273" />
-    <body segment="shank_left" x_m="0.015049957143599357" y_m="1.054824756146205" angle_rad="-2.275593567096555" vx_m_s="1.9732741825276978" vy_m_s="-0.9433962079589212" omega_rad_s="-2.0196778809539357" />
-    <body segment="foot_left" x_m="-0.45985887360630073" y_m="0.25677177427150016" angle_rad="-1.8453003418324567" vx_m_s="0.48145060487994323" vy_m_s="-0.01950405771624858" omega_rad_s="-1.6829032782857252" />
-    <body segment="thigh_right" x_m="-0.08570997954424442" y_m="2.0517020060386195" angle_rad="-0.7489942951750762" vx_m_s="7.044100747450313" vy_m_s="2.368413621195582" omega_rad_s="2.961204125836177" />
-    <body segment="shank_right" x_m="0.00901444989858291" y_m="1.2045794338058076" angle_rad="-2.4722413218325037" vx_m_s="10.069695908233616" vy_m_s="1.9868024907745532" omega_rad_s="4.448990722672483" />
-    <body segment="foot_right" x_m="-0.3543650619149119" y_m="0.484972136456316" angle_rad="-1.328443441324617" vx_m_s="13.718067120814188" vy_m_s="0.47290428950121444" omega_rad_s="5.694935973059336" />
-    <muscle name="hip_extensor_left" ce_length_m="0.19999434364141622" path_velocity_m_s="-0.8507916730512988" />
-    <muscle name="hip_flexor_left" ce_length_m="0.28368542746997744" path_velocity_m_s="0.8528062451255147" />
-    <muscle name="knee_extensor_left" ce_length_m="0.12779463455749643" path_velocity_m_s="-0.20256792420930703" />
-    <muscle name="knee_flexor_left" ce_length_m="0.17949210785041889" path_velocity_m_s="0.20178236632006907" />
-    <muscle name="ankle_extensor_left" ce_length_m="0.08813402205287138" path_velocity_m_s="0.0354642075899303" />
-    <muscle name="ankle_flexor_left" ce_length_m="0.151724788089881" path_velocity_m_s="-0.03575677617928541" />
-    <muscle name="hip_extensor_right" ce_length_m="0.22088360539032736" path_velocity_m_s="0.819817955017843" />
-    <muscle name="hip_flexor_right" ce_length_m="0.2643983527294257" path_velocity_m_s="-0.8201133413665573" />
-    <muscle name="knee_extensor_right" ce_length_m="0.1788249570294933" path_velocity_m_s="-0.23604123658249598" />
-    <muscle name="knee_flexor_right" ce_length_m="0.11981101239706052" path_velocity_m_s="0.23652709544264017" />
-    <muscle name="ankle_extensor_right" ce_length_m="0.1764256419939785" path_velocity_m_s="0.1318976783064585" />
-    <muscle name="ankle_flexor_right" ce_length_m="0.11704812197096161" path_velocity_m_s="-0.13296407629792562" />
+  <start_state phase="0.9994949367118151" note="the state at the end of whole cycle 6 (t = 4.286 s, cycle time 0.857198 s) of genome the best gait of campaign round 1 on model 70c65e9d71d1">
+    <body segment="trunk" x_m="0" y_m="2.352086734417511" angle_rad="-0.08833996112711387" vx_m_s="7.515152354887368" vy_m_s="1.0017591661506084" omega_rad_s="-0.23745806767530833" />
+    <body segment="thigh_left" x_m="-0.14352396963549907" y_m="1.9663706174815" angle_rad="-0.8973782440322212" vx_m_s="5.405491076138407" vy_m_s="-0.5827903065321035" omega_rad_s="-4.954344351693632" />
+    <body segment="shank_left" x_m="-0.09838499700019909" y_m="1.0106855223315783" angle_rad="-2.3906098836685823" vx_m_s="1.1686676887435086" vy_m_s="-1.3451351057049858" omega_rad_s="-3.6657965681251548" />
+    <body segment="foot_left" x_m="-0.6247374770057554" y_m="0.259435889725729" angle_rad="-1.8549118321300473" vx_m_s="-0.12315633093424433" vy_m_s="0.15485800744742367" omega_rad_s="0.4319307102681826" />
+    <body segment="thigh_right" x_m="-0.06289531087755051" y_m="2.0456341587377858" angle_rad="-0.6908539822814134" vx_m_s="8.594517573459798" vy_m_s="2.4064474592636804" omega_rad_s="3.0541481563026793" />
+    <body segment="shank_right" x_m="0.0936375809370702" y_m="1.1916160744841793" angle_rad="-2.3806646230859987" vx_m_s="11.566636509374968" vy_m_s="2.496025356552278" omega_rad_s="3.994791843479252" />
+    <body segment="foot_right" x_m="-0.1871062990109955" y_m="0.44743497492771617" angle_rad="-1.1930590370808414" vx_m_s="16.384618447783325" vy_m_s="2.0871712207653497" omega_rad_s="9.319520484290923" />
+    <muscle name="hip_extensor_left" ce_length_m="0.20058636173110503" path_velocity_m_s="-1.252859470202372" />
+    <muscle name="hip_flexor_left" ce_length_m="0.28428375214858137" path_velocity_m_s="1.2559506377848306" />
+    <muscle name="knee_extensor_left" ce_length_m="0.13656097836318007" path_velocity_m_s="-0.2049488510986741" />
+    <muscle name="knee_flexor_left" ce_length_m="0.17251573072521362" path_velocity_m_s="0.20373268228690566" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.09262171794328543" path_velocity_m_s="0.43337807716681276" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.13923053641109062" path_velocity_m_s="-0.43504000614924543" />
+    <muscle name="hip_extensor_right" ce_length_m="0.25404324669200656" path_velocity_m_s="0.8865577547915171" />
+    <muscle name="hip_flexor_right" ce_length_m="0.2330898942886509" path_velocity_m_s="-0.8865306090884428" />
+    <muscle name="knee_extensor_right" ce_length_m="0.17203798641868825" path_velocity_m_s="-0.1494847657734777" />
+    <muscle name="knee_flexor_right" ce_length_m="0.12480909164050663" path_velocity_m_s="0.14961967468768433" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.17872136406084968" path_velocity_m_s="0.5644535783757565" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.10948786058614449" path_velocity_m_s="-0.5642555184786069" />
   </start_state>
   <!-- trunk: two cones base to base, rear cone 4.812862785 m, base radius 0.6861545743668217 m; limbs: frusta; density 885 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="4200" inertia_kg_m2="10025.34134159237" length_m="9.62572557" com_x_m="4.812862785" com_y_m="0" />
