@@ -482,14 +482,8 @@ void RunCoordinator::draw_spot_check(int index, double fitness, std::int64_t cli
     return v.spot && !v.settled && v.evaluator == client;
   });
   if (static_cast<std::size_t>(waiting) >= options_.max_pending_checks_per_client) return;
-  Verification v;
-  v.generation = g;
-  v.index = index;
-  v.genes = optimizer_->ask()[static_cast<std::size_t>(index)].genes;
-  v.claimed = fitness;
-  v.evaluator = client;
-  v.spot = true;
-  verifications_.push_back(std::move(v));
+  verifications_.push_back(new_verification(index, fitness, client));
+  verifications_.back().spot = true;
   ++spot_checks_drawn_;
   if (hooks_.work_available) hooks_.work_available();
 }
@@ -509,14 +503,18 @@ void RunCoordinator::consider_candidate(int index, double fitness, std::int64_t 
   const int g = optimizer_->generation();
   std::erase_if(verifications_,
                 [&](const Verification& v) { return v.generation == g && !v.settled && v.side_lease == 0 && !v.spot; });
+  verifications_.push_back(new_verification(index, fitness, client));
+  if (hooks_.work_available) hooks_.work_available();
+}
+
+RunCoordinator::Verification RunCoordinator::new_verification(int index, double claimed, std::int64_t evaluator) const {
   Verification v;
-  v.generation = g;
+  v.generation = optimizer_->generation();
   v.index = index;
   v.genes = optimizer_->ask()[static_cast<std::size_t>(index)].genes;
-  v.claimed = fitness;
-  v.evaluator = client;
-  verifications_.push_back(std::move(v));
-  if (hooks_.work_available) hooks_.work_available();
+  v.claimed = claimed;
+  v.evaluator = evaluator;
+  return v;
 }
 
 RunCoordinator::Verification* RunCoordinator::find_verification(int generation, int index) {
@@ -654,14 +652,7 @@ void RunCoordinator::try_advance() {
   std::vector<std::uint64_t> open;
   for (const auto& [id, m] : leases_) if (!m.closed) open.push_back(id);
   close_leases(std::move(open), "completed");
-  std::vector<sched::ItemId> old;
-  old.reserve(old_population);
-  for (std::size_t i = 0; i < old_population; ++i) old.push_back(encode_individual({run_, g, static_cast<int>(i), false}));
-  table_.forget(old);
-  leases_.clear();
-  issue_order_.clear();
-  duplicated_.clear();
-  std::erase_if(side_leases_, [](const auto& kv) { return kv.second.kind == SideKind::duplicate; });
+  forget_generation_work(g, old_population);
   std::erase_if(verifications_, [](const Verification& v) { return v.settled || (v.side_lease == 0 && !v.spot); });
   start_generation();
   if (hooks_.work_available) hooks_.work_available();
@@ -672,6 +663,18 @@ void RunCoordinator::try_advance() {
 void RunCoordinator::start_generation() {
   reset_generation_tables();
   enqueue_pending();
+}
+
+void RunCoordinator::forget_generation_work(int generation, std::size_t population) {
+  std::vector<sched::ItemId> old;
+  old.reserve(population);
+  for (std::size_t i = 0; i < population; ++i)
+    old.push_back(encode_individual({run_, generation, static_cast<int>(i), false}));
+  table_.forget(old);
+  leases_.clear();
+  issue_order_.clear();
+  duplicated_.clear();
+  std::erase_if(side_leases_, [](const auto& kv) { return kv.second.kind == SideKind::duplicate; });
 }
 
 void RunCoordinator::reset_generation_tables() {
@@ -816,14 +819,7 @@ void RunCoordinator::rewind(int generation, std::int64_t client, store::StoreRea
   // rejected as of unknown leases.
   for (const auto& [id, meta] : leases_) table_.reclaim_now(id);
   table_.drop_run(static_cast<std::uint64_t>(run_));
-  std::vector<sched::ItemId> old;
-  old.reserve(old_population);
-  for (std::size_t i = 0; i < old_population; ++i) old.push_back(encode_individual({run_, from, static_cast<int>(i), false}));
-  table_.forget(old);
-  leases_.clear();
-  issue_order_.clear();
-  duplicated_.clear();
-  std::erase_if(side_leases_, [](const auto& kv) { return kv.second.kind == SideKind::duplicate; });
+  forget_generation_work(from, old_population);
   std::erase_if(verifications_, [&](const Verification& v) { return v.generation > generation; });
   finish_waiting_since_ = {};
   enqueue_pending();

@@ -186,6 +186,9 @@ class RunCoordinator {
   RunCoordinator(store::Store& store, RunOptions options, RunHooks hooks);
   void start_generation();
   void reset_generation_tables();
+  // Drops the lease bookkeeping of `generation` (its `population` items,
+  // regular leases, straggler state and duplicate side leases).
+  void forget_generation_work(int generation, std::size_t population);
   // Restores the optimiser saved at the start of its generation and tells
   // `results`, skipping the unverified ones of `skip_client` (0: none).
   store::Status adopt_generation(const std::vector<std::uint8_t>& state, const std::vector<store::StoredResult>& results,
@@ -200,6 +203,9 @@ class RunCoordinator {
   store::Store::Completion watch(std::string what) const;
   void tell(int index, double fitness, std::int64_t client);
   void consider_candidate(int index, double fitness, std::int64_t client);
+  // A re-evaluation of individual `index` of the current generation, which
+  // `evaluator` said scores `claimed`.
+  Verification new_verification(int index, double claimed, std::int64_t evaluator) const;
   void try_advance();
   void vote(Verification& v, std::int64_t client, double fitness);
   Verification* find_verification(int generation, int index);

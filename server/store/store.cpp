@@ -682,77 +682,85 @@ std::future<WriteResult> Store::close_leases(std::vector<std::int64_t> leases, s
       std::move(done));
 }
 
-std::future<WriteResult> Store::discard_results(std::int64_t run, int generation, std::int64_t client, Completion done) {
-  const std::int64_t now = options_.clock_ms();
-  return writer_->submit(
-      [run, generation, client, now](SqliteDb& db) -> WriteResult {
-        Status s = exec_bound(db,
-                              "UPDATE individuals SET status = 'pending', lease = NULL, fitness = NULL, fell = NULL, "
-                              "fall_time_s = NULL, distance_m = NULL, speed_m_s = NULL, cycle_time_s = NULL, "
-                              "stride_length_m = NULL, metabolic_energy_j = NULL, mechanical_energy_j = NULL, "
-                              "evaluated_by = NULL, verified_by = NULL, evaluated_ms = NULL "
-                              "WHERE run = ? AND generation = ? AND evaluated_by = ? AND carried = 0 "
-                              "AND status IN ('done', 'verified', 'rejected')",
-                              [&](SqliteStatement& st) { st.bind(1, run).bind(2, generation).bind(3, client); });
-        if (!s.ok()) return s.errors();
-        const std::int64_t discarded = db.changes();
-        if (discarded == 0) return std::int64_t{0};
-        // The run's best may have been one of them: recompute it (rare: only
-        // when a client is caught lying), same tie order as record_result.
-        auto q = db.cached(
-            "SELECT fitness, generation, idx FROM individuals WHERE run = ? AND fitness IS NOT NULL "
-            "ORDER BY fitness DESC, generation ASC, idx ASC LIMIT 1");
-        if (!q.ok()) return q.errors();
-        auto row = q.value()->bind(1, run).step();
-        if (!row.ok()) return row.errors();
-        std::optional<double> best;
-        std::optional<std::int64_t> best_generation, best_index;
-        if (row.value()) {
-          best = q.value()->column_double(0);
-          best_generation = q.value()->column_int64(1);
-          best_index = q.value()->column_int64(2);
-        }
-        q.value()->reset();
-        s = exec_bound(db,
-                       "UPDATE runs SET evaluations = evaluations - ?, best_fitness = ?, best_generation = ?, "
-                       "best_index = ?, updated_ms = ? WHERE id = ?",
-                       [&](SqliteStatement& st) {
-                         st.bind(1, discarded).bind(2, best).bind(3, best_generation).bind(4, best_index);
-                         st.bind(5, now).bind(6, run);
-                       });
-        if (!s.ok()) return s.errors();
-        return discarded;
-      },
-      std::move(done));
+namespace {
+
+// A client's results in one generation made pending again (evaluated anew);
+// `verified_too`: also the ones another client reproduced. Returns how many.
+WriteResult reset_results(SqliteDb& db, std::int64_t run, int generation, std::int64_t client, bool verified_too) {
+  const std::string sql = std::string(
+      "UPDATE individuals SET status = 'pending', lease = NULL, fitness = NULL, fell = NULL, "
+      "fall_time_s = NULL, distance_m = NULL, speed_m_s = NULL, cycle_time_s = NULL, "
+      "stride_length_m = NULL, metabolic_energy_j = NULL, mechanical_energy_j = NULL, "
+      "evaluated_by = NULL, verified_by = NULL, evaluated_ms = NULL "
+      "WHERE run = ? AND generation = ? AND evaluated_by = ? AND carried = 0 AND status IN ") +
+      (verified_too ? "('done', 'verified', 'rejected')" : "('done', 'rejected')");
+  Status s = exec_bound(db, sql, [&](SqliteStatement& st) { st.bind(1, run).bind(2, generation).bind(3, client); });
+  if (!s.ok()) return s.errors();
+  return db.changes();
 }
 
-namespace {
-// The run's evaluation count and best from its rows (rare: after a rewind),
-// best ties as record_result orders them.
-Status recount_run(SqliteDb& db, std::int64_t run, std::int64_t now) {
+struct RowBest {
+  std::optional<double> fitness;
+  std::optional<std::int64_t> generation, index;
+};
+
+// The run's best from its rows, ties as record_result orders them.
+Result<RowBest> best_from_rows(SqliteDb& db, std::int64_t run) {
   auto q = db.cached(
       "SELECT fitness, generation, idx FROM individuals WHERE run = ? AND fitness IS NOT NULL "
       "ORDER BY fitness DESC, generation ASC, idx ASC LIMIT 1");
   if (!q.ok()) return q.errors();
   auto row = q.value()->bind(1, run).step();
   if (!row.ok()) return row.errors();
-  std::optional<double> best;
-  std::optional<std::int64_t> best_generation, best_index;
+  RowBest best;
   if (row.value()) {
-    best = q.value()->column_double(0);
-    best_generation = q.value()->column_int64(1);
-    best_index = q.value()->column_int64(2);
+    best.fitness = q.value()->column_double(0);
+    best.generation = q.value()->column_int64(1);
+    best.index = q.value()->column_int64(2);
   }
   q.value()->reset();
+  return best;
+}
+
+// The run's evaluation count and best from its rows (rare: after a rewind).
+Status recount_run(SqliteDb& db, std::int64_t run, std::int64_t now) {
+  const auto best = best_from_rows(db, run);
+  if (!best.ok()) return best.errors();
   return exec_bound(db,
                     "UPDATE runs SET evaluations = (SELECT count(*) FROM individuals WHERE run = ?1 AND carried = 0 "
                     "AND fitness IS NOT NULL), best_fitness = ?2, best_generation = ?3, best_index = ?4, "
                     "updated_ms = ?5 WHERE id = ?1",
                     [&](SqliteStatement& st) {
-                      st.bind(1, run).bind(2, best).bind(3, best_generation).bind(4, best_index).bind(5, now);
+                      st.bind(1, run).bind(2, best.value().fitness).bind(3, best.value().generation);
+                      st.bind(4, best.value().index).bind(5, now);
                     });
 }
+
 }  // namespace
+
+std::future<WriteResult> Store::discard_results(std::int64_t run, int generation, std::int64_t client, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  return writer_->submit(
+      [run, generation, client, now](SqliteDb& db) -> WriteResult {
+        const auto discarded = reset_results(db, run, generation, client, /*verified_too=*/true);
+        if (!discarded.ok() || discarded.value() == 0) return discarded;
+        // The run's best may have been one of them (rare: only when a client
+        // is caught lying).
+        const auto best = best_from_rows(db, run);
+        if (!best.ok()) return best.errors();
+        Status s = exec_bound(db,
+                              "UPDATE runs SET evaluations = evaluations - ?, best_fitness = ?, best_generation = ?, "
+                              "best_index = ?, updated_ms = ? WHERE id = ?",
+                              [&](SqliteStatement& st) {
+                                st.bind(1, discarded.value()).bind(2, best.value().fitness);
+                                st.bind(3, best.value().generation).bind(4, best.value().index);
+                                st.bind(5, now).bind(6, run);
+                              });
+        if (!s.ok()) return s.errors();
+        return discarded;
+      },
+      std::move(done));
+}
 
 std::future<WriteResult> Store::rewind_run(std::int64_t run, int generation, std::int64_t client,
                                            std::vector<std::uint8_t> state, Completion done) {
@@ -788,16 +796,9 @@ std::future<WriteResult> Store::rewind_run(std::int64_t run, int generation, std
             return s.errors();
           if (Status s = save_optimiser_state(db, run, state); !s.ok()) return s.errors();
         }
-        Status s = exec_bound(db,
-                              "UPDATE individuals SET status = 'pending', lease = NULL, fitness = NULL, fell = NULL, "
-                              "fall_time_s = NULL, distance_m = NULL, speed_m_s = NULL, cycle_time_s = NULL, "
-                              "stride_length_m = NULL, metabolic_energy_j = NULL, mechanical_energy_j = NULL, "
-                              "evaluated_by = NULL, verified_by = NULL, evaluated_ms = NULL "
-                              "WHERE run = ? AND generation = ? AND evaluated_by = ? AND carried = 0 "
-                              "AND status IN ('done', 'rejected')",
-                              [&](SqliteStatement& st) { st.bind(1, run).bind(2, generation).bind(3, client); });
-        if (!s.ok()) return s.errors();
-        const std::int64_t discarded = db.changes();
+        // Results another client reproduced bit for bit are right: they stay.
+        const auto discarded = reset_results(db, run, generation, client, /*verified_too=*/false);
+        if (!discarded.ok()) return discarded;
         if (Status c = recount_run(db, run, now); !c.ok()) return c.errors();
         return discarded;
       },

@@ -29,8 +29,9 @@ class Loopback : public IntegrationTest {
     // strider status --json: the run is done.
     const auto st = strider({"status", "--db", db, "--json"});
     EXPECT_EQ(st.status, 0) << st.err;
-    EXPECT_EQ(first_of(st.out).value("state", "?"), "done") << st.out;
-    EXPECT_EQ(first_of(st.out).value("run", std::int64_t{0}), run) << st.out;
+    const Json status = first_of(st.out);
+    EXPECT_EQ(status.value("state", "?"), "done") << st.out;
+    EXPECT_EQ(status.value("run", std::int64_t{0}), run) << st.out;
 
     // Determinism: the stored run is the in-process reference run.
     const RunHistory reference = reference_for(db, run);
