@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/core/exact_number.hpp"
 #include "common/core/result.hpp"
 #include "common/core/sha256.hpp"
 #include "common/genome/genome_file.hpp"
@@ -189,8 +190,8 @@ inline Result<CampaignRecord> read_campaign_record(const std::string& dir) {
       if (!e.ok()) return Result<CampaignRecord>(e.errors());
       if (std::bit_cast<std::uint64_t>(e.value().fitness) != std::bit_cast<std::uint64_t>(fitness))
         return error(where, "best_fitness",
-                     "does not reproduce on this build: recorded " + genome::format_number(fitness) + ", simulated " +
-                         genome::format_number(e.value().fitness));
+                     "does not reproduce on this build: recorded " + exact_number(fitness) + ", simulated " +
+                         exact_number(e.value().fitness));
       round.best_fell = e.value().fell;
       round.best_distance_m = e.value().distance_m;
       // The campaign's rule (server/campaign/campaign_plan.hpp): no fall, at

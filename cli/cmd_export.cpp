@@ -45,7 +45,7 @@ int run(const std::vector<std::string>& args) {
   const std::string path = *a.value("-o");
   {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << store::export_genome_text(*best.value());
+    out << service::export_genome_text(*best.value());
     out.close();
     if (!out) return fail("cannot write '" + path + "'", 1);
   }

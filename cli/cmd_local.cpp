@@ -587,7 +587,7 @@ int run(const std::vector<std::string>& args) {
     std::printf("no genome was evaluated\n");
   } else {
     std::ofstream out(genome_path, std::ios::binary | std::ios::trunc);
-    out << store::export_genome_text(*best);
+    out << service::export_genome_text(*best);
     out.close();
     if (!out) return fail("cannot write '" + genome_path + "'", 1);
     print_gait(target, *best, genome_path);

@@ -2,21 +2,16 @@
 // CSV fields for the report's data files: numbers printed so that they read
 // back exactly (the records' numbers, not roundings of them), an empty field
 // for a missing value, text quoted when it holds a comma or a quote.
-#include <charconv>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "common/core/exact_number.hpp"
+
 namespace strider::cli {
 
-// The shortest text that reads back to the same double (fixed or
-// scientific, whichever is shorter: "20", not "2e+01").
-inline std::string csv_number(std::optional<double> v) {
-  if (!v) return std::string();
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, *v);
-  return std::string(buf, r.ptr);
-}
+// A value exactly (common/core/exact_number.hpp); empty when there is none.
+inline std::string csv_number(std::optional<double> v) { return v ? exact_number(*v) : std::string(); }
 
 inline std::string csv_text(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;

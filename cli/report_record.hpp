@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/campaign_record.hpp"
+#include "common/core/exact_number.hpp"
 #include "common/genome/genome_file.hpp"
 #include "common/model/model_loader.hpp"
 #include "common/sim/evaluation.hpp"
@@ -129,8 +130,8 @@ inline Result<ReportRecord> read_report_record(const std::string& dir, const std
     *out = in_record ? (*recorded)[field].get<double>() : simulated;
     g.from_record[field] = in_record;
     if (in_record && *out != simulated && mismatch.empty())
-      mismatch = std::string(field) + ": recorded " + genome::format_number(*out) + ", this build " +
-                 genome::format_number(simulated);
+      mismatch = std::string(field) + ": recorded " + exact_number(*out) + ", this build " +
+                 exact_number(simulated);
   };
   take("distance_m", e.distance_m, &g.distance_m);
   take("speed_m_s", e.speed_m_s, &g.speed_m_s);

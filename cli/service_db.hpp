@@ -23,7 +23,9 @@
 
 #include "cli/args.hpp"
 #include "cli/json_output.hpp"
+#include "common/core/exact_number.hpp"
 #include "common/core/result.hpp"
+#include "common/genome/genome_file.hpp"
 #include "server/store/genome_blob.hpp"
 #include "server/store/store.hpp"
 #include "server/store/store_reader.hpp"
@@ -168,6 +170,14 @@ inline Result<LiveView> live_view(store::StoreReader& reader, std::int64_t now) 
     v.server_running = v.age_ms <= kHeartbeatFreshMs;
   }
   return v;
+}
+
+// A stored genome as a genome file (common/genome/genome_file.hpp): "#"
+// lines naming the run, generation, index, status and fitness, then the genes.
+inline std::string export_genome_text(const store::GenomeRecord& g) {
+  return "# strider genome\n# run " + std::to_string(g.run) + " generation " + std::to_string(g.generation) +
+         " index " + std::to_string(g.index) + " status " + g.status + "\n# fitness " + exact_number(g.fitness) +
+         "\n# genes " + std::to_string(g.genes.size()) + "\n" + genome::format_genome(g.genes);
 }
 
 // "%.*g" without trailing noise, or "-" for a missing value.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <span>
 
+#include "common/core/exact_number.hpp"
 #include "common/genome/genome_layout.hpp"
 #include "common/sim/evaluation.hpp"
 
@@ -33,8 +34,8 @@ protocol::ResultItem evaluate_objective(const CachedModel& model, const protocol
     if (!(g >= bounds[i].lo && g <= bounds[i].hi))
       return error_item(item.individual_id,
                         individual(item.individual_id) + ": gene " + std::to_string(i) + " = " +
-                            genome::format_number(g) + " is outside [" + genome::format_number(bounds[i].lo) +
-                            ", " + genome::format_number(bounds[i].hi) + "] of " + model.name);
+                            exact_number(g) + " is outside [" + exact_number(bounds[i].lo) +
+                            ", " + exact_number(bounds[i].hi) + "] of " + model.name);
   }
   protocol::ResultItem r;
   r.individual_id = item.individual_id;

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/core/exact_number.hpp"
+
 namespace strider::genome {
 
 Result<Genome> parse_genome_text(std::string_view text, const std::string& source_name) {
@@ -73,14 +75,20 @@ Result<Genome> load_genome_file(const std::string& path) {
   return parse_genome_text(ss.str(), path);
 }
 
-std::string format_genome(const GenomeLayout& layout, const Genome& genome) {
+namespace {
+std::string format_lines(const Genome& genome, const GenomeLayout* layout) {
   std::string out;
   for (std::size_t i = 0; i < genome.size(); ++i) {
-    out += format_number(genome[i]);
-    if (i < layout.gene_count()) out += "  # " + std::to_string(i) + " " + layout.describe(i);
+    out += exact_number(genome[i]);
+    if (layout && i < layout->gene_count()) out += "  # " + std::to_string(i) + " " + layout->describe(i);
     out += '\n';
   }
   return out;
 }
+}  // namespace
+
+std::string format_genome(const GenomeLayout& layout, const Genome& genome) { return format_lines(genome, &layout); }
+
+std::string format_genome(const Genome& genome) { return format_lines(genome, nullptr); }
 
 }  // namespace strider::genome

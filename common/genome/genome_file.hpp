@@ -12,7 +12,10 @@ namespace strider::genome {
 
 Result<Genome> parse_genome_text(std::string_view text, const std::string& source_name);
 Result<Genome> load_genome_file(const std::string& path);
-// One gene per line with a comment naming it (round-trips through parse).
+// The one genome-file writer: one gene per line, exact
+// (common/core/exact_number.hpp), so it round-trips through parse; with a
+// layout, each line has a comment naming its gene.
 std::string format_genome(const GenomeLayout& layout, const Genome& genome);
+std::string format_genome(const Genome& genome);
 
 }  // namespace strider::genome

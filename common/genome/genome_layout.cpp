@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "common/core/exact_number.hpp"
+
 namespace strider::genome {
 
 GenomeLayout::GenomeLayout(const CompiledModel& model) {
@@ -20,17 +22,6 @@ std::string GenomeLayout::describe(std::size_t gene) const {
   const std::size_t m = (gene - 1) / kLevelsPerHalfCycle;
   const std::size_t k = (gene - 1) % kLevelsPerHalfCycle;
   return muscle_names_[m] + " level " + std::to_string(k);
-}
-
-std::string format_number(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buf[40];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, value);
-    if (std::strtod(buf, nullptr) == value) break;
-  }
-  return buf;
 }
 
 Diagnostics GenomeLayout::check(const Genome& genome, const std::string& source) const {
@@ -51,13 +42,13 @@ Diagnostics GenomeLayout::check(const Genome& genome, const std::string& source)
   for (std::size_t i = 0; i < genome.size(); ++i) {
     const double g = genome[i];
     const std::string what = "gene " + std::to_string(i) + " (" + describe(i) + ") = " +
-                             format_number(g);
+                             exact_number(g);
     if (!std::isfinite(g)) {
       add(what + " is not a finite number");
     } else if (g < bounds_[i].lo) {
-      add(what + " is below the bound " + format_number(bounds_[i].lo));
+      add(what + " is below the bound " + exact_number(bounds_[i].lo));
     } else if (g > bounds_[i].hi) {
-      add(what + " is above the bound " + format_number(bounds_[i].hi));
+      add(what + " is above the bound " + exact_number(bounds_[i].hi));
     }
   }
   return out;

@@ -50,7 +50,4 @@ class GenomeLayout {
   std::vector<GeneBounds> bounds_;
 };
 
-// Formats a number the shortest way that reads back exactly (%.17g trimmed).
-std::string format_number(double value);
-
 }  // namespace strider::genome

@@ -5,17 +5,11 @@
 
 #include <pugixml.hpp>
 
+#include "common/core/exact_number.hpp"
 #include "common/model/model_loader.hpp"
 
 namespace strider {
 namespace {
-
-// Shortest text that reads back to the same double.
-std::string number_text(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 // Replaces (or adds) the provenance item describing `what`.
 void record(pugi::xml_node root, const std::string& what, const std::string& note) {
@@ -54,12 +48,12 @@ Result<std::string> model_variant_text(const CompiledModel& base, const ModelVar
   pugi::xml_node root = doc.child("strider_model");
   const std::string from = "run setting (" + v.reason + ") on model " + base.name + " " + base.content_hash;
   if (v.dt_s) {
-    set(root.child("world"), "dt_s", number_text(*v.dt_s));
-    record(root, "world dt_s", from + ", whose step is " + number_text(base.world.dt_s) + " s");
+    set(root.child("world"), "dt_s", exact_number(*v.dt_s));
+    record(root, "world dt_s", from + ", whose step is " + exact_number(base.world.dt_s) + " s");
   }
   auto set_list = [&](const char* name, const std::vector<double>& factors, const std::string& meaning) {
     std::string list;
-    for (double f : factors) list += (list.empty() ? "" : " ") + number_text(f);
+    for (double f : factors) list += (list.empty() ? "" : " ") + exact_number(f);
     pugi::xml_node e = root.child("evaluation");
     if (!e) e = root.insert_child_after("evaluation", root.child("start"));
     set(e, name, list);
@@ -70,17 +64,17 @@ Result<std::string> model_variant_text(const CompiledModel& base, const ModelVar
   if (v.fall_penalty_fraction) {
     pugi::xml_node e = root.child("evaluation");
     if (!e) e = root.insert_child_after("evaluation", root.child("start"));
-    set(e, "fall_penalty_fraction", number_text(*v.fall_penalty_fraction));
+    set(e, "fall_penalty_fraction", exact_number(*v.fall_penalty_fraction));
     record(root, "evaluation fall_penalty_fraction",
            from + ": a fall costs this fraction of a whole time limit at the start speed");
   }
   if (v.cycle_time_min_s) {
-    set(root.child("genome"), "cycle_time_min_s", number_text(*v.cycle_time_min_s));
-    record(root, "genome cycle_time_min_s", from + ", whose bound is " + number_text(base.genome.cycle_time_min_s) + " s");
+    set(root.child("genome"), "cycle_time_min_s", exact_number(*v.cycle_time_min_s));
+    record(root, "genome cycle_time_min_s", from + ", whose bound is " + exact_number(base.genome.cycle_time_min_s) + " s");
   }
   if (v.cycle_time_max_s) {
-    set(root.child("genome"), "cycle_time_max_s", number_text(*v.cycle_time_max_s));
-    record(root, "genome cycle_time_max_s", from + ", whose bound is " + number_text(base.genome.cycle_time_max_s) + " s");
+    set(root.child("genome"), "cycle_time_max_s", exact_number(*v.cycle_time_max_s));
+    record(root, "genome cycle_time_max_s", from + ", whose bound is " + exact_number(base.genome.cycle_time_max_s) + " s");
   }
   if (v.start_state) {
     const StartState& st = *v.start_state;
@@ -89,26 +83,26 @@ Result<std::string> model_variant_text(const CompiledModel& base, const ModelVar
                                                        "the start state does not have one entry per segment and muscle"});
     root.remove_child("start_state");
     pugi::xml_node e = root.insert_child_after("start_state", root.child("evaluation") ? root.child("evaluation") : root.child("start"));
-    set(e, "phase", number_text(st.phase));
+    set(e, "phase", exact_number(st.phase));
     if (!v.start_state_note.empty()) set(e, "note", v.start_state_note);
     for (std::size_t i = 0; i < st.bodies.size(); ++i) {
       const BodyStart& b = st.bodies[i];
       pugi::xml_node n = e.append_child("body");
       set(n, "segment", base.segments[i].name);
-      set(n, "x_m", number_text(b.com_m.x()));
-      set(n, "y_m", number_text(b.com_m.y()));
-      set(n, "angle_rad", number_text(b.angle_rad));
-      set(n, "vx_m_s", number_text(b.velocity_m_s.x()));
-      set(n, "vy_m_s", number_text(b.velocity_m_s.y()));
-      set(n, "omega_rad_s", number_text(b.angular_velocity_rad_s));
+      set(n, "x_m", exact_number(b.com_m.x()));
+      set(n, "y_m", exact_number(b.com_m.y()));
+      set(n, "angle_rad", exact_number(b.angle_rad));
+      set(n, "vx_m_s", exact_number(b.velocity_m_s.x()));
+      set(n, "vy_m_s", exact_number(b.velocity_m_s.y()));
+      set(n, "omega_rad_s", exact_number(b.angular_velocity_rad_s));
     }
     for (std::size_t i = 0; i < st.muscles.size(); ++i) {
       const MuscleStart& m = st.muscles[i];
       pugi::xml_node n = e.append_child("muscle");
       set(n, "name", base.muscles[i].name);
-      set(n, "ce_length_m", number_text(m.ce_length_m));
-      set(n, "path_velocity_m_s", number_text(m.path_velocity_m_s));
-      if (base.muscles[i].activation_kinetics) set(n, "activation", number_text(m.activation));
+      set(n, "ce_length_m", exact_number(m.ce_length_m));
+      set(n, "path_velocity_m_s", exact_number(m.path_velocity_m_s));
+      if (base.muscles[i].activation_kinetics) set(n, "activation", exact_number(m.activation));
     }
     record(root, "start_state", from + ": " + (v.start_state_note.empty() ? "an explicit start state" : v.start_state_note));
   }

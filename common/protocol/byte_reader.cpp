@@ -37,18 +37,8 @@ const std::uint8_t* ByteReader::take(const Field& f, std::size_t n) {
                       std::to_string(remaining()) + " left");
     return nullptr;
   }
-  const std::uint8_t* p = body_.data() + pos_;
-  pos_ += n;
-  return p;
+  return cursor_.take(n);
 }
-
-namespace {
-std::uint64_t load_le(const std::uint8_t* p, int n) {
-  std::uint64_t v = 0;
-  for (int i = 0; i < n; ++i) v |= std::uint64_t(p[i]) << (8 * i);
-  return v;
-}
-}  // namespace
 
 std::uint8_t ByteReader::u8(const Field& f) {
   const auto* p = take(f, 1);

@@ -1,16 +1,18 @@
 #pragma once
-// ByteReader: reads little-endian fields from an untrusted message body and
-// records what went wrong, naming the message and the field. A structural
-// error (the body ends inside a field, a count over its limit) stops the
-// read: later reads return zero and record nothing. A semantic error
-// (reject(): a NaN fitness, a bad enum value) is recorded and reading goes
-// on, so one decode reports every bad item (up to kMaxDiagnostics).
+// ByteReader: reads little-endian fields (common/core/byte_codec.hpp) from an
+// untrusted message body and records what went wrong, naming the message and
+// the field. A structural error (the body ends inside a field, a count over
+// its limit) stops the read: later reads return zero and record nothing. A
+// semantic error (reject(): a NaN fitness, a bad enum value) is recorded and
+// reading goes on, so one decode reports every bad item (up to
+// kMaxDiagnostics).
 #include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "common/core/byte_codec.hpp"
 #include "common/core/diagnostic.hpp"
 
 namespace strider::protocol {
@@ -28,7 +30,7 @@ class ByteReader {
   static constexpr std::size_t kMaxDiagnostics = 16;
 
   ByteReader(std::span<const std::uint8_t> body, std::string_view message_name)
-      : body_(body), message_(message_name) {}
+      : cursor_(body), message_(message_name) {}
 
   std::uint8_t u8(const Field& f);
   bool boolean(const Field& f);  // the byte must be 0 or 1
@@ -57,15 +59,14 @@ class ByteReader {
 
   bool broken() const { return broken_; }
   bool ok() const { return errors_.empty(); }
-  std::size_t remaining() const { return body_.size() - pos_; }
+  std::size_t remaining() const { return cursor_.remaining(); }
   Diagnostics take_errors() { return std::move(errors_); }
 
  private:
   const std::uint8_t* take(const Field& f, std::size_t n);
   void structural(const Field& f, std::string message);
 
-  std::span<const std::uint8_t> body_;
-  std::size_t pos_ = 0;
+  ByteCursor cursor_;
   std::string_view message_;
   bool broken_ = false;
   Diagnostics errors_;

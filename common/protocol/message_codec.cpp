@@ -8,7 +8,7 @@
 
 #include "common/core/sha256.hpp"
 #include "common/protocol/byte_reader.hpp"
-#include "common/protocol/byte_writer.hpp"
+#include "common/core/byte_codec.hpp"
 
 namespace strider::protocol {
 namespace {

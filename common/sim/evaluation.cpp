@@ -6,6 +6,7 @@
 #include <numbers>
 #include <optional>
 
+#include "common/core/exact_number.hpp"
 #include "common/genome/controller.hpp"
 #include "common/model/plausibility_limits.hpp"
 #include "common/sim/sim_world.hpp"
@@ -320,8 +321,8 @@ std::string kinematics_csv(const KinematicsTrace& trace) {
   for (const auto& c : trace.columns) out += "," + c;
   out += '\n';
   for (const auto& f : trace.frames) {
-    out += genome::format_number(f.time_s);
-    for (double v : f.values) out += "," + genome::format_number(v);
+    out += exact_number(f.time_s);
+    for (double v : f.values) out += "," + exact_number(v);
     out += '\n';
   }
   return out;

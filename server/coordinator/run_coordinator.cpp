@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "common/core/exact_number.hpp"
 #include "common/core/sha256.hpp"
 #include "server/coordinator/spot_check_draw.hpp"
 #include "server/coordinator/wire_ids.hpp"
@@ -13,12 +14,6 @@ namespace strider::server {
 namespace {
 
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 Diagnostic run_error(std::int64_t run, std::string message) {
   return Diagnostic{"server", 0, "run " + std::to_string(run), "", std::move(message)};
@@ -540,8 +535,8 @@ void RunCoordinator::vote(Verification& v, std::int64_t client, double fitness) 
         hooks_.trust->disputed(v.evaluator);
         hooks_.trust->disputed(client);
       }
-      log(who + ": client " + std::to_string(v.evaluator) + " reported fitness " + num(v.claimed) + ", client " +
-          std::to_string(client) + " reported " + num(fitness) + "; asking a third client");
+      log(who + ": client " + std::to_string(v.evaluator) + " reported fitness " + exact_number(v.claimed) + ", client " +
+          std::to_string(client) + " reported " + exact_number(fitness) + "; asking a third client");
       if (hooks_.work_available) hooks_.work_available();
     }
   } else {
@@ -552,8 +547,8 @@ void RunCoordinator::vote(Verification& v, std::int64_t client, double fitness) 
     if (same_bits(fitness, v.claimed)) {
       liar = first;
       reason = "fitness of " + who + " not reproduced: client " + std::to_string(first) + " reported " +
-               num(first_fitness) + ", clients " + std::to_string(v.evaluator) + " and " + std::to_string(client) +
-               " reported " + num(v.claimed);
+               exact_number(first_fitness) + ", clients " + std::to_string(v.evaluator) + " and " + std::to_string(client) +
+               " reported " + exact_number(v.claimed);
       v.verified = true;
       store_.mark_verified(run_, v.generation, v.index, client, watch("the verdict on " + who));
       if (hooks_.trust) hooks_.trust->passed(v.evaluator);
@@ -561,11 +556,11 @@ void RunCoordinator::vote(Verification& v, std::int64_t client, double fitness) 
     } else if (same_bits(fitness, first_fitness)) {
       liar = v.evaluator;
       reason = "fitness of " + who + " not reproduced: client " + std::to_string(v.evaluator) + " reported " +
-               num(v.claimed) + ", clients " + std::to_string(first) + " and " + std::to_string(client) + " reported " +
-               num(fitness);
+               exact_number(v.claimed) + ", clients " + std::to_string(first) + " and " + std::to_string(client) + " reported " +
+               exact_number(fitness);
     } else {
-      log(who + ": three clients reported three different fitness values (" + num(v.claimed) + ", " +
-          num(first_fitness) + ", " + num(fitness) + "); left unverified");
+      log(who + ": three clients reported three different fitness values (" + exact_number(v.claimed) + ", " +
+          exact_number(first_fitness) + ", " + exact_number(fitness) + "); left unverified");
     }
     if (liar != 0) liar_ = {liar, reason};  // flagged at the end of accept(), not while v is referenced
   }
@@ -600,7 +595,7 @@ void RunCoordinator::try_advance() {
       v->released = true;
       if (!v->spot) v->settled = true;  // a spot check still waits for a client
       log(name() + " generation " + std::to_string(g) + ": best individual " + std::to_string(index) + " (fitness " +
-          num(v->claimed) + ") left unverified: " +
+          exact_number(v->claimed) + ") left unverified: " +
           (verifier ? "no other client took the verification within " +
                           std::to_string(options_.verification_wait.count()) + " ms"
                     : std::string("no other client connected")));
@@ -626,7 +621,7 @@ void RunCoordinator::try_advance() {
     for (const auto& [id, m] : leases_) if (!m.closed) open.push_back(id);
     close_leases(std::move(open), "completed");
     const auto best = optimizer_->best();
-    log(name() + ": done after generation " + std::to_string(g) + ", best fitness " + (best ? num(best->fitness) : "-") +
+    log(name() + ": done after generation " + std::to_string(g) + ", best fitness " + (best ? exact_number(best->fitness) : "-") +
         "; " + std::to_string(optimizer_->evaluations()) + " evaluations, " + std::to_string(reevaluations_) +
         " re-evaluations by other clients (" + std::to_string(spot_checks_drawn_) + " spot checks drawn)");
     auto post = hooks_.post;

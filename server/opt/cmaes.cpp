@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "server/opt/byte_codec.hpp"
+#include "common/core/byte_codec.hpp"
 #include "server/opt/optimizer_state.hpp"
 
 namespace strider::opt {
@@ -364,7 +364,7 @@ std::vector<std::uint8_t> Cmaes::save_state() const {
 }
 
 Result<Cmaes> Cmaes::restore(std::span<const std::uint8_t> bytes) {
-  ByteReader r(bytes);
+  ByteCursor r(bytes);
   auto fail = [&](const std::string& what) {
     return Result<Cmaes>::failure(Diagnostic{"cmaes state", 0, "byte " + std::to_string(r.position()), "", what});
   };

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "common/core/exact_number.hpp"
 #include "server/opt/params_text.hpp"
 
 namespace strider::opt {
@@ -26,7 +27,7 @@ Diagnostics CmaesParams::validate(std::string_view source) const {
                                std::to_string(population_size));
   if (max_generations < 1) bad("max_generations", "must be at least 1, got " + std::to_string(max_generations));
   if (!(sigma0_fraction > 0.0 && std::isfinite(sigma0_fraction)))
-    bad("sigma0_fraction", "must be finite and > 0, got " + format_param(sigma0_fraction));
+    bad("sigma0_fraction", "must be finite and > 0, got " + exact_number(sigma0_fraction));
   if (max_restarts < 0 || max_restarts > 20) {
     bad("max_restarts", "must be in [0, 20], got " + std::to_string(max_restarts));
   } else if (population_size >= 2 && population_size <= kCmaesMaxPopulation &&
@@ -35,12 +36,12 @@ Diagnostics CmaesParams::validate(std::string_view source) const {
                             std::to_string(max_restarts) + " exceeds " + std::to_string(kCmaesMaxPopulation));
   }
   auto positive = [&](const char* key, double v) {
-    if (!(v > 0.0 && std::isfinite(v))) bad(key, "must be finite and > 0, got " + format_param(v));
+    if (!(v > 0.0 && std::isfinite(v))) bad(key, "must be finite and > 0, got " + exact_number(v));
   };
   positive("tol_fun", tol_fun);
   positive("tol_x", tol_x);
   if (!(max_condition > 1.0 && std::isfinite(max_condition)))
-    bad("max_condition", "must be finite and > 1, got " + format_param(max_condition));
+    bad("max_condition", "must be finite and > 1, got " + exact_number(max_condition));
   return d;
 }
 
@@ -49,11 +50,11 @@ std::string CmaesParams::to_text() const {
   auto line = [&](const char* key, const std::string& value) { t += std::string(key) + " = " + value + "\n"; };
   line("population_size", std::to_string(population_size));
   line("max_generations", std::to_string(max_generations));
-  line("sigma0_fraction", format_param(sigma0_fraction));
+  line("sigma0_fraction", exact_number(sigma0_fraction));
   line("max_restarts", std::to_string(max_restarts));
-  line("tol_fun", format_param(tol_fun));
-  line("tol_x", format_param(tol_x));
-  line("max_condition", format_param(max_condition));
+  line("tol_fun", exact_number(tol_fun));
+  line("tol_x", exact_number(tol_x));
+  line("max_condition", exact_number(max_condition));
   line("boundary", std::string(to_string(boundary)));
   return t;
 }

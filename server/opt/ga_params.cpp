@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "common/core/exact_number.hpp"
 #include "server/opt/params_text.hpp"
 
 namespace strider::opt {
@@ -29,17 +30,17 @@ Diagnostics GaParams::validate(std::string_view source) const {
     bad("elite_count", "must be in [0, population_size), got " + std::to_string(elite_count));
   if (tournament_size < 1) bad("tournament_size", "must be at least 1, got " + std::to_string(tournament_size));
   auto unit = [&](const char* key, double v) {
-    if (!(v >= 0.0 && v <= 1.0)) bad(key, "must be in [0, 1], got " + format_param(v));
+    if (!(v >= 0.0 && v <= 1.0)) bad(key, "must be in [0, 1], got " + exact_number(v));
   };
   unit("crossover_probability", crossover_probability);
   unit("mutation_probability", mutation_probability);
   if (!(blend_alpha >= 0.0 && std::isfinite(blend_alpha)))
-    bad("blend_alpha", "must be finite and >= 0, got " + format_param(blend_alpha));
+    bad("blend_alpha", "must be finite and >= 0, got " + exact_number(blend_alpha));
   if (!(mutation_sigma_fraction > 0.0 && std::isfinite(mutation_sigma_fraction)))
-    bad("mutation_sigma_fraction", "must be finite and > 0, got " + format_param(mutation_sigma_fraction));
+    bad("mutation_sigma_fraction", "must be finite and > 0, got " + exact_number(mutation_sigma_fraction));
   if (stall_generations < 0) bad("stall_generations", "must be >= 0, got " + std::to_string(stall_generations));
   if (!(stall_fraction >= 0.0 && std::isfinite(stall_fraction)))
-    bad("stall_fraction", "must be finite and >= 0, got " + format_param(stall_fraction));
+    bad("stall_fraction", "must be finite and >= 0, got " + exact_number(stall_fraction));
   return d;
 }
 
@@ -51,13 +52,13 @@ std::string GaParams::to_text() const {
   line("elite_count", std::to_string(elite_count));
   line("tournament_size", std::to_string(tournament_size));
   line("crossover", std::string(to_string(crossover)));
-  line("crossover_probability", format_param(crossover_probability));
-  line("blend_alpha", format_param(blend_alpha));
-  line("mutation_probability", format_param(mutation_probability));
-  line("mutation_sigma_fraction", format_param(mutation_sigma_fraction));
+  line("crossover_probability", exact_number(crossover_probability));
+  line("blend_alpha", exact_number(blend_alpha));
+  line("mutation_probability", exact_number(mutation_probability));
+  line("mutation_sigma_fraction", exact_number(mutation_sigma_fraction));
   line("boundary", std::string(to_string(boundary)));
   line("stall_generations", std::to_string(stall_generations));
-  line("stall_fraction", format_param(stall_fraction));
+  line("stall_fraction", exact_number(stall_fraction));
   return t;
 }
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "server/opt/byte_codec.hpp"
+#include "common/core/byte_codec.hpp"
 #include "server/opt/ga_operators.hpp"
 #include "server/opt/optimizer_state.hpp"
 
@@ -174,7 +174,7 @@ std::vector<std::uint8_t> GeneticAlgorithm::save_state() const {
 }
 
 Result<GeneticAlgorithm> GeneticAlgorithm::restore(std::span<const std::uint8_t> bytes) {
-  ByteReader r(bytes);
+  ByteCursor r(bytes);
   auto fail = [&](const std::string& what) {
     return Result<GeneticAlgorithm>::failure(
         Diagnostic{"ga state", 0, "byte " + std::to_string(r.position()), "", what});

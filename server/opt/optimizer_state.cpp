@@ -5,12 +5,6 @@
 
 namespace strider::opt {
 
-std::string exact_number(double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 bool better(double fitness, int generation, int index, const BestIndividual& best) {
   if (fitness != best.fitness) return fitness > best.fitness;
   if (generation != best.generation) return generation < best.generation;
@@ -44,9 +38,9 @@ void write_state_header(ByteWriter& w, std::string_view kind, std::uint32_t vers
                         std::uint64_t seed, const std::vector<GeneBound>& bounds) {
   w.raw(kStateMagic);
   w.u8(0);
-  w.str(kind);
+  w.string(kind);
   w.u32(version);
-  w.str(params_text);
+  w.string(params_text);
   w.u64(seed);
   w.u32(static_cast<std::uint32_t>(bounds.size()));
   for (const auto& b : bounds) {

@@ -12,17 +12,15 @@
 #include <vector>
 
 #include "common/core/diagnostic.hpp"
+#include "common/core/exact_number.hpp"
 #include "common/core/rng.hpp"
 #include "common/objective/gene_bound.hpp"
-#include "server/opt/byte_codec.hpp"
+#include "common/core/byte_codec.hpp"
 #include "server/opt/optimizer.hpp"
 
 namespace strider::opt {
 
 inline constexpr std::string_view kStateMagic = "STROPT1";  // + NUL; then the type tag
-
-// Shortest text that reads back to the same double (diagnostics).
-std::string exact_number(double v);
 
 // (fitness desc, generation asc, index asc): a total order, so "best" never
 // depends on arrival order.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+
 namespace strider::opt {
 namespace {
 
@@ -33,12 +34,6 @@ ParamSetter double_param(double& field) {
     field = v;
     return true;
   };
-}
-
-std::string format_param(double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest exact round trip
-  return std::string(buf, r.ptr);
 }
 
 Diagnostics parse_params_text(std::string_view text, std::string_view source,

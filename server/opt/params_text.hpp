@@ -18,9 +18,6 @@ using ParamSetter = std::function<bool(std::string_view)>;
 ParamSetter int_param(int& field);
 ParamSetter double_param(double& field);  // finite values only
 
-// Shortest exact round-trip text of v.
-std::string format_param(double v);
-
 // Applies every line of `text` through `keys`; diagnostics (unknown key,
 // given twice, invalid value, not a pair) carry `source` and the line number.
 Diagnostics parse_params_text(std::string_view text, std::string_view source,

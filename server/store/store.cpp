@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/core/byte_codec.hpp"
 #include "server/store/genome_blob.hpp"
 #include "server/store/migrations.hpp"
 
@@ -61,22 +62,15 @@ std::future<WriteResult> ready(WriteResult r, const Writer::Completion& done) {
 }
 
 std::vector<std::uint8_t> encode_indices(const std::vector<int>& indices) {
-  std::vector<std::uint8_t> out;
-  out.reserve(indices.size() * 4);
-  for (int i : indices) {
-    const auto u = static_cast<std::uint32_t>(i);
-    for (int b = 0; b < 4; ++b) out.push_back(static_cast<std::uint8_t>(u >> (8 * b)));
-  }
-  return out;
+  ByteWriter w;
+  for (int i : indices) w.u32(static_cast<std::uint32_t>(i));
+  return w.take();
 }
 
 std::vector<int> decode_indices(const std::vector<std::uint8_t>& blob) {
   std::vector<int> out;
-  for (std::size_t k = 0; k + 4 <= blob.size(); k += 4) {
-    std::uint32_t u = 0;
-    for (int b = 0; b < 4; ++b) u |= static_cast<std::uint32_t>(blob[k + static_cast<std::size_t>(b)]) << (8 * b);
-    out.push_back(static_cast<int>(u));
-  }
+  ByteCursor r(blob);
+  for (std::uint32_t u = 0; r.u32(u);) out.push_back(static_cast<int>(u));
   return out;
 }
 

@@ -1,7 +1,6 @@
 #include "server/store/store_reader.hpp"
 
 #include <algorithm>
-#include <charconv>
 
 #include "server/opt/cmaes_params.hpp"
 #include "server/opt/ga_params.hpp"
@@ -468,21 +467,6 @@ Result<ResumePoint> StoreReader::resume_point(std::int64_t run) {
   }
   st.value()->reset();
   return p;
-}
-
-std::string export_genome_text(const GenomeRecord& g) {
-  auto num = [](double v) {
-    char buf[64];
-    auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
-    return std::string(buf, r.ptr);
-  };
-  std::string t = "# strider genome\n";
-  t += "# run " + std::to_string(g.run) + " generation " + std::to_string(g.generation) + " index " +
-       std::to_string(g.index) + " status " + g.status + "\n";
-  t += "# fitness " + num(g.fitness) + "\n";
-  t += "# genes " + std::to_string(g.genes.size()) + "\n";
-  for (double x : g.genes) t += num(x) + "\n";
-  return t;
 }
 
 namespace {

@@ -66,7 +66,5 @@ class StoreReader {
   SqliteDb db_;
 };
 
-// "# strider genome" header lines then one gene per line ("%.17g", exact).
-std::string export_genome_text(const GenomeRecord& genome);
 
 }  // namespace strider::store

@@ -41,6 +41,11 @@ TEST(GenomeFile, FormatRoundTrips) {
   const auto r = parse_genome_text(format_genome(layout, g), "x");
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.value(), g);
+  // Without a layout: the same numbers, no comments.
+  const std::string bare = format_genome(g);
+  EXPECT_EQ(bare.find('#'), std::string::npos);
+  EXPECT_EQ(bare.substr(0, 5), "0.61\n");
+  EXPECT_EQ(parse_genome_text(bare, "bare").value(), g);
 }
 
 }  // namespace

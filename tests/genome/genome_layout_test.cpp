@@ -59,12 +59,5 @@ TEST(GenomeLayout, NamesEveryBadGene) {
   EXPECT_EQ(d[4].message, "gene 60 (ankle_flexor_right level 4) = -inf is not a finite number");
 }
 
-TEST(FormatNumber, RoundTrips) {
-  for (double v : {0.1, 1.0 / 3.0, 1e-300, 123456.789, -0.0}) {
-    EXPECT_EQ(std::strtod(format_number(v).c_str(), nullptr), v);
-  }
-  EXPECT_EQ(format_number(0.1), "0.1");
-}
-
 }  // namespace
 }  // namespace strider::genome

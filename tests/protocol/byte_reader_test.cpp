@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "common/protocol/byte_writer.hpp"
+#include "common/core/byte_codec.hpp"
 
 namespace strider::protocol {
 namespace {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "common/core/sha256.hpp"
-#include "common/protocol/byte_writer.hpp"
+#include "common/core/byte_codec.hpp"
 #include "common/protocol/frame_decoder.hpp"
 
 namespace strider::protocol {

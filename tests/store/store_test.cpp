@@ -113,9 +113,6 @@ TEST(Store, StatusAndBestQueriesOnASmallRun) {
   EXPECT_EQ(best->metrics.distance_m, -best->fitness);
   EXPECT_EQ(best->metrics.fell, false);
   EXPECT_EQ(best->evaluated_by, client);
-  const std::string text = export_genome_text(*best);
-  EXPECT_EQ(text.rfind("# strider genome\n# run " + std::to_string(run), 0), 0u);
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 4 + 61);
 
   // Nothing verified yet; then verify two individuals of this run and one of
   // another species' run.
