@@ -7,6 +7,7 @@
 
 #include "cli/args.hpp"
 #include "cli/command_registry.hpp"
+#include "cli/gait_json.hpp"
 #include "cli/json_output.hpp"
 #include "common/core/rng.hpp"
 #include "common/genome/genome_file.hpp"
@@ -95,27 +96,13 @@ int run(const std::vector<std::string>& args) {
     if (!out) return fail("cannot write kinematics file '" + *kin_path + "'");
   }
   if (a.has("--json")) {
-    Json j = Json::object();
-    j["fitness"] = json_number(r.fitness);
-    j["fell"] = r.fell;
+    Json j = gait_metrics_json(r);
     if (r.fell) j["fall_time"] = json_number(r.fall_time_s); else j["fall_time"] = nullptr;
     if (r.fell) j["fall_reason"] = r.fall_reason; else j["fall_reason"] = nullptr;
-    j["distance_m"] = json_number(r.distance_m);
-    j["speed_m_s"] = json_number(r.speed_m_s);
-    j["cycle_time_s"] = json_number(r.cycle_time_s);
-    j["stride_length_m"] = json_number(r.stride_length_m);
-    j["leg_length_m"] = json_number(r.leg_length_m);
-    j["relative_stride"] = json_number(r.relative_stride);
-    j["froude"] = json_number(r.froude);
-    j["duty_factor"] = json_number(r.duty_factor);
-    j["metabolic_energy_j"] = json_number(r.metabolic_energy_j);
-    j["mechanical_energy_j"] = json_number(r.mechanical_energy_j);
-    j["whole_cycles"] = static_cast<long long>(r.whole_cycles);
     j["steps"] = static_cast<long long>(r.steps);
     j["simulated_time_s"] = json_number(r.duration_s);
     j["diverged"] = r.diverged;
     if (r.diverged) j["diverged_reason"] = r.diverged_reason; else j["diverged_reason"] = nullptr;
-    j["energy_guard_ratio"] = json_number(r.energy_guard_ratio);
     j["runs"] = static_cast<long long>(r.runs);
     j["start_speed_factor"] = json_number(r.start_speed_factor);
     if (const auto side = sim::cycle_time_bound_binding(model.value(), r.cycle_time_s))
