@@ -13,10 +13,7 @@
 #include <set>
 #include <thread>
 
-#include "server/coordinator/run_coordinator.hpp"
-#include "server/store/sqlite_db.hpp"
-#include "tests/server/server_harness.hpp"
-#include "tests/store/temp_dir.hpp"
+#include "tests/server/run_driver.hpp"
 
 namespace strider::server {
 namespace {
@@ -24,136 +21,9 @@ namespace {
 using namespace testing;
 using store::testing::TempDir;
 
-class Driver {
- public:
-  Driver(const opt::GaParams& params, std::uint64_t seed, double fraction) : params_(params), seed_(seed) {
-    run = create_run(path, params, seed, "sphere", fraction);
-    store = std::move(store::Store::open(path)).value();
-    reader = std::move(store->reader()).value();
-  }
-  std::int64_t client(const std::string& name) { return store->register_client(name, "fp").get().value(); }
-  bool load() {
-    RunOptions options;
-    options.lease_duration = std::chrono::milliseconds(5000);
-    options.verification_wait = verification_wait;
-    RunHooks h;
-    h.log = log.sink();
-    h.post = [this](std::function<void()> fn) {
-      std::lock_guard lock(mutex_);
-      posted_.push_back(std::move(fn));
-    };
-    h.is_flagged = [this](std::int64_t c) { return flagged.count(c) != 0; };
-    h.is_connected = [this](std::int64_t c) { return connected.count(c) != 0; };
-    h.verifier_available = [this](const std::set<std::int64_t>& excluded) {
-      for (std::int64_t c : connected)
-        if (!excluded.count(c) && !flagged.count(c)) return true;
-      return false;
-    };
-    h.finished = [this](std::int64_t) { finished = true; };
-    h.flag = [this](std::int64_t c, const std::string&) {  // as Coordinator::flag does
-      flagged.insert(c);
-      connected.erase(c);
-      rc->discard_client(c, *reader);
-    };
-    h.trust = &trust;
-    h.now = clock;
-    auto loaded = RunCoordinator::load(*store, *reader, run, options, std::move(h), time());
-    if (!loaded.ok()) ADD_FAILURE() << to_string(loaded.errors());
-    else rc = std::move(loaded).value();
-    return rc != nullptr;
-  }
-  // One WorkRequest of `c` served as the coordinator does: verifications,
-  // then queued genomes, then straggler duplicates. False: no work.
-  bool serve(std::int64_t c, double lie) {
-    const auto now = time();
-    auto lease = rc->issue_verification(c, 8, now);
-    if (!lease) lease = rc->issue(c, 8, now);
-    if (!lease) lease = rc->issue_duplicates(c, 8, now);
-    if (!lease) return false;
-    const auto out = rc->accept(c, FakeClient::evaluate(*lease, lie), now);
-    EXPECT_FALSE(out.reject) << *out.reject;
-    if (!out.record.empty()) {
-      const auto w = store->record_results(out.record).get();
-      EXPECT_TRUE(w.ok()) << to_string(w.errors());
-      rc->on_recorded(out.record);
-    }
-    drain();
-    return true;
-  }
-  void drain() {
-    std::vector<std::function<void()>> fns;
-    {
-      std::lock_guard lock(mutex_);
-      fns.swap(posted_);
-    }
-    for (auto& fn : fns) fn();
-  }
-  // Round robin over the connected clients until the run is done (bounded).
-  void serve_until_done(std::int64_t liar) {
-    const auto end = Clock::now() + std::chrono::seconds(60);
-    while (!finished && Clock::now() < end) {
-      bool any = false;
-      const std::set<std::int64_t> now_connected = connected;
-      for (std::int64_t c : now_connected)
-        if (!flagged.count(c) && !finished && !rc->finishing()) any |= serve(c, c == liar ? 1.0 : 0.0);
-      rc->expire(Clock::now());
-      drain();
-      if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    // Everything queued before is committed once this is.
-    (void)store->set_run_state(run, store::RunState::done).get();
-    ASSERT_TRUE(finished) << log.all();
-  }
-  std::int64_t sql_int(const std::string& sql) {
-    auto db = std::move(store::SqliteDb::open(path, false, store::Durability::full, true)).value();
-    auto st = std::move(db.prepare(sql)).value();
-    EXPECT_TRUE(st.step().value());
-    return st.column_int64(0);
-  }
-  // Bit for bit the direct run: final optimiser state, counters, and every
-  // stored fitness is the sphere's value of its genome.
-  void expect_direct_run() {
-    const auto reference = reference_run(params_, seed_);
-    auto point = reader->resume_point(run).value();
-    EXPECT_TRUE(point.optimiser_state == reference.save_state()) << "final optimiser state differs\n" << log.all();
-    EXPECT_EQ(store->run_status(run).value().evaluations, reference.evaluations());
-    const auto f = opt::SyntheticObjective::by_name("sphere").value();
-    for (int g = 0; g <= reference.generation(); ++g) {
-      const auto results = reader->generation_results(run, g);
-      ASSERT_TRUE(results.ok());
-      for (const auto& r : results.value()) {
-        const auto ind = reader->individual(run, g, r.index).value();
-        EXPECT_EQ(r.fitness, f.fitness(ind.genes)) << "generation " << g << " index " << r.index;
-      }
-    }
-  }
-
-  // The run's clock and its verification wait: a test may set them before load().
-  std::function<Clock::time_point()> clock;
-  std::chrono::milliseconds verification_wait{200};
-  Clock::time_point time() const { return clock ? clock() : Clock::now(); }
-
-  TempDir dir;
-  std::string path = dir.file("rc.db");
-  std::int64_t run = 0;
-  std::unique_ptr<store::Store> store;
-  std::unique_ptr<store::StoreReader> reader;
-  std::unique_ptr<RunCoordinator> rc;
-  ClientTrust trust;
-  std::set<std::int64_t> connected, flagged;
-  bool finished = false;
-  LogCapture log;
-
- private:
-  opt::GaParams params_;
-  std::uint64_t seed_;
-  std::mutex mutex_;
-  std::vector<std::function<void()>> posted_;
-};
-
 TEST(RunRewind, LiarAloneForGenerationsIsCaughtAndTheRunRewoundToItsSeed) {
   const auto params = small_params(10, 5);
-  Driver d(params, 61, store::kDefaultSpotCheckFraction);
+  RunDriver d(params, 61, store::kDefaultSpotCheckFraction);
   const auto liar = d.client("liar"), a = d.client("a"), b = d.client("b");
   ASSERT_TRUE(d.load());
   d.connected = {liar};
@@ -172,7 +42,7 @@ TEST(RunRewind, AFlaggedClientsResultsAreRewoundWhenTheRunIsLoaded) {
   // The flag was committed but the server died before the rewind (or the
   // run was paused when the client was caught): loading the run repairs it.
   const auto params = small_params(10, 5);
-  Driver d(params, 65, store::kDefaultSpotCheckFraction);
+  RunDriver d(params, 65, store::kDefaultSpotCheckFraction);
   const auto liar = d.client("liar"), a = d.client("a"), b = d.client("b");
   ASSERT_TRUE(d.load());
   d.connected = {liar};
@@ -194,7 +64,7 @@ TEST(RunRewind, AFlaggedClientsResultsAreRewoundWhenTheRunIsLoaded) {
 
 TEST(RunRewind, LiarJoiningTrustedClientsIsCaughtOnItsFirstCheckedResult) {
   const auto params = small_params(12, 6);
-  Driver d(params, 62, store::kDefaultSpotCheckFraction);
+  RunDriver d(params, 62, store::kDefaultSpotCheckFraction);
   const auto liar = d.client("liar"), a = d.client("a"), b = d.client("b");
   ASSERT_TRUE(d.load());
   d.connected = {a, b};
@@ -213,7 +83,7 @@ TEST(RunRewind, HonestClientsAreSpotCheckedWithoutChangingTheRun) {
   // Population 100 x 30 generations, three honest clients, default rate:
   // prints the cost in evaluations (docs/server.md "Verification").
   const auto params = small_params(100, 30);
-  Driver d(params, 63, store::kDefaultSpotCheckFraction);
+  RunDriver d(params, 63, store::kDefaultSpotCheckFraction);
   d.connected = {d.client("a"), d.client("b"), d.client("c")};
   ASSERT_TRUE(d.load());
   d.serve_until_done(0);
@@ -232,7 +102,7 @@ TEST(RunRewind, HonestClientsAreSpotCheckedWithoutChangingTheRun) {
 
 TEST(RunRewind, FractionZeroChecksNothingButTheBests) {
   const auto params = small_params(20, 4);
-  Driver d(params, 64, 0.0);
+  RunDriver d(params, 64, 0.0);
   d.connected = {d.client("a"), d.client("b")};
   ASSERT_TRUE(d.load());
   d.serve_until_done(0);
@@ -248,7 +118,7 @@ TEST(RunRewind, FractionZeroChecksNothingButTheBests) {
 // verification wait of that clock (60 s here, which real time never
 // reaches in this test), then is left unverified.
 TEST(RunWaits, AnUntakenVerificationHoldsTheGenerationExactlyTheWaitOnTheRunsClock) {
-  Driver d(small_params(8, 3), 67, 0.0);
+  RunDriver d(small_params(8, 3), 67, 0.0);
   Clock::time_point t = Clock::time_point{} + std::chrono::hours(1);
   d.clock = [&t] { return t; };
   d.verification_wait = std::chrono::seconds(60);
@@ -290,7 +160,7 @@ TEST(RunWrites, AFailedWriteIsLoggedAndStopsTheRunsWork) {
            {"closing", "CREATE TRIGGER fail BEFORE UPDATE OF state ON leases BEGIN SELECT RAISE(ABORT, 'injected'); END"},
        }) {
     SCOPED_TRACE(c.name);
-    Driver d(small_params(10, 5), 66, store::kDefaultSpotCheckFraction);
+    RunDriver d(small_params(10, 5), 66, store::kDefaultSpotCheckFraction);
     const auto a = d.client("a"), b = d.client("b");
     {
       auto db = std::move(store::SqliteDb::open(d.path, false, store::Durability::full, false)).value();
