@@ -50,6 +50,7 @@ RunHooks Coordinator::hooks() {
   };
   h.flag = [this](std::int64_t client, const std::string& reason) { flag(client, reason); };
   h.trust = &trust_;
+  h.now = options_.now;
   return h;
 }
 
@@ -64,7 +65,7 @@ Result<std::size_t> Coordinator::start() {
                     std::chrono::system_clock::now().time_since_epoch()).count();
   running_ = true;
   poll_runs();
-  last_poll_ = last_stats_ = Clock::now();
+  last_poll_ = last_stats_ = now();
   schedule_tick();
   return runs_.size();
 }
@@ -98,7 +99,7 @@ void Coordinator::schedule_tick() {
 }
 
 void Coordinator::tick() {
-  const auto now = Clock::now();
+  const auto now = this->now();
   // Runs may finish (and leave runs_) inside expire: iterate over ids.
   std::vector<std::int64_t> ids;
   for (const auto& [id, run] : runs_) ids.push_back(id);
@@ -197,7 +198,7 @@ void Coordinator::poll_runs() {
 }
 
 void Coordinator::load_run(std::int64_t id) {
-  auto run = RunCoordinator::load(store_, *reader_, id, options_.run, hooks(), Clock::now());
+  auto run = RunCoordinator::load(store_, *reader_, id, options_.run, hooks(), now());
   if (!run.ok()) {
     // Logged once: the run is left alone until it changes state.
     if (dropped_.insert(id).second) log("run " + std::to_string(id) + " cannot be served: " + to_string(run.errors()));
@@ -213,7 +214,7 @@ void Coordinator::load_run(std::int64_t id) {
   // crash after the flag was committed): its unchecked results go again.
   for (const auto& [client, reason] : flagged_) ref.discard_client(client, *reader_, true);
   runs_[id] = std::move(rc);
-  ref.expire(Clock::now());  // a generation complete before the restart advances now
+  ref.expire(now());  // a generation complete before the restart advances now
   wake_parked();
 }
 
@@ -349,7 +350,7 @@ void Coordinator::wake_parked() {
 void Coordinator::serve_parked() {
   serve_posted_ = false;
   if (parked_.empty()) return;
-  const auto now = Clock::now();
+  const auto now = this->now();
   std::deque<Parked> waiting;
   while (!parked_.empty()) {
     Parked p = std::move(parked_.front());
@@ -368,12 +369,12 @@ void Coordinator::on_work_request(const LinkPtr& link, const protocol::WorkReque
   }
   const std::size_t max_items =
       std::clamp<std::size_t>(request.max_genomes, 1, std::max<std::size_t>(1, options_.run.max_lease_items));
-  const auto now = Clock::now();
+  const auto now = this->now();
   if (!try_issue(link, max_items, now)) parked_.push_back({link, max_items, now});
 }
 
 void Coordinator::on_heartbeat(const LinkPtr& link, const protocol::Heartbeat& heartbeat) {
-  const auto now = Clock::now();
+  const auto now = this->now();
   for (std::uint64_t lease : heartbeat.lease_ids)
     if (auto it = runs_.find(lease_run(lease)); it != runs_.end()) it->second->heartbeat(lease, link->client_id(), now);
 }
@@ -401,7 +402,7 @@ void Coordinator::on_result_batch(const LinkPtr& link, const protocol::ResultBat
                                                   std::to_string(batch.lease_id) + " are not recorded"
                                             : "unknown lease " + std::to_string(batch.lease_id);
   } else {
-    outcome = it->second->accept(client, batch, Clock::now());
+    outcome = it->second->accept(client, batch, now());
   }
   if (!outcome.reject) client_results_[client] += static_cast<std::int64_t>(outcome.record.size());
   if (outcome.reject) {

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -39,6 +40,10 @@ struct CoordinatorOptions {
   // If set, every statistics tick also publishes the live figures here
   // (the dashboard reads them from its own thread).
   std::shared_ptr<LiveBoard> live_board;
+  // The coordinator's clock, and every run's (RunHooks::now): the steady
+  // clock when unset. A test sets it to decide lease, park and verification
+  // deadlines itself; the tick timer still fires on real time.
+  std::function<Clock::time_point()> now;
 };
 
 class Coordinator : public std::enable_shared_from_this<Coordinator> {
@@ -97,6 +102,7 @@ class Coordinator : public std::enable_shared_from_this<Coordinator> {
   void serve_parked();
   void post(std::function<void()> fn);
   void log(const std::string& line) const { if (log_) log_(line); }
+  Clock::time_point now() const { return options_.now ? options_.now() : Clock::now(); }
 
   boost::asio::io_context& io_;
   store::Store& store_;

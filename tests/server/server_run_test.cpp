@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <set>
 
@@ -204,6 +205,32 @@ TEST(ServerRun, ExpiredLeaseIsReissuedToAnotherClientAndTheLateResultStillAcknow
   ASSERT_TRUE(ack.has_value()) << other.last_unexpected;
   EXPECT_EQ(ack->individual_ids.size(), 4u);
   EXPECT_EQ(sql_int(path, "SELECT evaluations FROM runs WHERE id = " + std::to_string(run)), 4);
+}
+
+// The coordinator's clock (CoordinatorOptions::now) decides deadlines: a
+// lease of an hour expires when that clock says so, not on real time.
+TEST(ServerRun, ALeaseExpiresOnTheCoordinatorsClock) {
+  TempDir dir;
+  const std::string path = dir.file("clock.db");
+  create_run(path, small_params(4, 3), 5);
+  auto o = test_options();
+  o.coordinator.run.lease_duration = std::chrono::hours(1);
+  o.coordinator.run.duplicate_stragglers = false;
+  std::atomic<std::int64_t> ahead_s{0};
+  o.coordinator.now = [&ahead_s] { return Clock::now() + std::chrono::seconds(ahead_s.load()); };
+  InProcessServer server(path, o);
+  FakeClient slow(server.port), other(server.port);
+  ASSERT_TRUE(slow.handshake("", "slow")->ok);
+  ASSERT_TRUE(other.handshake("", "other")->ok);
+  const auto first = slow.lease(4);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(first->deadline_ms, 3600000u);
+  EXPECT_FALSE(other.lease(4, 3).has_value()) << "the hour-long lease expired on real time";
+  ahead_s = 2 * 3600;  // two hours later, on the coordinator's clock
+  const auto second = other.lease(4);
+  ASSERT_TRUE(second.has_value()) << other.last_unexpected;
+  ASSERT_EQ(second->items.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(second->items[i].individual_id, first->items[i].individual_id);
 }
 
 TEST(ServerRun, StragglerGenomesAreDuplicatedToAnIdleClient) {
