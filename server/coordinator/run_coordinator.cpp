@@ -1,19 +1,17 @@
 #include "server/coordinator/run_coordinator.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 
 #include "common/core/exact_number.hpp"
 #include "common/core/sha256.hpp"
 #include "server/coordinator/spot_check_draw.hpp"
+#include "server/coordinator/verification_vote.hpp"
 #include "server/coordinator/wire_ids.hpp"
 
 namespace strider::server {
 namespace {
-
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 Diagnostic run_error(std::int64_t run, std::string message) {
   return Diagnostic{"server", 0, "run " + std::to_string(run), "", std::move(message)};
@@ -524,13 +522,19 @@ void RunCoordinator::vote(Verification& v, std::int64_t client, double fitness) 
   v.side_lease = 0;
   v.waiting_since = now();  // a mismatch waits for a third opinion
   const std::string who = name() + " generation " + std::to_string(v.generation) + " individual " + std::to_string(v.index);
-  if (v.votes.size() == 1) {
-    if (same_bits(fitness, v.claimed)) {
-      v.settled = v.verified = true;
-      store_.mark_verified(run_, v.generation, v.index, client, watch("the verdict on " + who));
-      if (hooks_.trust) hooks_.trust->passed(v.evaluator);
-      if (v.generation == optimizer_->generation()) verified_[static_cast<std::size_t>(v.index)] = 1;
-    } else {
+  const VoteVerdict verdict = decide_vote(v.claimed, v.evaluator, v.votes);
+  v.settled = verdict.settled();
+  if (verdict.verified()) {
+    v.verified = true;
+    store_.mark_verified(run_, v.generation, v.index, client, watch("the verdict on " + who));
+    if (hooks_.trust) hooks_.trust->passed(v.evaluator);
+    if (v.generation == optimizer_->generation()) verified_[static_cast<std::size_t>(v.index)] = 1;
+  }
+  const auto [first, first_fitness] = v.votes[0];
+  switch (verdict.outcome) {
+    case VoteOutcome::kVerified:
+      break;
+    case VoteOutcome::kDisputed:
       if (hooks_.trust) {  // both are checked at every result until the dispute is forgotten
         hooks_.trust->disputed(v.evaluator);
         hooks_.trust->disputed(client);
@@ -538,31 +542,22 @@ void RunCoordinator::vote(Verification& v, std::int64_t client, double fitness) 
       log(who + ": client " + std::to_string(v.evaluator) + " reported fitness " + exact_number(v.claimed) + ", client " +
           std::to_string(client) + " reported " + exact_number(fitness) + "; asking a third client");
       if (hooks_.work_available) hooks_.work_available();
-    }
-  } else {
-    const auto [first, first_fitness] = v.votes[0];
-    v.settled = true;
-    std::int64_t liar = 0;
-    std::string reason;
-    if (same_bits(fitness, v.claimed)) {
-      liar = first;
-      reason = "fitness of " + who + " not reproduced: client " + std::to_string(first) + " reported " +
-               exact_number(first_fitness) + ", clients " + std::to_string(v.evaluator) + " and " + std::to_string(client) +
-               " reported " + exact_number(v.claimed);
-      v.verified = true;
-      store_.mark_verified(run_, v.generation, v.index, client, watch("the verdict on " + who));
-      if (hooks_.trust) hooks_.trust->passed(v.evaluator);
-      if (v.generation == optimizer_->generation()) verified_[static_cast<std::size_t>(v.index)] = 1;
-    } else if (same_bits(fitness, first_fitness)) {
-      liar = v.evaluator;
-      reason = "fitness of " + who + " not reproduced: client " + std::to_string(v.evaluator) + " reported " +
-               exact_number(v.claimed) + ", clients " + std::to_string(first) + " and " + std::to_string(client) + " reported " +
-               exact_number(fitness);
-    } else {
+      break;
+    case VoteOutcome::kFirstVerifierLied:
+      // Flagged at the end of accept(), not while v is referenced.
+      liar_ = {first, "fitness of " + who + " not reproduced: client " + std::to_string(first) + " reported " +
+                          exact_number(first_fitness) + ", clients " + std::to_string(v.evaluator) + " and " +
+                          std::to_string(client) + " reported " + exact_number(v.claimed)};
+      break;
+    case VoteOutcome::kEvaluatorLied:
+      liar_ = {v.evaluator, "fitness of " + who + " not reproduced: client " + std::to_string(v.evaluator) + " reported " +
+                                exact_number(v.claimed) + ", clients " + std::to_string(first) + " and " +
+                                std::to_string(client) + " reported " + exact_number(fitness)};
+      break;
+    case VoteOutcome::kUndecided:
       log(who + ": three clients reported three different fitness values (" + exact_number(v.claimed) + ", " +
           exact_number(first_fitness) + ", " + exact_number(fitness) + "); left unverified");
-    }
-    if (liar != 0) liar_ = {liar, reason};  // flagged at the end of accept(), not while v is referenced
+      break;
   }
 }
 
