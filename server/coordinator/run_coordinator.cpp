@@ -25,7 +25,8 @@ std::int64_t wall_ms() {
 }  // namespace
 
 RunCoordinator::RunCoordinator(store::Store& store, RunOptions options, RunHooks hooks)
-    : store_(store), options_(options), hooks_(std::move(hooks)), table_(options.lease_duration) {}
+    : store_(store), options_(options), hooks_(std::move(hooks)), table_(options.lease_duration),
+      straggler_(options.min_straggler_age) {}
 
 Result<std::unique_ptr<RunCoordinator>> RunCoordinator::load(store::Store& store, store::StoreReader& reader,
                                                              std::int64_t run, RunOptions options, RunHooks hooks,
@@ -210,9 +211,6 @@ std::optional<protocol::WorkLease> RunCoordinator::issue_duplicates(std::int64_t
                                                                     Clock::time_point now) {
   // Called only when issue() found the queue empty.
   if (!options_.duplicate_stragglers || finishing_ || advancing_ || *write_failed_) return std::nullopt;
-  const auto age = std::max<Clock::duration>(
-      options_.min_straggler_age,
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(4 * mean_turnaround_s_)));
   std::vector<protocol::LeaseItem> items;
   std::vector<std::uint64_t> ids;
   std::size_t k = 0;
@@ -226,7 +224,7 @@ std::optional<protocol::WorkLease> RunCoordinator::issue_duplicates(std::int64_t
     auto holder = leases_.find(item_lease_[static_cast<std::size_t>(index)]);
     const std::int64_t holder_client = holder == leases_.end() ? 0 : holder->second.client;
     const bool gone = holder_client != 0 && !hooks_.is_connected(holder_client);
-    if (!gone && now - issued < age) break;  // entries behind it are younger
+    if (!straggler_.is_straggler(issued, now, gone)) break;  // entries behind it are younger
     if (holder_client == client || duplicated_.count(index)) {
       ++k;
       continue;
@@ -394,8 +392,7 @@ BatchOutcome RunCoordinator::accept(std::int64_t client, const protocol::ResultB
     e.client = client;
     out.record.push_back(std::move(e));
     if (via_meta) {
-      const double age_s = std::chrono::duration<double>(now - via_meta->issued).count();
-      mean_turnaround_s_ = mean_turnaround_s_ == 0 ? age_s : 0.95 * mean_turnaround_s_ + 0.05 * age_s;
+      straggler_.observe_turnaround(now - via_meta->issued);
       if (via_meta->remaining > 0 && --via_meta->remaining == 0) close_leases({via}, "completed");
     }
   }

@@ -43,6 +43,7 @@
 #include "server/coordinator/client_trust.hpp"
 #include "server/opt/optimizer.hpp"
 #include "server/sched/lease_table.hpp"
+#include "server/sched/straggler_policy.hpp"
 #include "server/store/store.hpp"
 
 namespace strider::server {
@@ -237,7 +238,7 @@ class RunCoordinator {
   std::uint64_t next_side_id_ = 0;
   std::deque<std::pair<int, Clock::time_point>> issue_order_;  // (index, issued), for stragglers
   std::set<int> duplicated_;
-  double mean_turnaround_s_ = 0;  // exponential moving average
+  sched::StragglerPolicy straggler_;
   std::vector<Verification> verifications_;
   std::optional<std::pair<std::int64_t, std::string>> liar_;  // found by a vote, flagged after it
   bool advancing_ = false;

@@ -1,2 +1,2 @@
-add_library(strider_sched lease_table.cpp)
+add_library(strider_sched lease_table.cpp straggler_policy.cpp)
 target_link_libraries(strider_sched PUBLIC strider_core)

@@ -1,2 +1,2 @@
-strider_test(test_sched lease_table_test.cpp)
+strider_test(test_sched lease_table_test.cpp straggler_policy_test.cpp)
 target_link_libraries(test_sched PRIVATE strider_sched)
