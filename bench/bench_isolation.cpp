@@ -42,7 +42,7 @@ ResultItem fork_per_item(const CachedModel& model, const LeaseItem& item) {
   if (pid == 0) {
     ::close(fds[0]);
     const ResultItem r = strider::client::evaluate_lease_item(model, item);
-    const double numbers[8] = {static_cast<double>(r.status), r.fitness, r.fall_time_s, r.speed_m_per_s,
+    const double numbers[8] = {static_cast<double>(r.status), r.fitness, r.fall_time_s, r.speed_m_s,
                                r.cycle_time_s, r.stride_length_m, r.metabolic_energy_j, r.mechanical_energy_j};
     (void)!::write(fds[1], numbers, sizeof numbers);
     ::_exit(0);

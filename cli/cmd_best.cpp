@@ -13,6 +13,7 @@
 #include "cli/gait_check.hpp"
 #include "cli/json_output.hpp"
 #include "cli/service_db.hpp"
+#include "common/core/reported_metrics.hpp"
 #include "server/campaign/campaign_plan.hpp"
 
 namespace strider::cli {
@@ -158,14 +159,11 @@ int run(const std::vector<std::string>& args) {
       j["generation"] = e.best.generation;
       j["index"] = e.best.index;
       j["fitness"] = json_number(e.best.fitness);
-      j["speed_m_s"] = json_number(m.speed_m_s);
-      j["cycle_time_s"] = json_number(m.cycle_time_s);
-      j["stride_length_m"] = json_number(m.stride_length_m);
       j["distance_m"] = json_number(m.distance_m);
       if (m.fell) j["fell"] = *m.fell; else j["fell"] = nullptr;
-      j["fall_time_s"] = json_number(m.fall_time_s);
-      j["metabolic_energy_j"] = json_number(m.metabolic_energy_j);
-      j["mechanical_energy_j"] = json_number(m.mechanical_energy_j);
+#define STRIDER_METRIC_JSON(name) j[#name] = json_number(m.name);
+      STRIDER_REPORTED_METRICS(STRIDER_METRIC_JSON)
+#undef STRIDER_METRIC_JSON
       add_json(j, e.check);
       Json cj = Json::array();
       for (const auto& t : campaigns_of[e.species]) {

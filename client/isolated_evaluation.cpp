@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "client/item_evaluator.hpp"
+#include "common/core/reported_metrics.hpp"
 #include "common/sim/ode_runtime.hpp"
 
 namespace strider::client {
@@ -42,7 +43,7 @@ struct WireResult {
   std::uint64_t individual_id;
   std::int32_t status;
   std::int32_t fell;
-  double numbers[7];
+  double numbers[1 + kReportedMetricCount];  // fitness, then the reported metrics
   std::uint32_t text_bytes;
 };
 static_assert(std::is_trivially_copyable_v<WireRequest>);
@@ -126,8 +127,10 @@ bool send_result(int fd, const protocol::ResultItem& r) {
   w.individual_id = r.individual_id;
   w.status = static_cast<std::int32_t>(r.status);
   w.fell = r.fell ? 1 : 0;
-  const double numbers[7] = {r.fitness,         r.fall_time_s,        r.speed_m_per_s,      r.cycle_time_s,
-                             r.stride_length_m, r.metabolic_energy_j, r.mechanical_energy_j};
+#define STRIDER_METRIC_VALUE(name) r.name,
+  const double numbers[] = {r.fitness, STRIDER_REPORTED_METRICS(STRIDER_METRIC_VALUE)};
+#undef STRIDER_METRIC_VALUE
+  static_assert(sizeof numbers == sizeof w.numbers);
   std::memcpy(w.numbers, numbers, sizeof numbers);
   w.text_bytes = static_cast<std::uint32_t>(r.error_text.size());
   std::string frame(1, 'R');
@@ -195,12 +198,10 @@ std::optional<protocol::ResultItem> decode_result(const WireResult& w, std::stri
   r.status = static_cast<protocol::EvaluationStatus>(w.status);
   r.fell = w.fell != 0;
   r.fitness = w.numbers[0];
-  r.fall_time_s = w.numbers[1];
-  r.speed_m_per_s = w.numbers[2];
-  r.cycle_time_s = w.numbers[3];
-  r.stride_length_m = w.numbers[4];
-  r.metabolic_energy_j = w.numbers[5];
-  r.mechanical_energy_j = w.numbers[6];
+  std::size_t k = 1;
+#define STRIDER_READ_METRIC(name) r.name = w.numbers[k++];
+  STRIDER_REPORTED_METRICS(STRIDER_READ_METRIC)
+#undef STRIDER_READ_METRIC
   r.error_text = std::move(text);
   return r;
 }

@@ -4,6 +4,7 @@
 #include <span>
 
 #include "common/core/exact_number.hpp"
+#include "common/core/reported_metrics.hpp"
 #include "common/genome/genome_layout.hpp"
 #include "common/sim/evaluation.hpp"
 
@@ -14,14 +15,10 @@ std::string individual(std::uint64_t id) { return "individual " + std::to_string
 
 // The name of the first non-finite number of the item, or empty.
 std::string first_non_finite(const protocol::ResultItem& r) {
-  const std::pair<const char*, double> fields[] = {
-      {"fitness", r.fitness},
-      {"fall_time_s", r.fall_time_s},
-      {"speed_m_per_s", r.speed_m_per_s},
-      {"cycle_time_s", r.cycle_time_s},
-      {"stride_length_m", r.stride_length_m},
-      {"metabolic_energy_j", r.metabolic_energy_j},
-      {"mechanical_energy_j", r.mechanical_energy_j}};
+#define STRIDER_METRIC_ENTRY(name) {#name, r.name},
+  const std::pair<const char*, double> fields[] = {{"fitness", r.fitness},
+                                                   STRIDER_REPORTED_METRICS(STRIDER_METRIC_ENTRY)};
+#undef STRIDER_METRIC_ENTRY
   for (const auto& [name, v] : fields)
     if (!std::isfinite(v)) return std::string(name) + " is " + (std::isnan(v) ? "NaN" : "infinite");
   return {};
@@ -55,12 +52,10 @@ protocol::ResultItem evaluate_simulation(const CachedModel& model, const protoco
   r.individual_id = item.individual_id;
   r.fitness = e.fitness;
   r.fell = e.fell;
+#define STRIDER_COPY_METRIC(name) r.name = e.name;
+  STRIDER_REPORTED_METRICS(STRIDER_COPY_METRIC)
+#undef STRIDER_COPY_METRIC
   r.fall_time_s = e.fell ? e.fall_time_s : e.duration_s;
-  r.speed_m_per_s = e.speed_m_s;
-  r.cycle_time_s = e.cycle_time_s;
-  r.stride_length_m = e.stride_length_m;
-  r.metabolic_energy_j = e.metabolic_energy_j;
-  r.mechanical_energy_j = e.mechanical_energy_j;
   if (e.diverged) {
     r.status = protocol::EvaluationStatus::kDiverged;
     r.error_text = "the simulation diverged: " + e.diverged_reason;

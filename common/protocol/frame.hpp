@@ -28,8 +28,10 @@ inline constexpr std::uint32_t kMaxBodyBytes = 16u * 1024u * 1024u;
 // kHandshakeVersion and its body layout never changes, so a server can read
 // any client's Hello and pick the highest common version.
 inline constexpr std::uint16_t kHandshakeVersion = 1;
-inline constexpr std::uint16_t kMinProtocolVersion = 1;
-inline constexpr std::uint16_t kProtocolVersion = 1;  // the newest this build speaks
+// Version 2: results carry cost_of_transport_j_kg_m (version 1's layout is
+// not spoken any more; its clients are told "no common protocol version").
+inline constexpr std::uint16_t kMinProtocolVersion = 2;
+inline constexpr std::uint16_t kProtocolVersion = 2;  // the newest this build speaks
 
 enum class MessageType : std::uint16_t {
   kHello = 1,

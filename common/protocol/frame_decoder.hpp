@@ -26,7 +26,9 @@
 namespace strider::protocol {
 
 struct FrameDecoderOptions {
-  std::uint16_t min_version = kMinProtocolVersion;  // header versions accepted
+  // Header versions accepted: from the handshake's (a Hello is framed with
+  // it) until the session narrows the range to the negotiated version.
+  std::uint16_t min_version = kHandshakeVersion;
   std::uint16_t max_version = kProtocolVersion;
   std::uint32_t max_body_bytes = kMaxBodyBytes;  // precondition: <= kMaxBodyBytes
 };

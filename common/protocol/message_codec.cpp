@@ -6,6 +6,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "common/core/reported_metrics.hpp"
 #include "common/core/sha256.hpp"
 #include "common/protocol/byte_reader.hpp"
 #include "common/core/byte_codec.hpp"
@@ -244,12 +245,9 @@ void write(ByteWriter& w, const ResultBatch& m) {
     w.u8(static_cast<std::uint8_t>(it.status));
     w.f64(it.fitness);
     w.boolean(it.fell);
-    w.f64(it.fall_time_s);
-    w.f64(it.speed_m_per_s);
-    w.f64(it.cycle_time_s);
-    w.f64(it.stride_length_m);
-    w.f64(it.metabolic_energy_j);
-    w.f64(it.mechanical_energy_j);
+#define STRIDER_WRITE_METRIC(name) w.f64(it.name);
+    STRIDER_REPORTED_METRICS(STRIDER_WRITE_METRIC)
+#undef STRIDER_WRITE_METRIC
     w.string(it.error_text);
   }
 }
@@ -258,8 +256,8 @@ Result<ResultBatch> read_result_batch(ByteReader& r) {
   ResultBatch m;
   m.lease_id = r.u64({"lease_id"});
   m.model_hash = read_hash(r, {"model_hash"});
-  // id 8 + status 1 + fitness 8 + fell 1 + six metrics 48 + text length 4.
-  constexpr std::size_t kMinItemBytes = 70;
+  // id 8 + status 1 + fitness 8 + fell 1 + the metrics + text length 4.
+  constexpr std::size_t kMinItemBytes = 8 + 1 + 8 + 1 + 8 * kReportedMetricCount + 4;
   const std::uint32_t n = r.count({"items"}, kMaxLeaseItems, kMinItemBytes);
   if (!r.broken() && n == 0) r.reject({"items"}, "a result batch must hold at least one result");
   m.items.resize(n);
@@ -278,13 +276,9 @@ Result<ResultBatch> read_result_batch(ByteReader& r) {
     };
     it.fitness = r.f64({"items", i, "fitness"});
     it.fell = r.boolean({"items", i, "fell"});
-    const Metric metrics[] = {{"fitness", &it.fitness},
-                              {"fall_time_s", &it.fall_time_s},
-                              {"speed_m_per_s", &it.speed_m_per_s},
-                              {"cycle_time_s", &it.cycle_time_s},
-                              {"stride_length_m", &it.stride_length_m},
-                              {"metabolic_energy_j", &it.metabolic_energy_j},
-                              {"mechanical_energy_j", &it.mechanical_energy_j}};
+#define STRIDER_METRIC_ENTRY(name) {#name, &it.name},
+    const Metric metrics[] = {{"fitness", &it.fitness}, STRIDER_REPORTED_METRICS(STRIDER_METRIC_ENTRY)};
+#undef STRIDER_METRIC_ENTRY
     for (std::size_t k = 1; k < std::size(metrics); ++k) *metrics[k].value = r.f64({"items", i, metrics[k].name});
     if (r.broken()) break;
     for (const Metric& metric : metrics)

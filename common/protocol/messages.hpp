@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "common/core/reported_metrics.hpp"
 #include "common/protocol/auth.hpp"
 #include "common/protocol/frame.hpp"
 
@@ -113,12 +114,11 @@ struct ResultItem {
   EvaluationStatus status = EvaluationStatus::kOk;
   double fitness = 0;  // always finite; the server decides what a failed evaluation scores
   bool fell = false;
-  double fall_time_s = 0;  // time of the fall; the simulated duration when !fell
-  double speed_m_per_s = 0;
-  double cycle_time_s = 0;
-  double stride_length_m = 0;
-  double metabolic_energy_j = 0;
-  double mechanical_energy_j = 0;
+  // The reported metrics (common/core/reported_metrics.hpp), all finite;
+  // fall_time_s is the simulated duration when !fell.
+#define STRIDER_METRIC_FIELD(name) double name = 0;
+  STRIDER_REPORTED_METRICS(STRIDER_METRIC_FIELD)
+#undef STRIDER_METRIC_FIELD
   std::string error_text;  // empty when ok; 1..kMaxTextBytes of UTF-8 otherwise
   bool operator==(const ResultItem&) const = default;
 };

@@ -274,6 +274,8 @@ Result<EvaluationResult> evaluate_once(const CompiledModel& model, const genome:
       sum += (cycles > 0 ? loaded_s[f] : loaded_cycle_s[f]) / span_t;
     r.duty_factor = sum / static_cast<double>(feet.size());
   }
+  r.cost_of_transport_j_kg_m =
+      r.distance_m > 0 && model.total_mass_kg > 0 ? r.metabolic_energy_j / (model.total_mass_kg * r.distance_m) : 0;
   return r;
 }
 

@@ -82,6 +82,10 @@ struct EvaluationResult {
   double duty_factor = 0;      // over whole cycles, mean of both feet
   double metabolic_energy_j = 0;
   double mechanical_energy_j = 0;
+  // Metabolic energy per kilogram of body mass and metre of forward travel
+  // over the whole run (its start included); 0 if the trunk did not move
+  // forward.
+  double cost_of_transport_j_kg_m = 0;
   std::size_t steps = 0;
   double max_out_of_plane_m = 0;  // largest |z| of any body during the run
   double max_tilt_rad = 0;        // largest tilt of any body's z axis

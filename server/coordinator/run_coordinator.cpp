@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/core/exact_number.hpp"
+#include "common/core/reported_metrics.hpp"
 #include "common/core/sha256.hpp"
 #include "server/coordinator/spot_check_draw.hpp"
 #include "server/coordinator/verification_vote.hpp"
@@ -383,12 +384,9 @@ BatchOutcome RunCoordinator::accept(std::int64_t client, const protocol::ResultB
     e.index = key.index;
     e.fitness = r.fitness;
     e.metrics.fell = r.fell;
-    e.metrics.fall_time_s = r.fall_time_s;
-    e.metrics.speed_m_s = r.speed_m_per_s;
-    e.metrics.cycle_time_s = r.cycle_time_s;
-    e.metrics.stride_length_m = r.stride_length_m;
-    e.metrics.metabolic_energy_j = r.metabolic_energy_j;
-    e.metrics.mechanical_energy_j = r.mechanical_energy_j;
+#define STRIDER_COPY_METRIC(name) e.metrics.name = r.name;
+    STRIDER_REPORTED_METRICS(STRIDER_COPY_METRIC)
+#undef STRIDER_COPY_METRIC
     e.client = client;
     out.record.push_back(std::move(e));
     if (via_meta) {

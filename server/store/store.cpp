@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/core/byte_codec.hpp"
+#include "common/core/reported_metrics.hpp"
 #include "server/store/genome_blob.hpp"
 #include "server/store/migrations.hpp"
 
@@ -59,6 +60,43 @@ std::future<WriteResult> ready(WriteResult r, const Writer::Completion& done) {
   std::promise<WriteResult> p;
   p.set_value(std::move(r));
   return p.get_future();
+}
+
+// An evaluation's columns: fell, distance_m, then every reported metric.
+std::vector<std::string> metric_columns() {
+  std::vector<std::string> cols{"fell", "distance_m"};
+  for (const char* m : kReportedMetricNames) cols.emplace_back(m);
+  return cols;
+}
+
+// "fell = ?, distance_m = ?, ..." (or "= NULL, ..."), in metric_columns order.
+std::string metric_assignments(const char* value) {
+  std::string sql;
+  for (const std::string& c : metric_columns()) sql += (sql.empty() ? "" : ", ") + c + " = " + value;
+  return sql;
+}
+
+// The individual's result columns set by record_result(s): parameters 1
+// (fitness), 2.. (metric_columns), then evaluated_by, evaluated_ms, run,
+// generation, idx.
+const std::string& record_sql() {
+  static const std::string sql = "UPDATE individuals SET status = 'done', lease = NULL, fitness = ?, " +
+                                 metric_assignments("?") +
+                                 ", evaluated_by = ?, evaluated_ms = ? "
+                                 "WHERE run = ? AND generation = ? AND idx = ? AND (status = 'pending' OR status = 'leased')";
+  return sql;
+}
+
+void bind_record(SqliteStatement& st, const EvaluationResult& r, std::int64_t now_ms) {
+  const EvaluationMetrics& m = r.metrics;
+  int i = 1;
+  st.bind(i++, r.fitness);
+  if (m.fell) st.bind(i++, *m.fell ? 1 : 0); else st.bind_null(i++);
+  st.bind(i++, m.distance_m);
+#define STRIDER_BIND_METRIC(name) st.bind(i++, m.name);
+  STRIDER_REPORTED_METRICS(STRIDER_BIND_METRIC)
+#undef STRIDER_BIND_METRIC
+  st.bind(i, r.client).bind(i + 1, now_ms).bind(i + 2, r.run).bind(i + 3, r.generation).bind(i + 4, r.index);
 }
 
 std::vector<std::uint8_t> encode_indices(const std::vector<int>& indices) {
@@ -451,20 +489,7 @@ std::future<WriteResult> Store::record_result(const EvaluationResult& result, Co
       [r = result, now](SqliteDb& db) -> WriteResult {
         const std::string who = individual_name(r.run, r.generation, r.index);
         if (!std::isfinite(r.fitness)) return WriteResult::failure(store_error(who, "fitness is not finite"));
-        const EvaluationMetrics& m = r.metrics;
-        Status s = exec_bound(
-            db,
-            "UPDATE individuals SET status = 'done', lease = NULL, fitness = ?, fell = ?, fall_time_s = ?, "
-            "distance_m = ?, speed_m_s = ?, cycle_time_s = ?, stride_length_m = ?, metabolic_energy_j = ?, "
-            "mechanical_energy_j = ?, evaluated_by = ?, evaluated_ms = ? "
-            "WHERE run = ? AND generation = ? AND idx = ? AND (status = 'pending' OR status = 'leased')",
-            [&](SqliteStatement& st) {
-              st.bind(1, r.fitness);
-              if (m.fell) st.bind(2, *m.fell ? 1 : 0); else st.bind_null(2);
-              st.bind(3, m.fall_time_s).bind(4, m.distance_m).bind(5, m.speed_m_s).bind(6, m.cycle_time_s);
-              st.bind(7, m.stride_length_m).bind(8, m.metabolic_energy_j).bind(9, m.mechanical_energy_j);
-              st.bind(10, r.client).bind(11, now).bind(12, r.run).bind(13, r.generation).bind(14, r.index);
-            });
+        Status s = exec_bound(db, record_sql(), [&](SqliteStatement& st) { bind_record(st, r, now); });
         if (!s.ok()) return s.errors();
         if (db.changes() == 0) {
           auto st = db.cached("SELECT count(*) FROM individuals WHERE run = ? AND generation = ? AND idx = ?");
@@ -577,22 +602,13 @@ std::future<WriteResult> Store::record_results(std::vector<EvaluationResult> res
           const EvaluationResult* best = nullptr;  // best recorded in this batch
         };
         std::vector<RunDelta> deltas;
-        auto update = db.cached(
-            "UPDATE individuals SET status = 'done', lease = NULL, fitness = ?, fell = ?, fall_time_s = ?, "
-            "distance_m = ?, speed_m_s = ?, cycle_time_s = ?, stride_length_m = ?, metabolic_energy_j = ?, "
-            "mechanical_energy_j = ?, evaluated_by = ?, evaluated_ms = ? "
-            "WHERE run = ? AND generation = ? AND idx = ? AND (status = 'pending' OR status = 'leased')");
+        auto update = db.cached(record_sql());
         if (!update.ok()) return update.errors();
         for (const EvaluationResult& r : results) {
           const std::string who = individual_name(r.run, r.generation, r.index);
           if (!std::isfinite(r.fitness)) return WriteResult::failure(store_error(who, "fitness is not finite"));
-          const EvaluationMetrics& m = r.metrics;
           SqliteStatement& st = *update.value();
-          st.bind(1, r.fitness);
-          if (m.fell) st.bind(2, *m.fell ? 1 : 0); else st.bind_null(2);
-          st.bind(3, m.fall_time_s).bind(4, m.distance_m).bind(5, m.speed_m_s).bind(6, m.cycle_time_s);
-          st.bind(7, m.stride_length_m).bind(8, m.metabolic_energy_j).bind(9, m.mechanical_energy_j);
-          st.bind(10, r.client).bind(11, now).bind(12, r.run).bind(13, r.generation).bind(14, r.index);
+          bind_record(st, r, now);
           if (Status s = st.run(); !s.ok()) return s.errors();
           if (db.changes() == 0) {
             auto q = db.cached("SELECT count(*) FROM individuals WHERE run = ? AND generation = ? AND idx = ?");
@@ -681,13 +697,11 @@ namespace {
 // A client's results in one generation made pending again (evaluated anew);
 // `verified_too`: also the ones another client reproduced. Returns how many.
 WriteResult reset_results(SqliteDb& db, std::int64_t run, int generation, std::int64_t client, bool verified_too) {
-  const std::string sql = std::string(
-      "UPDATE individuals SET status = 'pending', lease = NULL, fitness = NULL, fell = NULL, "
-      "fall_time_s = NULL, distance_m = NULL, speed_m_s = NULL, cycle_time_s = NULL, "
-      "stride_length_m = NULL, metabolic_energy_j = NULL, mechanical_energy_j = NULL, "
-      "evaluated_by = NULL, verified_by = NULL, evaluated_ms = NULL "
-      "WHERE run = ? AND generation = ? AND evaluated_by = ? AND carried = 0 AND status IN ") +
-      (verified_too ? "('done', 'verified', 'rejected')" : "('done', 'rejected')");
+  const std::string sql = "UPDATE individuals SET status = 'pending', lease = NULL, fitness = NULL, " +
+                          metric_assignments("NULL") +
+                          ", evaluated_by = NULL, verified_by = NULL, evaluated_ms = NULL "
+                          "WHERE run = ? AND generation = ? AND evaluated_by = ? AND carried = 0 AND status IN " +
+                          (verified_too ? "('done', 'verified', 'rejected')" : "('done', 'rejected')");
   Status s = exec_bound(db, sql, [&](SqliteStatement& st) { st.bind(1, run).bind(2, generation).bind(3, client); });
   if (!s.ok()) return s.errors();
   return db.changes();

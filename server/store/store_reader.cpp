@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "common/core/reported_metrics.hpp"
 #include "server/opt/cmaes_params.hpp"
 #include "server/opt/ga_params.hpp"
 #include "server/store/genome_blob.hpp"
@@ -33,32 +34,38 @@ std::optional<std::int64_t> optional_int(const SqliteStatement& st, int col) {
   return st.column_int64(col);
 }
 
-constexpr const char* kIndividualColumns =
-    "run, generation, idx, fitness, status, genome, fell, fall_time_s, distance_m, speed_m_s, cycle_time_s, "
-    "stride_length_m, metabolic_energy_j, mechanical_energy_j, evaluated_by, verified_by";
+// An individual's columns, each name after `prefix` ("b."), in the order
+// read_individual reads them.
+std::string individual_columns(const std::string& prefix = "") {
+  std::string cols;
+  for (const char* c : {"run", "generation", "idx", "fitness", "status", "genome", "fell", "distance_m"})
+    cols += prefix + c + ", ";
+  for (const char* m : kReportedMetricNames) cols += prefix + m + ", ";
+  return cols + prefix + "evaluated_by, " + prefix + "verified_by";
+}
 
-Result<GenomeRecord> read_individual(const SqliteStatement& st) {
+// The individual whose columns (individual_columns) start at column `at`.
+Result<GenomeRecord> read_individual(const SqliteStatement& st, int at = 0) {
   GenomeRecord g;
-  g.run = st.column_int64(0);
-  g.generation = static_cast<int>(st.column_int64(1));
-  g.index = static_cast<int>(st.column_int64(2));
-  g.fitness = st.column_double(3);
-  g.status = st.column_text(4);
+  int c = at;
+  g.run = st.column_int64(c++);
+  g.generation = static_cast<int>(st.column_int64(c++));
+  g.index = static_cast<int>(st.column_int64(c++));
+  g.fitness = st.column_double(c++);
+  g.status = st.column_text(c++);
   const std::string where =
       "run " + std::to_string(g.run) + " generation " + std::to_string(g.generation) + " individual " + std::to_string(g.index);
-  auto genes = decode_genome(st.column_blob(5), where);
+  auto genes = decode_genome(st.column_blob(c++), where);
   if (!genes.ok()) return genes.errors();
   g.genes = std::move(genes).value();
-  if (!st.is_null(6)) g.metrics.fell = st.column_int64(6) != 0;
-  g.metrics.fall_time_s = st.column_optional_double(7);
-  g.metrics.distance_m = st.column_optional_double(8);
-  g.metrics.speed_m_s = st.column_optional_double(9);
-  g.metrics.cycle_time_s = st.column_optional_double(10);
-  g.metrics.stride_length_m = st.column_optional_double(11);
-  g.metrics.metabolic_energy_j = st.column_optional_double(12);
-  g.metrics.mechanical_energy_j = st.column_optional_double(13);
-  g.evaluated_by = optional_int(st, 14);
-  g.verified_by = optional_int(st, 15);
+  if (!st.is_null(c)) g.metrics.fell = st.column_int64(c) != 0;
+  ++c;
+  g.metrics.distance_m = st.column_optional_double(c++);
+#define STRIDER_READ_METRIC(name) g.metrics.name = st.column_optional_double(c++);
+  STRIDER_REPORTED_METRICS(STRIDER_READ_METRIC)
+#undef STRIDER_READ_METRIC
+  g.evaluated_by = optional_int(st, c++);
+  g.verified_by = optional_int(st, c++);
   return g;
 }
 
@@ -357,11 +364,9 @@ Result<std::vector<SpeciesBest>> StoreReader::best_verified_per_species() {
   ReadTransaction tx(db_);
   // Per run, one seek into the partial index of verified rows.
   auto st = db_.cached(std::string("SELECT coalesce(r.model_hash, 'objective:' || r.objective), "
-                                   "coalesce(m.name, r.objective), b.") +
-                       "run, b.generation, b.idx, b.fitness, b.status, b.genome, b.fell, b.fall_time_s, b.distance_m, "
-                       "b.speed_m_s, b.cycle_time_s, b.stride_length_m, b.metabolic_energy_j, b.mechanical_energy_j, "
-                       "b.evaluated_by, b.verified_by "
-                       "FROM runs r LEFT JOIN models m ON m.hash = r.model_hash "
+                                   "coalesce(m.name, r.objective), ") +
+                       individual_columns("b.") +
+                       " FROM runs r LEFT JOIN models m ON m.hash = r.model_hash "
                        "JOIN individuals b ON b.id = (SELECT i.id FROM individuals i "
                        "  WHERE i.run = r.id AND i.status = 'verified' ORDER BY i.fitness DESC LIMIT 1) "
                        "ORDER BY r.id");
@@ -372,30 +377,12 @@ Result<std::vector<SpeciesBest>> StoreReader::best_verified_per_species() {
     if (!row.ok()) return row.errors();
     if (!row.value()) break;
     SqliteStatement& r = *st.value();
-    // Columns 2.. are the individual in kIndividualColumns order: shift by 2.
     SpeciesBest b;
     b.species = r.column_text(0);
     b.name = r.column_text(1);
-    GenomeRecord g;
-    g.run = r.column_int64(2);
-    g.generation = static_cast<int>(r.column_int64(3));
-    g.index = static_cast<int>(r.column_int64(4));
-    g.fitness = r.column_double(5);
-    g.status = r.column_text(6);
-    auto genes = decode_genome(r.column_blob(7), "run " + std::to_string(g.run) + " best verified");
-    if (!genes.ok()) return genes.errors();
-    g.genes = std::move(genes).value();
-    if (!r.is_null(8)) g.metrics.fell = r.column_int64(8) != 0;
-    g.metrics.fall_time_s = r.column_optional_double(9);
-    g.metrics.distance_m = r.column_optional_double(10);
-    g.metrics.speed_m_s = r.column_optional_double(11);
-    g.metrics.cycle_time_s = r.column_optional_double(12);
-    g.metrics.stride_length_m = r.column_optional_double(13);
-    g.metrics.metabolic_energy_j = r.column_optional_double(14);
-    g.metrics.mechanical_energy_j = r.column_optional_double(15);
-    g.evaluated_by = optional_int(r, 16);
-    g.verified_by = optional_int(r, 17);
-    b.best = std::move(g);
+    auto g = read_individual(r, 2);  // the individual's columns follow the two above
+    if (!g.ok()) return g.errors();
+    b.best = std::move(g).value();
     // Runs come in id order, so keeping the first of equal fitness keeps the lower run.
     auto it = std::find_if(out.begin(), out.end(), [&](const SpeciesBest& o) { return o.species == b.species; });
     if (it == out.end()) out.push_back(std::move(b));
@@ -408,7 +395,7 @@ Result<std::vector<SpeciesBest>> StoreReader::best_verified_per_species() {
 
 Result<GenomeRecord> StoreReader::individual(std::int64_t run, int generation, int index) {
   ReadTransaction tx(db_);  // nested inside another query's: BEGIN fails harmlessly
-  auto st = db_.cached(std::string("SELECT ") + kIndividualColumns +
+  auto st = db_.cached("SELECT " + individual_columns() +
                        " FROM individuals WHERE run = ? AND generation = ? AND idx = ?");
   if (!st.ok()) return st.errors();
   auto row = st.value()->bind(1, run).bind(2, generation).bind(3, index).step();

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "common/core/reported_metrics.hpp"
+
 namespace strider::store {
 
 enum class RunState { pending, running, paused, done, cancelled };
@@ -37,16 +39,15 @@ struct RunInfo {
   double spot_check_fraction = kDefaultSpotCheckFraction;
 };
 
-// What a simulator reports beside fitness; all optional.
+// What a simulator reports beside fitness (the reported metrics,
+// common/core/reported_metrics.hpp), and the distance, which only in-process
+// evaluation knows; all optional.
 struct EvaluationMetrics {
   std::optional<bool> fell;
-  std::optional<double> fall_time_s;
   std::optional<double> distance_m;
-  std::optional<double> speed_m_s;
-  std::optional<double> cycle_time_s;
-  std::optional<double> stride_length_m;
-  std::optional<double> metabolic_energy_j;
-  std::optional<double> mechanical_energy_j;
+#define STRIDER_METRIC_FIELD(name) std::optional<double> name;
+  STRIDER_REPORTED_METRICS(STRIDER_METRIC_FIELD)
+#undef STRIDER_METRIC_FIELD
 };
 
 struct EvaluationResult {

@@ -26,7 +26,7 @@ TEST(CliSimulate, JsonHasAllKeys) {
   for (const char* key : {"fitness", "fell", "fall_time", "distance_m", "speed_m_s", "cycle_time_s",
                           "stride_length_m", "leg_length_m", "relative_stride", "froude",
                           "metabolic_energy_j", "mechanical_energy_j", "fall_reason", "duty_factor",
-                          "steps"}) {
+                          "steps", "cost_of_transport_j_kg_m", "dt_s"}) {
     EXPECT_NE(r.out.find(std::string("\"") + key + "\":"), std::string::npos) << key << "\n" << r.out;
   }
 }

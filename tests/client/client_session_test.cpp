@@ -62,7 +62,7 @@ TEST(ClientSession, HandshakeWithTokenSendsHelloAndAValidMac) {
   auto hs = peer->handshake(o.token);
   ASSERT_TRUE(hs) << peer->error();
   EXPECT_TRUE(hs->mac_ok);
-  EXPECT_EQ(hs->hello.supported_versions, (std::vector<std::uint16_t>{1}));
+  EXPECT_EQ(hs->hello.supported_versions, (std::vector<std::uint16_t>{protocol::kProtocolVersion}));
   EXPECT_EQ(hs->hello.client_id, "test-client");
   EXPECT_EQ(hs->hello.thread_count, 2u);
   EXPECT_EQ(hs->hello.build_fingerprint, build_fingerprint());
@@ -139,7 +139,7 @@ TEST(ClientSession, EvaluatesBitForBitAndFetchesEachModelOnce) {
     const protocol::ResultItem& r = seen.results.at(id);
     EXPECT_EQ(r.status, EvaluationStatus::kOk) << r.error_text;
     EXPECT_EQ(bits(r.fitness), bits(expected.fitness)) << "individual " << id;
-    EXPECT_EQ(bits(r.speed_m_per_s), bits(expected.speed_m_s)) << "individual " << id;
+    EXPECT_EQ(bits(r.speed_m_s), bits(expected.speed_m_s)) << "individual " << id;
     EXPECT_EQ(bits(r.metabolic_energy_j), bits(expected.metabolic_energy_j)) << "individual " << id;
     EXPECT_EQ(r.fell, expected.fell);
   }

@@ -70,7 +70,7 @@ TEST(ItemEvaluator, SimulationMatchesEvaluateBitForBit) {
     EXPECT_EQ(bits(r.fitness), bits(expected.fitness));
     EXPECT_EQ(r.fell, expected.fell);
     EXPECT_EQ(bits(r.fall_time_s), bits(expected.fell ? expected.fall_time_s : expected.duration_s));
-    EXPECT_EQ(bits(r.speed_m_per_s), bits(expected.speed_m_s));
+    EXPECT_EQ(bits(r.speed_m_s), bits(expected.speed_m_s));
     EXPECT_EQ(bits(r.cycle_time_s), bits(expected.cycle_time_s));
     EXPECT_EQ(bits(r.stride_length_m), bits(expected.stride_length_m));
     EXPECT_EQ(bits(r.metabolic_energy_j), bits(expected.metabolic_energy_j));
@@ -90,7 +90,7 @@ TEST(ItemEvaluator, SyntheticObjectiveIsTheObjectiveValueWithZeroMetrics) {
   EXPECT_EQ(bits(r.fitness), bits(objective.fitness(genome)));
   EXPECT_FALSE(r.fell);
   EXPECT_EQ(r.fall_time_s, 0.0);
-  EXPECT_EQ(r.speed_m_per_s, 0.0);
+  EXPECT_EQ(r.speed_m_s, 0.0);
   EXPECT_EQ(r.metabolic_energy_j, 0.0);
 }
 

@@ -97,7 +97,7 @@ TEST_F(BadInput, WrongVersionInHeaderAndInHello) {
   c.send_raw(raw_header(7, 1, 0));
   auto e = c.receive_as<protocol::Error>();
   ASSERT_TRUE(e) << c.last;
-  const std::string text = "frame at byte 0 attribute 'version': unsupported protocol version 7 (supported: 1)";
+  const std::string text = "frame at byte 0 attribute 'version': unsupported protocol version 7 (supported: 1 to 2)";
   EXPECT_EQ(e->code, protocol::ErrorCode::kProtocolError);
   EXPECT_EQ(e->text, text);
   EXPECT_TRUE(c.closed_by_server());
@@ -105,11 +105,11 @@ TEST_F(BadInput, WrongVersionInHeaderAndInHello) {
 
   // A well-framed Hello whose versions the server does not speak.
   WireClient h(server_.port);
-  h.send(protocol::Hello{{2, 3}, "future-client", 1, "a future build"});
+  h.send(protocol::Hello{{3, 4}, "future-client", 1, "a future build"});
   auto e2 = h.receive_as<protocol::Error>();
   ASSERT_TRUE(e2) << h.last;
   EXPECT_EQ(e2->code, protocol::ErrorCode::kUnsupportedVersion);
-  const std::string text2 = "no common protocol version: client supports 2, 3; server supports 1";
+  const std::string text2 = "no common protocol version: client supports 3, 4; server supports 2";
   EXPECT_EQ(e2->text, text2);
   EXPECT_TRUE(h.closed_by_server());
   expect_logged(h.local_port(), text2);

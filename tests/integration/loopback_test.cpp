@@ -5,6 +5,7 @@
 // bit for bit.
 #include <cstdio>
 
+#include "common/core/reported_metrics.hpp"
 #include "common/genome/genome_file.hpp"
 #include "tests/integration/integration_fixture.hpp"
 
@@ -130,8 +131,16 @@ TEST_F(Loopback, TestBipedRunWithThreeClientsReproducesWithSimulate) {
   const Json stored = first_of(best), simulated = parse_json(sim.out);
   EXPECT_TRUE(same_bits(simulated.value("fitness", std::nan("")), stored.value("fitness", std::nan(""))))
       << "simulate: " << sim.out << "\nbest: " << best;
-  EXPECT_TRUE(same_bits(simulated.value("speed_m_s", std::nan("")), stored.value("speed_m_s", std::nan(""))))
-      << "simulate: " << sim.out << "\nbest: " << best;
+  // Every reported metric went client -> wire -> database -> best --json
+  // intact, the cost of transport included (fall_time_s aside: a client
+  // reports the simulated duration for a run that did not fall).
+  for (const std::string key : kReportedMetricNames) {
+    if (key == "fall_time_s") continue;
+    ASSERT_TRUE(stored.contains(key) && stored[key].is_number()) << key << "\nbest: " << best;
+    EXPECT_TRUE(same_bits(simulated.value(key, std::nan("")), stored.value(key, std::nan(""))))
+        << key << "\nsimulate: " << sim.out << "\nbest: " << best;
+  }
+  EXPECT_GT(stored.value("cost_of_transport_j_kg_m", 0.0), 0.0) << best;
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ TEST(FrameDecoder, HeaderLayoutIsLittleEndian) {
   const Bytes f = frame(MessageType::kWorkRequest, {0xAA, 0xBB, 0xCC});
   ASSERT_EQ(f.size(), kHeaderBytes + 3);
   EXPECT_EQ(Bytes(f.begin(), f.begin() + 4), (Bytes{'S', 'T', 'R', 'D'}));
-  EXPECT_EQ(f[4], 1);  // version 1
+  EXPECT_EQ(f[4], kProtocolVersion);  // the version, low byte first
   EXPECT_EQ(f[5], 0);
   EXPECT_EQ(f[6], 5);  // WorkRequest
   EXPECT_EQ(f[7], 0);
@@ -73,9 +73,9 @@ TEST(FrameDecoder, RoundTripsSeveralFramesInOneChunk) {
   const auto frames = decode_stream(decoder, stream, stream.size());
   ASSERT_FALSE(decoder.failed()) << decoder.error()->str();
   ASSERT_EQ(frames.size(), 3u);
-  EXPECT_EQ(frames[0], (Decoded{1, MessageType::kHello, {1, 2, 3}}));
-  EXPECT_EQ(frames[1], (Decoded{1, MessageType::kGoodbye, {}}));
-  EXPECT_EQ(frames[2], (Decoded{1, MessageType::kWorkLease, Bytes(1000, 7)}));
+  EXPECT_EQ(frames[0], (Decoded{kProtocolVersion, MessageType::kHello, {1, 2, 3}}));
+  EXPECT_EQ(frames[1], (Decoded{kProtocolVersion, MessageType::kGoodbye, {}}));
+  EXPECT_EQ(frames[2], (Decoded{kProtocolVersion, MessageType::kWorkLease, Bytes(1000, 7)}));
   EXPECT_EQ(decoder.stream_offset(), stream.size());
   EXPECT_FALSE(decoder.finish().has_value());
 }
@@ -130,7 +130,9 @@ TEST(FrameDecoder, BadMagicBinaryFailsAfterFourBytes) {
 TEST(FrameDecoder, WrongVersion) {
   Bytes f = frame(MessageType::kGoodbye, {});
   put_le(f, 4, 7, 2);
-  EXPECT_EQ(error_of(f), "<input>: frame at byte 0 attribute 'version': unsupported protocol version 7 (supported: 1)");
+  // A new decoder accepts the handshake's version (1) up to this build's (2).
+  EXPECT_EQ(error_of(f),
+            "<input>: frame at byte 0 attribute 'version': unsupported protocol version 7 (supported: 1 to 2)");
   FrameDecoder ranged(FrameDecoderOptions{1, 3, kMaxBodyBytes});
   put_le(f, 4, 0, 2);
   decode_stream(ranged, f, 1);
@@ -186,10 +188,10 @@ TEST(FrameDecoder, MemoryFollowsBytesReceivedNotBytesAnnounced) {
 }
 
 TEST(FrameDecoder, ExactlyMaximumLengthIsAccepted) {
-  FrameDecoder decoder(FrameDecoderOptions{1, 1, 1000});
+  FrameDecoder decoder(FrameDecoderOptions{kProtocolVersion, kProtocolVersion, 1000});
   EXPECT_EQ(decode_stream(decoder, frame(MessageType::kModelData, Bytes(1000, 1)), 333).size(), 1u);
   EXPECT_EQ(error_of(frame(MessageType::kModelData, Bytes(1001, 1))), "no error");  // default limit
-  FrameDecoder small(FrameDecoderOptions{1, 1, 1000});
+  FrameDecoder small(FrameDecoderOptions{kProtocolVersion, kProtocolVersion, 1000});
   decode_stream(small, frame(MessageType::kModelData, Bytes(1001, 1)), 333);
   EXPECT_EQ(small.error()->message, "body length 1001 bytes exceeds the maximum of 1000");
 }

@@ -23,7 +23,7 @@ M deliver(const M& m, std::uint16_t version = kProtocolVersion) {
 }
 
 bool handshake(std::string_view client_token, std::string_view server_token) {
-  const Hello hello = deliver(Hello{{1}, "node-3", 4, "gcc 12.2.0; ODE 0.16.2"});
+  const Hello hello = deliver(Hello{{kProtocolVersion}, "node-3", 4, "gcc 12.2.0; ODE 0.16.2"});
   const auto version = negotiate_version(hello.supported_versions, supported_versions());
   EXPECT_TRUE(version.ok());
   const Challenge challenge = deliver(Challenge{version.value(), make_nonce().value()});

@@ -69,12 +69,12 @@ WorkLease sample_lease() {
 }
 
 ResultItem sample_result(std::uint64_t id) {
-  return ResultItem{id, EvaluationStatus::kOk, 12.5, true, 3.25, 4.75, 0.61, 2.9, 1234.5, -17.25, ""};
+  return ResultItem{id, EvaluationStatus::kOk, 12.5, true, 3.25, 4.75, 0.61, 2.9, 1234.5, -17.25, 3.5, ""};
 }
 
 ResultBatch sample_batch() {
   ResultBatch m{77, kHash, {sample_result(41), sample_result(42)}};
-  m.items.push_back(ResultItem{43, EvaluationStatus::kDiverged, 0, false, 0, 0, 0, 0, 0, 0,
+  m.items.push_back(ResultItem{43, EvaluationStatus::kDiverged, 0, false, 0, 0, 0, 0, 0, 0, 0,
                                "ODE step diverged at t = 1.25 s"});
   return m;
 }
@@ -141,11 +141,11 @@ TEST(MessageCodec, InfiniteValuesRejectedAllReported) {
   ResultBatch m = sample_batch();
   m.items[0].fitness = std::numeric_limits<double>::infinity();
   m.items[2].fitness = -std::numeric_limits<double>::infinity();
-  m.items[2].speed_m_per_s = std::numeric_limits<double>::quiet_NaN();
+  m.items[2].speed_m_s = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(errors_of<ResultBatch>(body_of(m)),
             "<input>: ResultBatch attribute 'items[0].fitness': fitness of individual 41 is +infinity\n"
             "<input>: ResultBatch attribute 'items[2].fitness': fitness of individual 43 is -infinity\n"
-            "<input>: ResultBatch attribute 'items[2].speed_m_per_s': speed_m_per_s of individual 43 is NaN\n");
+            "<input>: ResultBatch attribute 'items[2].speed_m_s': speed_m_s of individual 43 is NaN\n");
 }
 
 TEST(MessageCodec, ResultStatusAndErrorTextAgree) {

@@ -26,7 +26,7 @@ WorkLease make_lease(int n) {
 ResultBatch make_batch(int n) {
   ResultBatch m{1, sha256_hex("model"), {}};
   for (int i = 0; i < n; ++i)
-    m.items.push_back(ResultItem{std::uint64_t(i), EvaluationStatus::kOk, 10.0 + i, false, 5, 4.5, 0.6, 2.7, 900, 120, ""});
+    m.items.push_back(ResultItem{std::uint64_t(i), EvaluationStatus::kOk, 10.0 + i, false, 5, 4.5, 0.6, 2.7, 900, 120, 12.7, ""});
   return m;
 }
 

@@ -218,7 +218,7 @@ class FakeClient {
 
   // Hello .. AuthResult; returns the AuthResult (or nothing).
   std::optional<protocol::AuthResult> handshake(const std::string& token = "", const std::string& id = "fake-1") {
-    send(protocol::Hello{{1}, id, 1, "test build"});
+    send(protocol::Hello{{protocol::kProtocolVersion}, id, 1, "test build"});
     auto challenge = receive_as<protocol::Challenge>();
     if (!challenge) return std::nullopt;
     version = challenge->protocol_version;

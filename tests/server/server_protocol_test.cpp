@@ -128,15 +128,19 @@ TEST(ServerBadInput, EachIsAnsweredLoggedAndClosed) {
          c.send_raw(h);
        },
        protocol::ErrorCode::kProtocolError,
-       "frame at byte 0 attribute 'version': unsupported protocol version 7 (supported: 1)"},
-      {"hello version", [](FakeClient& c) { c.send(protocol::Hello{{2, 3}, "future", 1, "b"}); },
-       protocol::ErrorCode::kUnsupportedVersion, "no common protocol version: client supports 2, 3; server supports 1"},
+       "frame at byte 0 attribute 'version': unsupported protocol version 7 (supported: 1 to 2)"},
+      {"hello version", [](FakeClient& c) { c.send(protocol::Hello{{3, 4}, "future", 1, "b"}); },
+       protocol::ErrorCode::kUnsupportedVersion, "no common protocol version: client supports 3, 4; server supports 2"},
+      // Version 1's results had no cost of transport: its clients are refused.
+      {"old client", [](FakeClient& c) { c.send(protocol::Hello{{1}, "old", 1, "b"}); },
+       protocol::ErrorCode::kUnsupportedVersion, "no common protocol version: client supports 1; server supports 2"},
       {"before auth", [](FakeClient& c) { c.send(protocol::WorkRequest{4}); }, protocol::ErrorCode::kUnauthenticated,
        "WorkRequest before authentication"},
       {"result before auth",
        [](FakeClient& c) {
-         c.send(protocol::Hello{{1}, "early", 1, "b"});
+         c.send(protocol::Hello{{protocol::kProtocolVersion}, "early", 1, "b"});
          (void)c.receive();
+         c.version = protocol::kProtocolVersion;  // framed as the Challenge said
          c.send(protocol::ResultBatch{1, std::string(64, 'a'), {protocol::ResultItem{}}});
        },
        protocol::ErrorCode::kUnauthenticated, "ResultBatch before authentication"},

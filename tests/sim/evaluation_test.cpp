@@ -56,6 +56,20 @@ TEST(Evaluation, PassiveModelFalls) {
   EXPECT_EQ(r->metabolic_energy_j, 0.0);  // no activation, no metabolic cost
 }
 
+TEST(Evaluation, CostOfTransportIsMetabolicEnergyPerKilogramAndMetre) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const auto r = evaluate(biped(), random_genome(seed));
+    ASSERT_TRUE(r.ok());
+    if (r->distance_m > 0)
+      EXPECT_EQ(r->cost_of_transport_j_kg_m, r->metabolic_energy_j / (biped().total_mass_kg * r->distance_m));
+    else
+      EXPECT_EQ(r->cost_of_transport_j_kg_m, 0.0) << "no forward travel, no cost per metre";
+  }
+  genome::Genome passive(61, 0.0);
+  passive[0] = 0.6;
+  EXPECT_EQ(evaluate(biped(), passive)->cost_of_transport_j_kg_m, 0.0);  // no activation
+}
+
 TEST(Evaluation, NoEarlyStopSimulatesWholeTime) {
   genome::Genome g(61, 0.0);
   g[0] = 0.6;

@@ -149,6 +149,43 @@ TEST(Store, StatusAndBestQueriesOnASmallRun) {
   EXPECT_LT(store->best_verified_per_species().value()[1].best.fitness, best->fitness);
 }
 
+// Every reported metric (common/core/reported_metrics.hpp) is written by
+// record_result and record_results and read back by individual() and the
+// best-verified query, each in its own column.
+TEST(Store, EveryReportedMetricRoundTrips) {
+  testing::TempDir dir;
+  auto store = open_store(dir.file("m.db"));
+  const auto client = store->register_client("host-a", "fp").get().value();
+  auto ga = new_ga(3);
+  const std::int64_t run = make_run(*store, ga);
+  auto result = [&](int index) {
+    EvaluationResult r{run, 0, index, 1.0 + index, {}, client};
+    r.metrics.fell = index % 2 == 0;
+    r.metrics.distance_m = 10.0 + index;
+    double v = 0.25 * index;
+#define STRIDER_SET_METRIC(name) r.metrics.name = (v += 1.0);
+    STRIDER_REPORTED_METRICS(STRIDER_SET_METRIC)
+#undef STRIDER_SET_METRIC
+    return r;
+  };
+  ASSERT_TRUE(store->record_result(result(0)).get().ok());
+  ASSERT_TRUE(store->record_results({result(1), result(2)}).get().ok());
+  ASSERT_EQ(store->mark_verified(run, 0, 2, client).get().value(), 1);
+  for (int index : {0, 1, 2}) {
+    const EvaluationResult want = result(index);
+    const auto got = store->reader().value()->individual(run, 0, index).value();
+    EXPECT_EQ(got.metrics.fell, want.metrics.fell) << index;
+    EXPECT_EQ(got.metrics.distance_m, want.metrics.distance_m) << index;
+#define STRIDER_EXPECT_METRIC(name) EXPECT_EQ(got.metrics.name, want.metrics.name) << #name << " of " << index;
+    STRIDER_REPORTED_METRICS(STRIDER_EXPECT_METRIC)
+#undef STRIDER_EXPECT_METRIC
+  }
+  const auto best = store->best_verified_per_species().value();
+  ASSERT_EQ(best.size(), 1u);
+  EXPECT_EQ(best[0].best.index, 2);
+  EXPECT_EQ(best[0].best.metrics.cost_of_transport_j_kg_m, result(2).metrics.cost_of_transport_j_kg_m);
+}
+
 TEST(Store, RecordResultIsIdempotentAndChecksItsInput) {
   testing::TempDir dir;
   auto store = open_store(dir.file("s.db"));
