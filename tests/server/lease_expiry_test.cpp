@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,20 @@ struct Fixture {
     return d.sql_int("SELECT count(*) FROM individuals WHERE generation = 0 AND evaluated_by = " +
                      std::to_string(client));
   }
+  // a's lease of the whole generation, expired, then issued again to b.
+  struct Reissued {
+    protocol::WorkLease first, again;
+  };
+  std::optional<Reissued> reissued() {
+    const auto first = d.rc->issue(a, 8, t);
+    if (!first) return std::nullopt;
+    t += seconds(6);  // past the deadline: RunDriver's leases last 5 s
+    d.rc->expire(t);
+    const auto again = d.rc->issue(b, 8, t);
+    if (!again) return std::nullopt;
+    EXPECT_EQ(ids(*again), ids(*first));
+    return Reissued{*first, *again};
+  }
   static std::vector<std::uint64_t> ids(const protocol::WorkLease& l) {
     std::vector<std::uint64_t> v;
     for (const auto& item : l.items) v.push_back(item.individual_id);
@@ -79,15 +94,10 @@ TEST(LeaseExpiry, AnExpiredLeasesLateResultsAreRecordedWhenNoOtherCame) {
 
 TEST(LeaseExpiry, TheNewHolderFirstThenTheLateOneRecordsTheNewHoldersResults) {
   Fixture f;
-  const auto first = f.d.rc->issue(f.a, 8, f.t);
-  ASSERT_TRUE(first);
-  f.t += kPastTheDeadline;
-  f.d.rc->expire(f.t);
-  const auto again = f.d.rc->issue(f.b, 8, f.t);
-  ASSERT_TRUE(again);
-  EXPECT_EQ(Fixture::ids(*again), Fixture::ids(*first));
-  f.commit(f.answer(f.b, *again));
-  const auto late = f.answer(f.a, *first);
+  const auto r = f.reissued();
+  ASSERT_TRUE(r);
+  f.commit(f.answer(f.b, r->again));
+  const auto late = f.answer(f.a, r->first);
   EXPECT_FALSE(late.reject);
   EXPECT_TRUE(late.record.empty());
   EXPECT_EQ(late.ack_ids.size(), kPopulation);  // acknowledged, so it is not sent again
@@ -98,14 +108,10 @@ TEST(LeaseExpiry, TheNewHolderFirstThenTheLateOneRecordsTheNewHoldersResults) {
 
 TEST(LeaseExpiry, TheLateOneFirstThenTheNewHolderRecordsTheLateResults) {
   Fixture f;
-  const auto first = f.d.rc->issue(f.a, 8, f.t);
-  ASSERT_TRUE(first);
-  f.t += kPastTheDeadline;
-  f.d.rc->expire(f.t);
-  const auto again = f.d.rc->issue(f.b, 8, f.t);
-  ASSERT_TRUE(again);
-  f.commit(f.answer(f.a, *first));
-  const auto second = f.answer(f.b, *again);
+  const auto r = f.reissued();
+  ASSERT_TRUE(r);
+  f.commit(f.answer(f.a, r->first));
+  const auto second = f.answer(f.b, r->again);
   EXPECT_TRUE(second.record.empty());
   EXPECT_EQ(second.ack_ids.size(), kPopulation);
   f.commit(second);
@@ -115,17 +121,13 @@ TEST(LeaseExpiry, TheLateOneFirstThenTheNewHolderRecordsTheLateResults) {
 
 TEST(LeaseExpiry, BothAnswersInFlightAtOnceRecordOnlyTheFirstAccepted) {
   Fixture f;
-  const auto first = f.d.rc->issue(f.a, 8, f.t);
-  ASSERT_TRUE(first);
-  f.t += kPastTheDeadline;
-  f.d.rc->expire(f.t);
-  const auto again = f.d.rc->issue(f.b, 8, f.t);
-  ASSERT_TRUE(again);
+  const auto r = f.reissued();
+  ASSERT_TRUE(r);
   // The new holder's batch is accepted, its write not yet committed, when
   // the late batch arrives.
-  const auto pending = f.answer(f.b, *again);
+  const auto pending = f.answer(f.b, r->again);
   ASSERT_EQ(pending.record.size(), kPopulation);
-  const auto late = f.answer(f.a, *first);
+  const auto late = f.answer(f.a, r->first);
   EXPECT_TRUE(late.record.empty());
   EXPECT_EQ(late.ack_ids.size(), kPopulation);
   f.commit(pending);
