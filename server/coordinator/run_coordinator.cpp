@@ -59,7 +59,7 @@ Result<std::unique_ptr<RunCoordinator>> RunCoordinator::load(store::Store& store
   for (std::size_t k = 0; k < point->results.size(); ++k)
     results.push_back({point->results[k].first, point->results[k].second, point->evaluated_by[k], point->verified[k]});
   if (auto adopted = rc->adopt_generation(point->optimiser_state, results, 0); !adopted.ok()) return adopted.errors();
-  opt::Optimizer& o = *rc->optimizer_;
+  const opt::Optimizer& o = *rc->optimizer_;
   if (o.generation() != point->generation)
     return R::failure(run_error(run, "saved optimiser is at generation " + std::to_string(o.generation()) +
                                          ", run row says " + std::to_string(point->generation)));
@@ -73,44 +73,48 @@ Result<std::unique_ptr<RunCoordinator>> RunCoordinator::load(store::Store& store
                                  max_id.value() ? static_cast<std::uint64_t>(*max_id.value()) + 1 : first_lease_id(run));
   rc->next_side_id_ = kSideBit | (static_cast<std::uint64_t>(run) << kRunShift) |
                       (static_cast<std::uint64_t>(wall_ms()) & (kLeaseCounterMask >> 1));
-  // Leases outstanding when the previous server died: re-created (expired,
-  // so their genomes are queued first) so that their clients' late results
-  // are still accepted.
-  for (const store::LeaseRecord& l : store.recovery().leases) {
-    if (l.run != run || l.generation != o.generation()) continue;
+  rc->recover_leases(store.recovery().leases, now);
+  rc->enqueue_pending();
+  rc->recover_candidate_best(point.value());
+  if (info->state == store::RunState::pending)
+    store.set_run_state(run, store::RunState::running, rc->watch("its state 'running'"));
+  return rc;
+}
+
+void RunCoordinator::recover_leases(const std::vector<store::LeaseRecord>& outstanding, Clock::time_point now) {
+  const opt::Optimizer& o = *optimizer_;
+  for (const store::LeaseRecord& l : outstanding) {
+    if (l.run != run_ || l.generation != o.generation()) continue;
     LeaseMeta meta{l.client, l.generation, {}, now, 0, true};
     std::vector<sched::WorkItem> items;
     for (int index : l.indices) {
       if (index < 0 || static_cast<std::size_t>(index) >= o.ask().size()) continue;
-      const std::uint64_t id = encode_individual({run, o.generation(), index, false});
+      const auto i = static_cast<std::size_t>(index);
+      const std::uint64_t id = encode_individual({run_, o.generation(), index, false});
       meta.items.push_back(id);
-      rc->item_lease_[static_cast<std::size_t>(index)] = static_cast<std::uint64_t>(l.id);
-      if (!o.ask()[static_cast<std::size_t>(index)].fitness)
-        items.push_back({id, static_cast<std::uint64_t>(run), rc->model_hash_, o.ask()[static_cast<std::size_t>(index)].genes, 0});
+      item_lease_[i] = static_cast<std::uint64_t>(l.id);
+      if (!o.ask()[i].fitness) items.push_back({id, static_cast<std::uint64_t>(run_), model_hash_, o.ask()[i].genes, 0});
     }
     std::sort(meta.items.begin(), meta.items.end());
-    rc->table_.restore_expired_lease(static_cast<std::uint64_t>(l.id), static_cast<sched::ClientId>(l.client),
-                                     std::move(items));
-    rc->leases_.emplace(static_cast<std::uint64_t>(l.id), std::move(meta));
+    table_.restore_expired_lease(static_cast<std::uint64_t>(l.id), static_cast<sched::ClientId>(l.client),
+                                 std::move(items));
+    leases_.emplace(static_cast<std::uint64_t>(l.id), std::move(meta));
   }
-  rc->enqueue_pending();
-  // A candidate best found before the restart and not verified yet.
-  if (rc->running_best_ && (!rc->best_before_generation_ || rc->running_best_->first > *rc->best_before_generation_)) {
-    const int index = rc->running_best_->second;
-    const auto k = std::find_if(point->results.begin(), point->results.end(),
-                                [&](const auto& r) { return r.first == index; }) - point->results.begin();
-    Verification v;
-    v.generation = o.generation();
-    v.index = index;
-    v.genes = o.ask()[static_cast<std::size_t>(index)].genes;
-    v.claimed = rc->running_best_->first;
-    v.evaluator = rc->evaluator_[static_cast<std::size_t>(index)];
-    v.settled = v.verified = point->verified[static_cast<std::size_t>(k)];
-    rc->verifications_.push_back(std::move(v));
-  }
-  if (info->state == store::RunState::pending)
-    store.set_run_state(run, store::RunState::running, rc->watch("its state 'running'"));
-  return rc;
+}
+
+void RunCoordinator::recover_candidate_best(const store::ResumePoint& point) {
+  if (!running_best_ || (best_before_generation_ && running_best_->first <= *best_before_generation_)) return;
+  const int index = running_best_->second;
+  const auto k = std::find_if(point.results.begin(), point.results.end(),
+                              [&](const auto& r) { return r.first == index; }) - point.results.begin();
+  Verification v;
+  v.generation = optimizer_->generation();
+  v.index = index;
+  v.genes = optimizer_->ask()[static_cast<std::size_t>(index)].genes;
+  v.claimed = running_best_->first;
+  v.evaluator = evaluator_[static_cast<std::size_t>(index)];
+  v.settled = v.verified = point.verified[static_cast<std::size_t>(k)];
+  verifications_.push_back(std::move(v));
 }
 
 store::Status RunCoordinator::adopt_generation(const std::vector<std::uint8_t>& state,

@@ -185,6 +185,13 @@ class RunCoordinator {
   };
 
   RunCoordinator(store::Store& store, RunOptions options, RunHooks hooks);
+  // Recovery at load. Leases outstanding when the previous server died are
+  // re-created expired (their genomes queued first), so that their clients'
+  // late results are still accepted.
+  void recover_leases(const std::vector<store::LeaseRecord>& outstanding, Clock::time_point now);
+  // A candidate best found before the restart and not verified yet waits
+  // for its verification again.
+  void recover_candidate_best(const store::ResumePoint& point);
   void start_generation();
   void reset_generation_tables();
   // Drops the lease bookkeeping of `generation` (its `population` items,
