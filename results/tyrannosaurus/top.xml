@@ -64,7 +64,7 @@
     <item what="world dt_s" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model tyrannosaurus 656decb35a899dd005227241a23b60a67d17da582079fd2929265b9473872c5b, whose step is 1e-04 s" />
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model tyrannosaurus 656decb35a899dd005227241a23b60a67d17da582079fd2929265b9473872c5b: a fall costs this fraction of a whole time limit at the start speed" />
     <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model tyrannosaurus e0fc01beeb35c683ac23d04f48a9b63740e452d4ab1477c68b662347f18dc88f: fitness is the worst distance over these fractions of the time step" />
-    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model tyrannosaurus 70c65e9d71d1bad74d03bff06f1fb93d0a6a64e173fb6884b1034b01c8072e08: the state at the end of whole cycle 6 (t = 4.286 s, cycle time 0.857198 s) of genome the best gait of campaign round 1 on model 70c65e9d71d1" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model tyrannosaurus 11e080fa165d04fe299acd294fa984917dc6da416b8778dacd5568ff0da624dc: the state at the end of whole cycle 7 (t = 4.925 s, cycle time 0.820883 s) of genome the best gait of campaign round 18 on model 11e080fa165d" />
   </provenance>
   <!-- Tyrannosaurus rex: body mass 6000 kg, leg length 3.089 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
@@ -73,26 +73,26 @@
   <genome cycle_time_min_s="0.7051406526645883" cycle_time_max_s="1.4102813053291765" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
   <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
-  <start_state phase="0.9994949367118151" note="the state at the end of whole cycle 6 (t = 4.286 s, cycle time 0.857198 s) of genome the best gait of campaign round 1 on model 70c65e9d71d1">
-    <body segment="trunk" x_m="0" y_m="2.352086734417511" angle_rad="-0.08833996112711387" vx_m_s="7.515152354887368" vy_m_s="1.0017591661506084" omega_rad_s="-0.23745806767530833" />
-    <body segment="thigh_left" x_m="-0.14352396963549907" y_m="1.9663706174815" angle_rad="-0.8973782440322212" vx_m_s="5.405491076138407" vy_m_s="-0.5827903065321035" omega_rad_s="-4.954344351693632" />
-    <body segment="shank_left" x_m="-0.09838499700019909" y_m="1.0106855223315783" angle_rad="-2.3906098836685823" vx_m_s="1.1686676887435086" vy_m_s="-1.3451351057049858" omega_rad_s="-3.6657965681251548" />
-    <body segment="foot_left" x_m="-0.6247374770057554" y_m="0.259435889725729" angle_rad="-1.8549118321300473" vx_m_s="-0.12315633093424433" vy_m_s="0.15485800744742367" omega_rad_s="0.4319307102681826" />
-    <body segment="thigh_right" x_m="-0.06289531087755051" y_m="2.0456341587377858" angle_rad="-0.6908539822814134" vx_m_s="8.594517573459798" vy_m_s="2.4064474592636804" omega_rad_s="3.0541481563026793" />
-    <body segment="shank_right" x_m="0.0936375809370702" y_m="1.1916160744841793" angle_rad="-2.3806646230859987" vx_m_s="11.566636509374968" vy_m_s="2.496025356552278" omega_rad_s="3.994791843479252" />
-    <body segment="foot_right" x_m="-0.1871062990109955" y_m="0.44743497492771617" angle_rad="-1.1930590370808414" vx_m_s="16.384618447783325" vy_m_s="2.0871712207653497" omega_rad_s="9.319520484290923" />
-    <muscle name="hip_extensor_left" ce_length_m="0.20058636173110503" path_velocity_m_s="-1.252859470202372" />
-    <muscle name="hip_flexor_left" ce_length_m="0.28428375214858137" path_velocity_m_s="1.2559506377848306" />
-    <muscle name="knee_extensor_left" ce_length_m="0.13656097836318007" path_velocity_m_s="-0.2049488510986741" />
-    <muscle name="knee_flexor_left" ce_length_m="0.17251573072521362" path_velocity_m_s="0.20373268228690566" />
-    <muscle name="ankle_extensor_left" ce_length_m="0.09262171794328543" path_velocity_m_s="0.43337807716681276" />
-    <muscle name="ankle_flexor_left" ce_length_m="0.13923053641109062" path_velocity_m_s="-0.43504000614924543" />
-    <muscle name="hip_extensor_right" ce_length_m="0.25404324669200656" path_velocity_m_s="0.8865577547915171" />
-    <muscle name="hip_flexor_right" ce_length_m="0.2330898942886509" path_velocity_m_s="-0.8865306090884428" />
-    <muscle name="knee_extensor_right" ce_length_m="0.17203798641868825" path_velocity_m_s="-0.1494847657734777" />
-    <muscle name="knee_flexor_right" ce_length_m="0.12480909164050663" path_velocity_m_s="0.14961967468768433" />
-    <muscle name="ankle_extensor_right" ce_length_m="0.17872136406084968" path_velocity_m_s="0.5644535783757565" />
-    <muscle name="ankle_flexor_right" ce_length_m="0.10948786058614449" path_velocity_m_s="-0.5642555184786069" />
+  <start_state phase="0.9994531204241506" note="the state at the end of whole cycle 7 (t = 4.925 s, cycle time 0.820883 s) of genome the best gait of campaign round 18 on model 11e080fa165d">
+    <body segment="trunk" x_m="0" y_m="2.4158985723862116" angle_rad="-0.42319047931949544" vx_m_s="15.979102317928762" vy_m_s="-0.2276030465531964" omega_rad_s="-0.07433855398575985" />
+    <body segment="thigh_left" x_m="-0.40296964596144846" y_m="2.0692374608347452" angle_rad="-1.4950482546140285" vx_m_s="14.852320352961648" vy_m_s="-0.28265629954813876" omega_rad_s="-2.087909258692199" />
+    <body segment="shank_left" x_m="-0.8985998250094553" y_m="1.226698300958559" angle_rad="-2.9392266018949678" vx_m_s="12.465070383790845" vy_m_s="3.714553449645905" omega_rad_s="-7.475337320724478" />
+    <body segment="foot_left" x_m="-1.822727585906776" y_m="1.0096229323691976" angle_rad="-2.8670162905347922" vx_m_s="10.074909433834511" vy_m_s="13.205610176115657" omega_rad_s="-14.69853717255394" />
+    <body segment="thigh_right" x_m="0.03393343374897029" y_m="2.347960666895049" angle_rad="-0.5108433087136295" vx_m_s="15.92052714688373" vy_m_s="-0.3256671802046013" omega_rad_s="-0.2740253663398621" />
+    <body segment="shank_right" x_m="0.7466124503198444" y_m="1.4325988146603552" angle_rad="-1.4379725413551108" vx_m_s="22.821235885771774" vy_m_s="0.39180675553619787" omega_rad_s="12.539813608357848" />
+    <body segment="foot_right" x_m="1.1697950252163878" y_m="0.7243811877126051" angle_rad="-0.37330935621265265" vx_m_s="31.35704505244675" vy_m_s="4.721744407488906" omega_rad_s="9.860603874492298" />
+    <muscle name="hip_extensor_left" ce_length_m="0.1273202397979722" path_velocity_m_s="-0.4781171016129959" />
+    <muscle name="hip_flexor_left" ce_length_m="0.34686841147620984" path_velocity_m_s="0.5023886187649484" />
+    <muscle name="knee_extensor_left" ce_length_m="0.14307785258968575" path_velocity_m_s="0.8570944153770133" />
+    <muscle name="knee_flexor_left" ce_length_m="0.18100944340301645" path_velocity_m_s="-0.8515254464226407" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.0675638945783592" path_velocity_m_s="-0.7828061227728167" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.2112322097164694" path_velocity_m_s="0.7510623522781756" />
+    <muscle name="hip_extensor_right" ce_length_m="0.3753801551811447" path_velocity_m_s="-0.047467866808426074" />
+    <muscle name="hip_flexor_right" ce_length_m="0.09647498198965848" path_velocity_m_s="0.04213596592894664" />
+    <muscle name="knee_extensor_right" ce_length_m="0.06429119069737427" path_velocity_m_s="-2.0342842584433196" />
+    <muscle name="knee_flexor_right" ce_length_m="0.2500563186076493" path_velocity_m_s="2.0318518452221435" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.15534536344373687" path_velocity_m_s="-0.28787542204455896" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.10271788020938058" path_velocity_m_s="0.2788140855425336" />
   </start_state>
   <!-- trunk: two cones base to base, rear cone 4.812862785 m, base radius 0.6861545743668217 m; limbs: frusta; density 885 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="4200" inertia_kg_m2="10025.34134159237" length_m="9.62572557" com_x_m="4.812862785" com_y_m="0" />
