@@ -63,8 +63,8 @@
     <item what="input swing_passive_torque_fraction = 0.5" status="PLACEHOLDER" note="builder rule: the swing hip and knee start flexed until the stretched extensor's passive torque is half what its flexor holds at full activation, leaving the flexor the other half to drive the swing (issue 7: the start state may not put more passive torque on a joint than its antagonist can hold)" />
     <item what="world dt_s" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model dilophosaurus 2515dfddb699e580adab3d4ce36bb17415db21e4bd9d172926909f0e00976b25, whose step is 1e-04 s" />
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model dilophosaurus 2515dfddb699e580adab3d4ce36bb17415db21e4bd9d172926909f0e00976b25: a fall costs this fraction of a whole time limit at the start speed" />
-    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model dilophosaurus 4277eca30fda8e3ca7bb8e34130f9e9c06555b8714f596d24b456fda667b9263: the state at the end of whole cycle 4 (t = 2.481 s, cycle time 0.620356 s) of genome the best gait of campaign round 0 on model 4277eca30fda" />
     <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model dilophosaurus 187db701590d9e828b1e26a9e2a629a2653ac620a180625a7ad770bfcf03488d: fitness is the worst distance over these fractions of the time step" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model dilophosaurus f6ec46d20edef464c382a2ce63b67a507ed1f7960088adce9a0f4a26b39bc188: the state at the end of whole cycle 5 (t = 2.482 s, cycle time 0.620356 s) of genome the best gait of campaign round 1 on model f6ec46d20ede" />
   </provenance>
   <!-- Dilophosaurus wetherilli: body mass 430 kg, leg length 1.35 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
@@ -73,26 +73,26 @@
   <genome cycle_time_min_s="0.46615858131930366" cycle_time_max_s="0.9323171626386073" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
   <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
-  <start_state phase="0.9993144311911575" note="the state at the end of whole cycle 4 (t = 2.481 s, cycle time 0.620356 s) of genome the best gait of campaign round 0 on model 4277eca30fda">
-    <body segment="trunk" x_m="0" y_m="0.9968089012303261" angle_rad="-0.2073155901963128" vx_m_s="5.788172983798115" vy_m_s="-0.63598291845583" omega_rad_s="-0.9021512298842119" />
-    <body segment="thigh_left" x_m="-0.12719657379641625" y_m="0.8190073415914885" angle_rad="-1.2193005902441076" vx_m_s="5.611347256595892" vy_m_s="-0.5271994490120988" omega_rad_s="-0.9758460445390547" />
-    <body segment="shank_left" x_m="-0.22645436369308847" y_m="0.3943957106892032" angle_rad="-2.5860265570074557" vx_m_s="5.240731459190201" vy_m_s="-0.5007334165841836" omega_rad_s="-0.6367841330560415" />
-    <body segment="foot_left" x_m="-0.5243244272049843" y_m="0.11597215778591244" angle_rad="-2.0961986793133636" vx_m_s="4.790401114607752" vy_m_s="-0.1531344834321402" omega_rad_s="-2.5047644778739864" />
-    <body segment="thigh_right" x_m="-0.003816256300813947" y_m="0.9229761300445884" angle_rad="-0.5218397502546136" vx_m_s="5.650556650075708" vy_m_s="-0.7562512506663543" omega_rad_s="-1.5062398028501844" />
-    <body segment="shank_right" x_m="0.1737966801133517" y_m="0.5409155484862224" angle_rad="-1.9717256959232456" vx_m_s="5.7972379111958965" vy_m_s="-1.3300237966472461" omega_rad_s="1.7014481487020863" />
-    <body segment="foot_right" x_m="0.19800599125566798" y_m="0.19310459661052679" angle_rad="-0.7630006579610298" vx_m_s="8.243223783281776" vy_m_s="0.6145089915842251" omega_rad_s="17.429319718650266" />
-    <muscle name="hip_extensor_left" ce_length_m="0.06224170464893647" path_velocity_m_s="-0.007994936880639791" />
-    <muscle name="hip_flexor_left" ce_length_m="0.14221787680269424" path_velocity_m_s="0.008252931937735575" />
-    <muscle name="knee_extensor_left" ce_length_m="0.05363866840986611" path_velocity_m_s="-0.023720534091109524" />
-    <muscle name="knee_flexor_left" ce_length_m="0.08001642125078845" path_velocity_m_s="0.023407587342455516" />
-    <muscle name="ankle_extensor_left" ce_length_m="0.04752009599987142" path_velocity_m_s="-0.08677146742819275" />
-    <muscle name="ankle_flexor_left" ce_length_m="0.07845213142487784" path_velocity_m_s="0.08633442726069251" />
-    <muscle name="hip_extensor_right" ce_length_m="0.14158271722339577" path_velocity_m_s="-0.06800905384296563" />
-    <muscle name="hip_flexor_right" ce_length_m="0.06613229629418499" path_velocity_m_s="0.06660556113224914" />
-    <muscle name="knee_extensor_right" ce_length_m="0.06219550328570716" path_velocity_m_s="-0.2227881156734446" />
-    <muscle name="knee_flexor_right" ce_length_m="0.07451937016683219" path_velocity_m_s="0.22232099092259205" />
-    <muscle name="ankle_extensor_right" ce_length_m="0.07862256220853463" path_velocity_m_s="0.7265582566927664" />
-    <muscle name="ankle_flexor_right" ce_length_m="0.052244009043616944" path_velocity_m_s="-0.7300600388877587" />
+  <start_state phase="0.00024083917844208713" note="the state at the end of whole cycle 5 (t = 2.482 s, cycle time 0.620356 s) of genome the best gait of campaign round 1 on model f6ec46d20ede">
+    <body segment="trunk" x_m="0" y_m="1.0091249624525396" angle_rad="-0.2376047479613329" vx_m_s="6.7886844268215345" vy_m_s="-0.07880062642658632" omega_rad_s="-0.45990593313822875" />
+    <body segment="thigh_left" x_m="-0.14871177198204855" y_m="0.8305066003737123" angle_rad="-1.3210688770121939" vx_m_s="6.656538144281847" vy_m_s="-0.02322545454122668" omega_rad_s="-0.6784768644952083" />
+    <body segment="shank_left" x_m="-0.2958699184056144" y_m="0.42974818881460497" angle_rad="-2.739824231672162" vx_m_s="6.398761063072143" vy_m_s="0.04368701380766685" omega_rad_s="-0.5322736738162067" />
+    <body segment="foot_left" x_m="-0.5284051716867637" y_m="0.16277157783592" angle_rad="-1.5802876419294147" vx_m_s="6.878574138855374" vy_m_s="0.16148067514948578" omega_rad_s="3.150047667185465" />
+    <body segment="thigh_right" x_m="-0.004590690957199328" y_m="0.937843912721792" angle_rad="-0.5402224340084906" vx_m_s="6.676904027852276" vy_m_s="-0.20853728086918236" omega_rad_s="-1.110940430493746" />
+    <body segment="shank_right" x_m="0.1883249576605106" y_m="0.5439003749411185" angle_rad="-1.8919613489247844" vx_m_s="7.448637818420687" vy_m_s="-0.8279442909222074" omega_rad_s="4.105850089885914" />
+    <body segment="foot_right" x_m="0.24511685472416467" y_m="0.20541979723124204" angle_rad="-0.6357937910842728" vx_m_s="10.350964128040193" vy_m_s="1.414159086506252" omega_rad_s="18.99828645969203" />
+    <muscle name="hip_extensor_left" ce_length_m="0.05251421056087646" path_velocity_m_s="-0.022442778603942726" />
+    <muscle name="hip_flexor_left" ce_length_m="0.15038159869504178" path_velocity_m_s="0.023711002276549653" />
+    <muscle name="knee_extensor_left" ce_length_m="0.057157737501110736" path_velocity_m_s="-0.010195209072277889" />
+    <muscle name="knee_flexor_left" ce_length_m="0.07670848400596142" path_velocity_m_s="0.009978332214805041" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.0704835407908687" path_velocity_m_s="0.17016573181116712" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.040648546824772244" path_velocity_m_s="-0.1713959933322684" />
+    <muscle name="hip_extensor_right" ce_length_m="0.14282627577979087" path_velocity_m_s="-0.07303555370796744" />
+    <muscle name="hip_flexor_right" ce_length_m="0.06502456919423412" path_velocity_m_s="0.07134865548771852" />
+    <muscle name="knee_extensor_right" ce_length_m="0.055565265571033425" path_velocity_m_s="-0.3618367055386873" />
+    <muscle name="knee_flexor_right" ce_length_m="0.08297031769372969" path_velocity_m_s="0.362536736138952" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.07997266845793284" path_velocity_m_s="0.6861961819899509" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.05079036243572432" path_velocity_m_s="-0.6972844772712428" />
   </start_state>
   <!-- trunk: two cones base to base, rear cone 2.10338775 m, base radius 0.2613931911972677 m; limbs: frusta; density 1000 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="301" inertia_kg_m2="136.25456178644072" length_m="4.2067755" com_x_m="2.10338775" com_y_m="0" />
