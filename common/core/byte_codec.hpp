@@ -20,13 +20,10 @@ namespace strider {
 // The n-byte little-endian value at p (n <= 8).
 std::uint64_t load_le(const std::uint8_t* p, std::size_t n);
 
+// Appends to the caller's buffer (a connection reuses one allocation).
 class ByteWriter {
  public:
-  ByteWriter() : out_(own_) {}
-  // Appends to the caller's buffer (a connection reuses one allocation).
   explicit ByteWriter(std::vector<std::uint8_t>& out) : out_(out) {}
-  ByteWriter(const ByteWriter&) = delete;
-  ByteWriter& operator=(const ByteWriter&) = delete;
 
   void u8(std::uint8_t v) { out_.push_back(v); }
   void boolean(bool v) { out_.push_back(v ? 1 : 0); }
@@ -40,13 +37,9 @@ class ByteWriter {
   void f64_array(std::span<const double> values);  // u32 count, then the values
   void u64_array(std::span<const std::uint64_t> values);
 
-  // The buffer written so far (the writer's own, or the caller's).
-  std::vector<std::uint8_t> take() { return std::move(out_); }
-
  private:
   void le(std::uint64_t v, std::size_t n);
 
-  std::vector<std::uint8_t> own_;
   std::vector<std::uint8_t>& out_;
 };
 

@@ -1,8 +1,6 @@
 #include "common/genome/genome_layout.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "common/core/exact_number.hpp"
 

@@ -1,6 +1,5 @@
 #include "common/model/model_variant.hpp"
 
-#include <charconv>
 #include <sstream>
 
 #include <pugixml.hpp>

@@ -342,7 +342,8 @@ Result<int> Cmaes::advance() {
 // fitness), u8 has_best [u32 gen, u32 index, f64 fitness, n x f64 genes],
 // u64 evaluations. Nothing may follow.
 std::vector<std::uint8_t> Cmaes::save_state() const {
-  ByteWriter w;
+  std::vector<std::uint8_t> out;
+  ByteWriter w(out);
   write_state_header(w, kind(), kCmaesVersion, params_.to_text(), seed_, bounds_);
   write_rng(w, rng_);
   w.u32(static_cast<std::uint32_t>(generation_));
@@ -360,7 +361,7 @@ std::vector<std::uint8_t> Cmaes::save_state() const {
   write_population(w, population_);
   write_best(w, best_);
   w.u64(static_cast<std::uint64_t>(evaluations_));
-  return w.take();
+  return out;
 }
 
 Result<Cmaes> Cmaes::restore(std::span<const std::uint8_t> bytes) {

@@ -161,7 +161,8 @@ Result<int> GeneticAlgorithm::advance() {
 // f64 fitness), u8 has_best [u32 gen, u32 index, f64 fitness, genes x f64],
 // u32 history, history x f64, u64 evaluations. Nothing may follow.
 std::vector<std::uint8_t> GeneticAlgorithm::save_state() const {
-  ByteWriter w;
+  std::vector<std::uint8_t> out;
+  ByteWriter w(out);
   write_state_header(w, kind(), kGaVersion, params_.to_text(), seed_, bounds_);
   write_rng(w, rng_);
   w.u32(static_cast<std::uint32_t>(generation_));
@@ -170,7 +171,7 @@ std::vector<std::uint8_t> GeneticAlgorithm::save_state() const {
   w.u32(static_cast<std::uint32_t>(best_history_.size()));
   for (double h : best_history_) w.f64(h);
   w.u64(static_cast<std::uint64_t>(evaluations_));
-  return w.take();
+  return out;
 }
 
 Result<GeneticAlgorithm> GeneticAlgorithm::restore(std::span<const std::uint8_t> bytes) {

@@ -1,6 +1,5 @@
 #include "server/opt/optimizer_state.hpp"
 
-#include <charconv>
 #include <cmath>
 
 namespace strider::opt {

@@ -8,9 +8,10 @@
 namespace strider::store {
 
 std::vector<std::uint8_t> encode_genome(std::span<const double> genes) {
-  ByteWriter w;
+  std::vector<std::uint8_t> out;
+  ByteWriter w(out);
   for (double g : genes) w.f64(g);
-  return w.take();
+  return out;
 }
 
 Result<std::vector<double>> decode_genome(std::span<const std::uint8_t> blob, std::string_view where) {

@@ -100,9 +100,10 @@ void bind_record(SqliteStatement& st, const EvaluationResult& r, std::int64_t no
 }
 
 std::vector<std::uint8_t> encode_indices(const std::vector<int>& indices) {
-  ByteWriter w;
+  std::vector<std::uint8_t> out;
+  ByteWriter w(out);
   for (int i : indices) w.u32(static_cast<std::uint32_t>(i));
-  return w.take();
+  return out;
 }
 
 std::vector<int> decode_indices(const std::vector<std::uint8_t>& blob) {

@@ -362,10 +362,11 @@ Result<std::optional<ServerHeartbeat>> StoreReader::server_heartbeat() {
 
 Result<std::vector<SpeciesBest>> StoreReader::best_verified_per_species() {
   ReadTransaction tx(db_);
+  static const std::string kBestColumns = individual_columns("b.");
   // Per run, one seek into the partial index of verified rows.
   auto st = db_.cached(std::string("SELECT coalesce(r.model_hash, 'objective:' || r.objective), "
                                    "coalesce(m.name, r.objective), ") +
-                       individual_columns("b.") +
+                       kBestColumns +
                        " FROM runs r LEFT JOIN models m ON m.hash = r.model_hash "
                        "JOIN individuals b ON b.id = (SELECT i.id FROM individuals i "
                        "  WHERE i.run = r.id AND i.status = 'verified' ORDER BY i.fitness DESC LIMIT 1) "
@@ -395,7 +396,8 @@ Result<std::vector<SpeciesBest>> StoreReader::best_verified_per_species() {
 
 Result<GenomeRecord> StoreReader::individual(std::int64_t run, int generation, int index) {
   ReadTransaction tx(db_);  // nested inside another query's: BEGIN fails harmlessly
-  auto st = db_.cached("SELECT " + individual_columns() +
+  static const std::string kColumns = individual_columns();
+  auto st = db_.cached("SELECT " + kColumns +
                        " FROM individuals WHERE run = ? AND generation = ? AND idx = ?");
   if (!st.ok()) return st.errors();
   auto row = st.value()->bind(1, run).bind(2, generation).bind(3, index).step();

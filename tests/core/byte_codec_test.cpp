@@ -13,7 +13,8 @@ namespace strider {
 namespace {
 
 TEST(ByteCodec, WritesLittleEndianFieldsAndReadsThemBackBitForBit) {
-  ByteWriter w;
+  std::vector<std::uint8_t> b;
+  ByteWriter w(b);
   w.u8(0xAB);
   w.u16(0x0102);
   w.u32(0x01020304u);
@@ -23,7 +24,6 @@ TEST(ByteCodec, WritesLittleEndianFieldsAndReadsThemBackBitForBit) {
   w.f64(-0.0);
   w.string("hip");
   w.raw("MAGIC");
-  const std::vector<std::uint8_t> b = w.take();
   ASSERT_EQ(b.size(), 1u + 2 + 4 + 8 + 8 + 8 + 4 + 3 + 5);
   EXPECT_EQ(b[1], 0x02);  // u16 low byte first
   EXPECT_EQ(b[3], 0x04);  // u32 low byte first
@@ -72,9 +72,8 @@ TEST(ByteCodec, TheCursorRefusesToReadPastTheEndAndConsumesNothingThen) {
   EXPECT_EQ(r.take(2), nullptr);
   EXPECT_EQ(r.remaining(), 1u);
   // A length prefix over the limit, or longer than what is left, fails.
-  ByteWriter w;
-  w.string("abcdef");
-  const auto t = w.take();
+  std::vector<std::uint8_t> t;
+  ByteWriter(t).string("abcdef");
   std::string out;
   EXPECT_FALSE(ByteCursor(t).str(out, 5));
   EXPECT_FALSE(ByteCursor(std::span(t).first(7)).str(out, 16));

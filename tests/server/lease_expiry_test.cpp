@@ -19,6 +19,9 @@ namespace {
 using namespace testing;
 using std::chrono::seconds;
 
+constexpr std::size_t kPopulation = 4;
+const auto kPastTheDeadline = seconds(6);  // RunDriver's leases last 5 s
+
 // A run of one generation of 4 genomes, two connected clients, spot checks
 // off, on a clock the test moves.
 struct Fixture {
@@ -54,12 +57,26 @@ struct Fixture {
   std::optional<Reissued> reissued() {
     const auto first = d.rc->issue(a, 8, t);
     if (!first) return std::nullopt;
-    t += seconds(6);  // past the deadline: RunDriver's leases last 5 s
+    t += kPastTheDeadline;
     d.rc->expire(t);
     const auto again = d.rc->issue(b, 8, t);
     if (!again) return std::nullopt;
     EXPECT_EQ(ids(*again), ids(*first));
     return Reissued{*first, *again};
+  }
+  // a's lease, then after 2 s (older than min_straggler_age, 1 s) b's
+  // duplicate of it.
+  struct Duplicated {
+    protocol::WorkLease lease, side;
+  };
+  std::optional<Duplicated> duplicated() {
+    const auto lease = d.rc->issue(a, 8, t);
+    if (!lease) return std::nullopt;
+    t += seconds(2);
+    const auto side = d.rc->issue_duplicates(b, 8, t);
+    if (!side) return std::nullopt;
+    EXPECT_EQ(ids(*side), ids(*lease));
+    return Duplicated{*lease, *side};
   }
   static std::vector<std::uint64_t> ids(const protocol::WorkLease& l) {
     std::vector<std::uint64_t> v;
@@ -71,9 +88,6 @@ struct Fixture {
   RunDriver d;
   std::int64_t a = 0, b = 0;
 };
-
-constexpr std::size_t kPopulation = 4;
-const auto kPastTheDeadline = seconds(6);  // RunDriver's leases last 5 s
 
 TEST(LeaseExpiry, AnExpiredLeasesLateResultsAreRecordedWhenNoOtherCame) {
   Fixture f;
@@ -156,15 +170,11 @@ TEST(LeaseExpiry, AHeartbeatBeforeTheDeadlineKeepsTheLeaseOneAfterItDoesNot) {
 
 TEST(LeaseExpiry, AStragglersDuplicateAnsweringFirstIsRecordedAndTheHolderDropped) {
   Fixture f;
-  const auto lease = f.d.rc->issue(f.a, 8, f.t);
-  ASSERT_TRUE(lease);
-  EXPECT_FALSE(f.d.rc->issue(f.b, 8, f.t));  // the queue is empty
-  f.t += seconds(2);                          // older than min_straggler_age (1 s)
-  const auto side = f.d.rc->issue_duplicates(f.b, 8, f.t);
-  ASSERT_TRUE(side);
-  EXPECT_EQ(Fixture::ids(*side), Fixture::ids(*lease));
-  f.commit(f.answer(f.b, *side));
-  const auto holder = f.answer(f.a, *lease);
+  const auto r = f.duplicated();
+  ASSERT_TRUE(r);
+  EXPECT_FALSE(f.d.rc->issue(f.b, 8, f.t));  // nothing queued: only the duplicate went out
+  f.commit(f.answer(f.b, r->side));
+  const auto holder = f.answer(f.a, r->lease);
   EXPECT_TRUE(holder.record.empty());
   EXPECT_EQ(holder.ack_ids.size(), kPopulation);
   f.commit(holder);
@@ -174,13 +184,10 @@ TEST(LeaseExpiry, AStragglersDuplicateAnsweringFirstIsRecordedAndTheHolderDroppe
 
 TEST(LeaseExpiry, TheHolderAnsweringBeforeItsStragglersDuplicateIsRecorded) {
   Fixture f;
-  const auto lease = f.d.rc->issue(f.a, 8, f.t);
-  ASSERT_TRUE(lease);
-  f.t += seconds(2);
-  const auto side = f.d.rc->issue_duplicates(f.b, 8, f.t);
-  ASSERT_TRUE(side);
-  f.commit(f.answer(f.a, *lease));
-  const auto duplicate = f.answer(f.b, *side);
+  const auto r = f.duplicated();
+  ASSERT_TRUE(r);
+  f.commit(f.answer(f.a, r->lease));
+  const auto duplicate = f.answer(f.b, r->side);
   EXPECT_TRUE(duplicate.record.empty());
   EXPECT_EQ(duplicate.ack_ids.size(), kPopulation);
   f.commit(duplicate);
