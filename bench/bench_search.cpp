@@ -8,10 +8,13 @@
 // at half the search step, and its cycle time checked against the bounds.
 // Prints "name: value" lines: one block per seed, then the summary.
 //
-// usage: strider-bench-search [--optimiser ga|cmaes] [--species homo] [--seeds 1-5]
+// usage: strider-bench-search [--optimiser ga|cmaes|de] [--species homo] [--seeds 1-5]
 //          [--budget 50000] [--population 0] [--robust 0] [--step-robust 0|1] [--dt 0.001]
 //          [--widen 0] [--fall-penalty 0] [--stall 0] [--tries 1] [--centre 0] [--threads N]
-//          [--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--out DIR]
+//          [--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR]
+//
+// --params TEXT: more of the optimiser's parameters in its text form, lines
+// separated by ';', e.g. --params 'strategy = pbest1;pbest_fraction = 0.2'.
 //
 // --model FILE: search on this model file instead of DIR/SPECIES.xml, e.g. a
 // campaign round's model (results/homo/rounds/round-02.xml) to measure a
@@ -78,14 +81,15 @@ struct Options {
   std::string model_file;   // non-empty: this model instead of models/species.xml
   std::string from_genome;  // non-empty: the first genome
   double sigma0 = 0;        // CMA-ES sigma0_fraction; 0: its default
+  std::string extra_params;  // --params: more `key = value` params lines, ';'-separated
   std::string out_dir;  // non-empty: each seed's best genome and its model written here
 };
 
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr,
-               "strider-bench-search: %s\nusage: strider-bench-search [--optimiser ga|cmaes] [--species NAME] "
+               "strider-bench-search: %s\nusage: strider-bench-search [--optimiser ga|cmaes|de] [--species NAME] "
                "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--widen-upright 0|1] [--fall-penalty F] [--stall G] [--tries K] [--centre 0|1] [--dt S] [--threads N] "
-               "[--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--out DIR]\n",
+               "[--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR]\n",
                why.c_str());
   std::exit(2);
 }
@@ -127,6 +131,7 @@ Options parse(int argc, char** argv) {
     else if (f == "--from") o.from_genome = v;
     else if (f == "--sigma0") o.sigma0 = number(f, v);
     else if (f == "--out") o.out_dir = v;
+    else if (f == "--params") o.extra_params = v;
     else usage("unknown flag " + f);
   }
   if (o.budget < 1) usage("--budget must be at least 1");
@@ -225,6 +230,7 @@ int main(int argc, char** argv) {
   if (!o.model_file.empty()) std::printf("model: %s\n", o.model_file.c_str());
   if (!o.from_genome.empty()) std::printf("from: %s\n", o.from_genome.c_str());
   if (o.sigma0 > 0) std::printf("sigma0: %g\n", o.sigma0);
+  if (!o.extra_params.empty()) std::printf("params: %s\n", o.extra_params.c_str());
   std::fflush(stdout);
   const auto t_all = std::chrono::steady_clock::now();
   long long total_evals = 0;
@@ -233,8 +239,10 @@ int main(int argc, char** argv) {
     std::string params;
     if (o.population > 0) params += "population_size = " + std::to_string(o.population) + "\n";
     params += "max_generations = 100000000\n";
-    if (o.optimiser == "ga") params += "stall_generations = " + std::to_string(o.stall) + "\n";
+    if (o.optimiser != "cmaes") params += "stall_generations = " + std::to_string(o.stall) + "\n";
     if (o.sigma0 > 0) params += "sigma0_fraction = " + std::to_string(o.sigma0) + "\n";
+    for (char c : o.extra_params) params += c == ';' ? '\n' : c;
+    params += "\n";
     CompiledModel seed_model = model.value();  // widened bounds apply to this seed only
     auto created = opt::create_optimizer(o.optimiser, params, bounds, static_cast<std::uint64_t>(seed), initial);
     if (!created.ok()) {
