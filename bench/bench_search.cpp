@@ -8,13 +8,13 @@
 // at half the search step, and its cycle time checked against the bounds.
 // Prints "name: value" lines: one block per seed, then the summary.
 //
-// usage: strider-bench-search [--optimiser ga|cmaes|de] [--species homo] [--seeds 1-5]
+// usage: strider-bench-search [--optimiser ga|cmaes] [--species homo] [--seeds 1-5]
 //          [--budget 50000] [--population 0] [--robust 0] [--step-robust 0|1] [--dt 0.001]
 //          [--widen 0] [--fall-penalty 0] [--stall 0] [--tries 1] [--centre 0] [--threads N]
 //          [--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR]
 //
 // --params TEXT: more of the optimiser's parameters in its text form, lines
-// separated by ';', e.g. --params 'strategy = pbest1;pbest_fraction = 0.2'.
+// separated by ';', e.g. --params 'crossover = blend;mutation_probability = 0.1'.
 //
 // --model FILE: search on this model file instead of DIR/SPECIES.xml, e.g. a
 // campaign round's model (results/homo/rounds/round-02.xml) to measure a
@@ -87,7 +87,7 @@ struct Options {
 
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr,
-               "strider-bench-search: %s\nusage: strider-bench-search [--optimiser ga|cmaes|de] [--species NAME] "
+               "strider-bench-search: %s\nusage: strider-bench-search [--optimiser ga|cmaes] [--species NAME] "
                "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--widen-upright 0|1] [--fall-penalty F] [--stall G] [--tries K] [--centre 0|1] [--dt S] [--threads N] "
                "[--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR]\n",
                why.c_str());
@@ -239,7 +239,7 @@ int main(int argc, char** argv) {
     std::string params;
     if (o.population > 0) params += "population_size = " + std::to_string(o.population) + "\n";
     params += "max_generations = 100000000\n";
-    if (o.optimiser != "cmaes") params += "stall_generations = " + std::to_string(o.stall) + "\n";
+    if (o.optimiser == "ga") params += "stall_generations = " + std::to_string(o.stall) + "\n";
     if (o.sigma0 > 0) params += "sigma0_fraction = " + std::to_string(o.sigma0) + "\n";
     for (char c : o.extra_params) params += c == ';' ? '\n' : c;
     params += "\n";

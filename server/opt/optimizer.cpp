@@ -3,7 +3,6 @@
 #include <string>
 
 #include "server/opt/cmaes.hpp"
-#include "server/opt/differential_evolution.hpp"
 #include "server/opt/genetic_algorithm.hpp"
 
 namespace strider::opt {
@@ -24,11 +23,6 @@ Result<std::unique_ptr<Optimizer>> Optimizer::restore(std::span<const std::uint8
     Result<Cmaes> es = Cmaes::restore(bytes);
     if (!es) return es.errors();
     return std::unique_ptr<Optimizer>(std::make_unique<Cmaes>(std::move(es).value()));
-  }
-  if (tag == "de") {
-    Result<DifferentialEvolution> de = DifferentialEvolution::restore(bytes);
-    if (!de) return de.errors();
-    return std::unique_ptr<Optimizer>(std::make_unique<DifferentialEvolution>(std::move(de).value()));
   }
   return Result<std::unique_ptr<Optimizer>>::failure(
       Diagnostic{"optimiser state", 0, "", "", "unknown optimiser type '" + tag + "'"});

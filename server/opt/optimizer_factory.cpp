@@ -4,13 +4,12 @@
 #include <string>
 
 #include "server/opt/cmaes.hpp"
-#include "server/opt/differential_evolution.hpp"
 #include "server/opt/genetic_algorithm.hpp"
 
 namespace strider::opt {
 namespace {
 
-constexpr std::array<std::string_view, 3> kKinds = {"ga", "cmaes", "de"};
+constexpr std::array<std::string_view, 2> kKinds = {"ga", "cmaes"};
 
 template <class Params, class Opt>
 Result<std::unique_ptr<Optimizer>> build(std::string_view params_text, const char* source,
@@ -32,10 +31,8 @@ Result<std::unique_ptr<Optimizer>> create_optimizer(std::string_view kind, std::
                                                     const std::vector<std::vector<double>>& initial) {
   if (kind == "ga") return build<GaParams, GeneticAlgorithm>(params_text, "ga params", std::move(bounds), seed, initial);
   if (kind == "cmaes") return build<CmaesParams, Cmaes>(params_text, "cmaes params", std::move(bounds), seed, initial);
-  if (kind == "de")
-    return build<DeParams, DifferentialEvolution>(params_text, "de params", std::move(bounds), seed, initial);
   return Result<std::unique_ptr<Optimizer>>::failure(
-      Diagnostic{"optimiser", 0, "", "", "unknown optimiser '" + std::string(kind) + "' (known: ga, cmaes, de)"});
+      Diagnostic{"optimiser", 0, "", "", "unknown optimiser '" + std::string(kind) + "' (known: ga, cmaes)"});
 }
 
 }  // namespace strider::opt

@@ -14,11 +14,11 @@
 
 namespace strider::opt {
 
-// The kinds create_optimizer knows: "ga" (GeneticAlgorithm, GaParams),
-// "cmaes" (Cmaes, CmaesParams) and "de" (DifferentialEvolution, DeParams).
+// The kinds create_optimizer knows: "ga" (GeneticAlgorithm, GaParams) and
+// "cmaes" (Cmaes, CmaesParams).
 std::span<const std::string_view> optimizer_kinds();
 
-// kind "ga", "cmaes" or "de"; params_text the params' to_text() (empty or missing
+// kind "ga" or "cmaes"; params_text the params' to_text() (empty or missing
 // keys = defaults). An unknown kind, bad text, bad bounds or bad initial
 // genomes give diagnostics.
 Result<std::unique_ptr<Optimizer>> create_optimizer(std::string_view kind, std::string_view params_text,
