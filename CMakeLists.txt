@@ -51,6 +51,7 @@ find_package(OpenSSL REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
 find_package(Threads REQUIRED)
 
 # Includes are spelled from the repository root ("common/core/rng.hpp");

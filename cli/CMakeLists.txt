@@ -3,7 +3,7 @@
 file(GLOB STRIDER_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(strider main.cpp command_registry.cpp ${STRIDER_CLI_COMMANDS})
 target_link_libraries(strider PRIVATE strider_core strider_model strider_genome strider_sim strider_builder strider_store
-                      strider_opt strider_campaign nlohmann_json::nlohmann_json)
+                      strider_opt strider_campaign strider_flags nlohmann_json::nlohmann_json)
 install(TARGETS strider RUNTIME DESTINATION bin)
 # `strider local` and the tests find the bundled models here when run from
 # the build tree; an installed strider looks in ../share/strider/models.

@@ -1,22 +1,23 @@
 #pragma once
 // Header-only: cli/CMakeLists.txt compiles only cmd_*.cpp files.
-// Minimal flag parsing for subcommands: "--name value" or "--name=value" for
-// flags that take a value, "--name" for switches. Unknown flags, missing
-// values and repeated flags are errors (returned, not thrown).
+// The subcommands' flags, parsed by the executables' one parser
+// (common/flags, CLI11): "--name value" or "--name=value" for flags that
+// take a value, "--name" for switches. Unknown flags, missing values and
+// repeated flags are errors (returned, not thrown), worded here.
+#include <cerrno>
+#include <cstdlib>
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
-#include <cerrno>
-#include <cstdlib>
+
+#include "common/flags/flag_parser.hpp"
 
 namespace strider::cli {
 
-struct FlagSpec {
-  std::set<std::string> with_value;  // e.g. {"--model", "--genome"}
-  std::set<std::string> switches;    // e.g. {"--json", "--help"}
-};
+using flags::FlagSpec;
 
 struct ParsedArgs {
   std::map<std::string, std::string> values;
@@ -27,11 +28,30 @@ struct ParsedArgs {
   std::optional<std::string> value(const std::string& flag) const;
 };
 
-// args[0] is the subcommand name and is skipped.
-ParsedArgs parse_args(const std::vector<std::string>& args, const FlagSpec& spec);
+// The strider wording of a command-line problem: "flag --model needs a value".
+inline std::string describe(const flags::FlagProblem& p) {
+  switch (p.kind) {
+    case flags::FlagProblem::Kind::needs_value: return "flag " + p.flag + " needs a value";
+    case flags::FlagProblem::Kind::given_twice: return "flag " + p.flag + " given twice";
+    case flags::FlagProblem::Kind::unknown_flag: return "unknown flag '" + p.flag + "'";
+    case flags::FlagProblem::Kind::unexpected_argument: return "unexpected argument '" + p.flag + "'";
+  }
+  return {};
+}
 
-// Parses a non-negative decimal integer that fits in 64 bits ("bad seed" otherwise).
-std::optional<unsigned long long> parse_u64(const std::string& text);
+// args[0] is the subcommand name and is skipped.
+inline ParsedArgs parse_args(const std::vector<std::string>& args, const FlagSpec& spec) {
+  const flags::ParsedFlags parsed =
+      flags::parse_flags(std::span(args).subspan(args.empty() ? 0 : 1), spec);
+  ParsedArgs out;
+  if (const auto problem = parsed.first_problem()) {
+    out.error = describe(*problem);
+    return out;
+  }
+  out.values = parsed.values;
+  out.switches = parsed.switches;
+  return out;
+}
 
 inline std::optional<std::string> ParsedArgs::value(const std::string& flag) const {
   auto it = values.find(flag);
@@ -39,41 +59,7 @@ inline std::optional<std::string> ParsedArgs::value(const std::string& flag) con
   return it->second;
 }
 
-inline ParsedArgs parse_args(const std::vector<std::string>& args, const FlagSpec& spec) {
-  ParsedArgs out;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    std::string flag = args[i];
-    std::optional<std::string> inline_value;
-    if (const auto eq = flag.find('='); flag.rfind("--", 0) == 0 && eq != std::string::npos) {
-      inline_value = flag.substr(eq + 1);
-      flag = flag.substr(0, eq);
-    }
-    if (spec.with_value.count(flag)) {
-      if (out.values.count(flag)) {
-        out.error = "flag " + flag + " given twice";
-        return out;
-      }
-      if (inline_value) {
-        out.values[flag] = *inline_value;
-      } else if (i + 1 < args.size()) {
-        out.values[flag] = args[++i];
-      } else {
-        out.error = "flag " + flag + " needs a value";
-        return out;
-      }
-    } else if (spec.switches.count(flag) && !inline_value) {
-      out.switches.insert(flag);
-    } else if (flag.rfind("-", 0) == 0) {
-      out.error = "unknown flag '" + args[i] + "'";
-      return out;
-    } else {
-      out.error = "unexpected argument '" + args[i] + "'";
-      return out;
-    }
-  }
-  return out;
-}
-
+// Parses a non-negative decimal integer that fits in 64 bits ("bad seed" otherwise).
 inline std::optional<unsigned long long> parse_u64(const std::string& text) {
   if (text.empty() || text.size() > 20) return std::nullopt;
   for (char c : text)

@@ -9,9 +9,11 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "cli/args.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/install_paths.hpp"
 #include "common/builder/model_builder.hpp"
@@ -77,29 +79,25 @@ bool parse_vary(const std::string& text, std::vector<Variant>* out, std::string*
 }
 
 int run(const std::vector<std::string>& args) {
-  std::string db, species, models_dir;
-  std::vector<Variant> variants;
-  std::vector<std::string> passed;  // to strider campaign create
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(usage().c_str(), stdout);
-      return 0;
-    }
-    const bool own = a == "--db" || a == "--species" || a == "--vary" || a == "--models-dir";
-    if (a == "--model" || a == "--name") return fail(a + " is set by the sweep for each variant");
-    if (!own) {
-      passed.push_back(a);
-      continue;
-    }
-    if (i + 1 >= args.size()) return fail(a + " needs a value\n" + usage());
-    const std::string& v = args[++i];
-    std::string error;
-    if (a == "--db") db = v;
-    else if (a == "--species") species = v;
-    else if (a == "--models-dir") models_dir = v;
-    else if (!parse_vary(v, &variants, &error)) return fail(error);
+  // Its own flags; every other argument is passed on to campaign create.
+  const flags::ParsedFlags a =
+      flags::parse_flags(std::span(args).subspan(1), {{"--db", "--species", "--models-dir"}, {"--help", "-h"}, {"--vary"}});
+  if (a.has("--help") || a.has("-h")) {
+    std::fputs(usage().c_str(), stdout);
+    return 0;
   }
+  if (a.problem) return fail(cli::describe(*a.problem) + "\n" + usage());
+  for (const std::string& passed_flag : a.extras)
+    if (passed_flag == "--model" || passed_flag == "--name") return fail(passed_flag + " is set by the sweep for each variant");
+  const std::string db = a.value("--db").value_or(""), species = a.value("--species").value_or("");
+  std::string models_dir = a.value("--models-dir").value_or("");
+  const std::vector<std::string>& passed = a.extras;
+  std::vector<Variant> variants;
+  if (a.lists.count("--vary"))
+    for (const std::string& v : a.lists.at("--vary")) {
+      std::string error;
+      if (!parse_vary(v, &variants, &error)) return fail(error);
+    }
   if (db.empty() || species.empty() || variants.empty())
     return fail("need --db, --species and at least one --vary\n" + usage());
   std::set<std::string> names;

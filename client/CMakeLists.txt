@@ -33,14 +33,14 @@ target_link_libraries(strider_client
 # The command line, built twice: the release client, and a test build whose
 # command line also takes the fault-injection flags (docs/client.md).
 add_library(strider_client_options client_options.cpp)
-target_link_libraries(strider_client_options PUBLIC strider_client)
+target_link_libraries(strider_client_options PUBLIC strider_client PRIVATE strider_flags)
 add_executable(strider-client client_main.cpp)
 target_link_libraries(strider-client PRIVATE strider_client_options)
 install(TARGETS strider-client RUNTIME DESTINATION bin)
 
 if(STRIDER_TESTS)
   add_library(strider_client_options_faults client_options.cpp)
-  target_link_libraries(strider_client_options_faults PUBLIC strider_client)
+  target_link_libraries(strider_client_options_faults PUBLIC strider_client PRIVATE strider_flags)
   target_compile_definitions(strider_client_options_faults PRIVATE STRIDER_CLIENT_FAULT_INJECTION=1)
   add_executable(strider-client-faults client_main.cpp)
   target_link_libraries(strider-client-faults PRIVATE strider_client_options_faults)

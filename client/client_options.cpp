@@ -5,7 +5,9 @@
 #include <cctype>
 #include <charconv>
 #include <thread>
+#include <vector>
 
+#include "common/flags/flag_parser.hpp"
 #include "common/protocol/token_file.hpp"
 
 namespace strider::client {
@@ -134,46 +136,30 @@ Result<ClientOptions> parse_client_options(std::span<const std::string_view> arg
   Diagnostics errors;
   bool have_connect = false;
   std::string client_id;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string_view arg = args[i];
-    if (arg == "--help" || arg == "-h") {
-      o.help = true;
-      continue;
-    }
-    if (arg == "--version") {
-      o.version = true;
-      continue;
-    }
-    if (arg == "--quiet") {
-      o.quiet = true;
-      continue;
-    }
-    if (kFaultInjection && arg == "--corrupt-fitness") {
-      o.corrupt_fitness = true;
-      continue;
-    }
-    if (kFaultInjection && arg == "--abort-evaluations") {
-      o.abort_evaluations = true;
-      continue;
-    }
-    static constexpr std::string_view kValued[] = {
-        "--connect",          "--token-file",         "--threads",           "--client-id",
-        "--batch",            "--max-batch",          "--exit-when-idle",    "--max-evaluations",
-        "--backoff-initial-ms", "--backoff-max-ms",   "--connect-timeout-ms", "--handshake-timeout-ms",
-        "--resend-after-ms",  "--response-timeout-ms"};
-    bool known = kFaultInjection && arg == "--eval-delay-ms";
-    for (std::string_view k : kValued) known = known || k == arg;
-    if (!known) {
-      errors.push_back(option_error(arg, "unknown option (see --help)"));
-      continue;
-    }
-    if (i + 1 >= args.size()) {
-      errors.push_back(option_error(arg, "needs a value"));
-      continue;
-    }
-    const std::string_view v = args[++i];
+  // In the order values are checked, so diagnostics come in a fixed order.
+  std::vector<std::string> valued = {
+      "--connect",          "--token-file",       "--threads",            "--client-id",
+      "--batch",            "--max-batch",        "--exit-when-idle",     "--max-evaluations",
+      "--backoff-initial-ms", "--backoff-max-ms", "--connect-timeout-ms", "--handshake-timeout-ms",
+      "--resend-after-ms",  "--response-timeout-ms"};
+  flags::FlagSpec spec{{valued.begin(), valued.end()}, {"--help", "-h", "--version", "--quiet"}, {}};
+  if (kFaultInjection) {
+    valued.push_back("--eval-delay-ms");
+    spec.with_value.insert("--eval-delay-ms");
+    spec.switches.insert({"--corrupt-fitness", "--abort-evaluations"});
+  }
+  const flags::ParsedFlags parsed = flags::parse_flags(std::vector<std::string>(args.begin(), args.end()), spec);
+  o.help = parsed.has("--help") || parsed.has("-h");
+  o.version = parsed.has("--version");
+  o.quiet = parsed.has("--quiet");
+  o.corrupt_fitness = parsed.has("--corrupt-fitness");
+  o.abort_evaluations = parsed.has("--abort-evaluations");
+  constexpr std::uint64_t kDay_ms = 86'400'000;
+  for (const std::string& arg : valued) {
+    const auto value = parsed.value(arg);
+    if (!value) continue;
+    const std::string_view v = *value;
     std::uint64_t n = 0;
-    constexpr std::uint64_t kDay_ms = 86'400'000;
     if (arg == "--connect") {
       auto e = parse_endpoint(v);
       if (e.ok()) {
@@ -221,6 +207,11 @@ Result<ClientOptions> parse_client_options(std::span<const std::string_view> arg
       if (whole_number(arg, v, 0, kDay_ms, n, errors)) o.eval_delay = Millis(n);
     }
   }
+  if (parsed.problem)
+    errors.push_back(option_error(parsed.problem->flag, parsed.problem->kind == flags::FlagProblem::Kind::needs_value
+                                                            ? "needs a value"
+                                                            : "given twice"));
+  for (const std::string& extra : parsed.extras) errors.push_back(option_error(extra, "unknown option (see --help)"));
   if (o.help || o.version) return o;
   if (!have_connect && errors.empty())
     errors.push_back(option_error("--connect", "is required: strider-client --connect ADDR:PORT"));

@@ -5,7 +5,8 @@ set -euo pipefail
 packages=(
   g++ cmake make pkg-config
   libode-dev libeigen3-dev libpugixml-dev libboost-dev libsqlite3-dev libssl-dev
-  nlohmann-json3-dev         # reading JSON records (campaign import)
+  nlohmann-json3-dev         # JSON output and reading JSON records
+  libcli11-dev               # the executables' command-line parser
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev   # libFuzzer targets
   iproute2                   # network-namespace tests

@@ -16,5 +16,5 @@ target_link_libraries(strider_server PUBLIC strider_core strider_protocol stride
 add_subdirectory(http)  # the dashboard (--http)
 
 add_executable(strider-server server_main.cpp)
-target_link_libraries(strider-server PRIVATE strider_server strider_http)
+target_link_libraries(strider-server PRIVATE strider_server strider_http strider_flags)
 install(TARGETS strider-server RUNTIME DESTINATION bin)

@@ -12,7 +12,9 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "common/flags/flag_parser.hpp"
 #include "server/http/dashboard.hpp"
 #include "server/net/server.hpp"
 #include "common/protocol/token_file.hpp"
@@ -44,39 +46,38 @@ int usage_error(const std::string& message) {
 
 int main(int argc, char** argv) {
   using namespace strider;
-  std::string db, listen, token_file, http_listen;
-  bool http_no_token_on_loopback = false;
-  int lease_seconds = 60;
-  int verification_seconds = 10;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (arg == "--http-no-token-on-loopback") {
-      http_no_token_on_loopback = true;
-      continue;
-    }
-    if (i + 1 >= argc) return usage_error("missing value after " + std::string(arg));
-    const std::string value = argv[++i];
-    if (arg == "--db") db = value;
-    else if (arg == "--listen") listen = value;
-    else if (arg == "--token-file") token_file = value;
-    else if (arg == "--http") http_listen = value;
-    else if (arg == "--lease-seconds") {
-      const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), lease_seconds);
-      if (ec != std::errc() || end != value.data() + value.size() || lease_seconds < 1 || lease_seconds > 86400)
-        return usage_error("--lease-seconds must be a whole number from 1 to 86400, got '" + value + "'");
-    } else if (arg == "--verification-seconds") {
-      const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), verification_seconds);
-      if (ec != std::errc() || end != value.data() + value.size() || verification_seconds < 1 ||
-          verification_seconds > 86400)
-        return usage_error("--verification-seconds must be a whole number from 1 to 86400, got '" + value + "'");
-    } else {
-      return usage_error("unknown option " + std::string(arg));
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  const flags::ParsedFlags a = flags::parse_flags(
+      args, {{"--db", "--listen", "--token-file", "--http", "--lease-seconds", "--verification-seconds"},
+             {"--help", "-h", "--http-no-token-on-loopback"},
+             {}});
+  if (a.has("--help") || a.has("-h")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (const auto problem = a.first_problem()) {
+    switch (problem->kind) {
+      case flags::FlagProblem::Kind::needs_value: return usage_error("missing value after " + problem->flag);
+      case flags::FlagProblem::Kind::given_twice: return usage_error(problem->flag + " given twice");
+      case flags::FlagProblem::Kind::unknown_flag:
+      case flags::FlagProblem::Kind::unexpected_argument: return usage_error("unknown option " + problem->flag);
     }
   }
+  const std::string db = a.value("--db").value_or(""), listen = a.value("--listen").value_or("");
+  const std::string token_file = a.value("--token-file").value_or(""), http_listen = a.value("--http").value_or("");
+  const bool http_no_token_on_loopback = a.has("--http-no-token-on-loopback");
+  // A whole number of seconds from 1 to 86400, else the flag's usage error.
+  auto seconds = [&](const std::string& flag, int fallback, int& out) {
+    const std::string value = a.value(flag).value_or(std::to_string(fallback));
+    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), out);
+    return ec == std::errc() && end == value.data() + value.size() && out >= 1 && out <= 86400;
+  };
+  int lease_seconds = 0, verification_seconds = 0;
+  if (!seconds("--lease-seconds", 60, lease_seconds))
+    return usage_error("--lease-seconds must be a whole number from 1 to 86400, got '" + *a.value("--lease-seconds") + "'");
+  if (!seconds("--verification-seconds", 10, verification_seconds))
+    return usage_error("--verification-seconds must be a whole number from 1 to 86400, got '" +
+                       *a.value("--verification-seconds") + "'");
   if (db.empty()) return usage_error("--db FILE is required");
   if (listen.empty()) return usage_error("--listen ADDR:PORT is required");
   if (http_no_token_on_loopback && http_listen.empty())

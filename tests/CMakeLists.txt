@@ -7,7 +7,7 @@ function(strider_test name)
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
-foreach(dir core muscle path model genome sim cli builder protocol opt store sched server http campaign client service
+foreach(dir core flags muscle path model genome sim cli builder protocol opt store sched server http campaign client service
         integration results report cluster layering)
   add_subdirectory(${dir})
 endforeach()

@@ -61,6 +61,8 @@ TEST(CliSimulate, BadInputsExitNonZero) {
            {"simulate " + kModel + " --random-genome -3", "--random-genome '-3' is not a seed"},
            {"simulate " + kModel + " --random-genome 99999999999999999999999", "is not a seed"},
            {"simulate " + kModel + " --random-genome 1 --bogus", "unknown flag '--bogus'"},
+           {"simulate " + kModel + " --random-genome 1 --random-genome 2", "flag --random-genome given twice"},
+           {"simulate " + kModel + " --random-genome 1 stray", "unexpected argument 'stray'"},
            {"simulate --model /nonexistent.xml --random-genome 1", "/nonexistent.xml"},
            {"simulate " + kModel + " --genome /nonexistent.genome", "/nonexistent.genome: cannot open genome file"},
            {"simulate " + kModel + " --genome " + bad_genome, "genome has 2 genes; the model needs 61"},

@@ -81,6 +81,8 @@ TEST(ClientOptions, ReportsEveryBadOption) {
   EXPECT_EQ(r.errors()[2].str(), "strider-client: option '--frobnicate': unknown option (see --help)");
   EXPECT_EQ(first_error(parse({})), "strider-client: option '--connect': is required: strider-client --connect ADDR:PORT");
   EXPECT_EQ(first_error(parse({"--connect"})), "strider-client: option '--connect': needs a value");
+  EXPECT_EQ(first_error(parse({"--connect", "h:1", "--threads", "1", "--threads", "2"})),
+            "strider-client: option '--threads': given twice");
   EXPECT_EQ(first_error(parse({"--connect", "h:1", "--threads", "64", "--batch", "100"})),
             "strider-client: option '--batch': threads x batch = 6400 exceeds the 4096 genomes of one work request");
   EXPECT_TRUE(parse({"--help"})->help);

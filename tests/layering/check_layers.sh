@@ -54,6 +54,7 @@ library_of() {
     boost/*) REPLY=boost ;;
     Eigen/*) REPLY=eigen ;;
     nlohmann/*) REPLY=nlohmann ;;
+    CLI/*) REPLY=cli11 ;;
     openssl/*) REPLY=openssl ;;
     gtest/*|gmock/*) REPLY=gtest ;;
     *) REPLY="" ;;

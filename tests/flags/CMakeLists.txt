@@ -1,0 +1,2 @@
+strider_test(test_flags flag_parser_test.cpp)
+target_link_libraries(test_flags PRIVATE strider_flags)
