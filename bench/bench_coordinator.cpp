@@ -14,9 +14,7 @@
 // usage: strider-bench-coordinator [--clients N] [--eval-ms T] [--seconds S] [--warmup S]
 //          [--threads K] [--batch B] [--population P] [--spot-check-fraction F] [--server PATH]
 //          [--keep-db]
-#include <sys/prctl.h>
 #include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <utility>  // before Asio: its awaitable.hpp uses std::exchange
@@ -40,6 +38,7 @@
 #include "common/objective/synthetic_objective.hpp"
 #include "server/opt/genetic_algorithm.hpp"
 #include "server/store/store.hpp"
+#include "tests/support/child_process.hpp"
 
 namespace {
 
@@ -360,27 +359,17 @@ int main(int argc, char** argv) {
     }
   }
 
-  // The server, in its own process group, output to a log file.
+  // The server, in its own process group, output to a log file
+  // (tests/support/child_process.hpp: killed with us, whatever happens).
   const std::string log = dir + "/server.log";
-  const pid_t server = ::fork();
-  if (server == 0) {
-    ::setpgid(0, 0);
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    std::FILE* f = std::freopen(log.c_str(), "w", stdout);
-    (void)f;
-    ::dup2(1, 2);
-    ::execl(o.server.c_str(), o.server.c_str(), "--db", db.c_str(), "--listen", "127.0.0.1:0", nullptr);
-    ::_exit(127);
+  std::string spawn_error;
+  auto server = testing::ChildProcess::spawn({o.server, "--db", db, "--listen", "127.0.0.1:0"}, {log, "", ""},
+                                             &spawn_error);
+  if (!server) {
+    std::fprintf(stderr, "%s\n", spawn_error.c_str());
+    return 1;
   }
-  auto stop_server = [&] {
-    ::kill(server, SIGTERM);
-    for (int k = 0; k < 500; ++k) {
-      if (::waitpid(server, nullptr, WNOHANG) == server) return;
-      ::usleep(10000);
-    }
-    ::kill(-server, SIGKILL);
-    ::waitpid(server, nullptr, 0);
-  };
+  auto stop_server = [&] { server->stop(std::chrono::seconds(5)); };
   unsigned short port = 0;
   for (int k = 0; k < 1000 && port == 0; ++k) {
     std::ifstream in(log);
@@ -430,7 +419,7 @@ int main(int argc, char** argv) {
       sampler.async_wait([&](const boost::system::error_code&) {
         ack0 = counters.acknowledged;
         sent0 = counters.results_sent;
-        server_cpu0 = cpu_seconds(server);
+        server_cpu0 = cpu_seconds(server->pid());
         self_cpu0 = cpu_seconds(::getpid());
         t0 = Clock::now();
         sampler.expires_after(std::chrono::milliseconds(static_cast<long>(o.seconds * 1000)));
@@ -456,7 +445,7 @@ int main(int argc, char** argv) {
   });
   io.run();
   const double window = std::chrono::duration<double>(Clock::now() - t0).count();
-  const double server_cpu = cpu_seconds(server) - server_cpu0;
+  const double server_cpu = cpu_seconds(server->pid()) - server_cpu0;
   const double self_cpu = cpu_seconds(::getpid()) - self_cpu0;
   const std::uint64_t acked = counters.acknowledged - ack0;
   const std::uint64_t sent = counters.results_sent - sent0;

@@ -55,7 +55,7 @@ class Dashboard : public IntegrationTest {
   std::string bearer() const { return "Authorization: Bearer " + kToken + "\r\n"; }
 
   // Headless Chromium on `url`; extra flags decide what it produces.
-  CommandResult chromium(const std::vector<std::string>& flags, const std::string& url) {
+  ProcessResult chromium(const std::vector<std::string>& flags, const std::string& url) {
     std::vector<std::string> argv = {chromium_,
                                      "--headless",
                                      "--no-sandbox",  // as root in a container; the page is our own

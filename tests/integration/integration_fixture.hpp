@@ -29,9 +29,14 @@
 #include "server/opt/optimizer_factory.hpp"
 #include "server/store/genome_blob.hpp"
 #include "server/store/store_reader.hpp"
-#include "tests/integration/child_process.hpp"
+#include "tests/support/child_process.hpp"
 
 namespace strider::integration {
+
+using testing::ChildProcess;
+using testing::ProcessResult;
+using testing::read_file;
+using testing::run_command;
 
 inline const std::string kStriderBin = STRIDER_BIN;
 inline const std::string kServerBin = STRIDER_SERVER_BIN;
@@ -346,7 +351,7 @@ class IntegrationTest : public ::testing::Test {
     return spawn(argv, "client-" + id + ".log", netns);
   }
 
-  CommandResult strider(std::vector<std::string> args, milliseconds limit = seconds(60)) {
+  ProcessResult strider(std::vector<std::string> args, milliseconds limit = seconds(60)) {
     args.insert(args.begin(), kStriderBin);
     return run_command(args, dir_, limit);
   }

@@ -16,6 +16,7 @@
 #include "server/opt/cmaes.hpp"
 #include "server/store/sqlite_db.hpp"
 #include "tests/server/server_harness.hpp"
+#include "tests/support/child_process.hpp"
 #include "tests/store/temp_dir.hpp"
 
 namespace strider::server {
@@ -360,40 +361,22 @@ TEST(ServerRun, PauseResumeAndCancelArePickedUpFromTheDatabase) {
   EXPECT_EQ(run_state(path, run), store::RunState::cancelled);
 }
 
-// strider-server as a child process; stdout is read for its "listening on" line.
+// strider-server as a child process (tests/support); its stdout is read for
+// the "listening on" line.
 struct ChildServer {
-  pid_t pid = -1;
+  std::unique_ptr<strider::testing::ChildProcess> process;
   unsigned short port = 0;
-  ChildServer(const std::string& db, const std::string& log_file) {
-    int out[2];
-    if (pipe(out) != 0) return;
-    pid = fork();
-    if (pid == 0) {
-      dup2(out[1], 1);
-      FILE* err = std::fopen(log_file.c_str(), "a");
-      if (err) dup2(fileno(err), 2);
-      close(out[0]);
-      execl(STRIDER_SERVER_EXE, STRIDER_SERVER_EXE, "--db", db.c_str(), "--listen", "127.0.0.1:0", "--lease-seconds", "2",
-            "--verification-seconds", "1", static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    close(out[1]);
-    std::string line;
-    char c = 0;
-    while (read(out[0], &c, 1) == 1 && c != '\n') line += c;
-    close(out[0]);
+  ChildServer(const std::string& db, const std::string& stdout_file, const std::string& log_file) {
+    process = strider::testing::ChildProcess::spawn({STRIDER_SERVER_EXE, "--db", db, "--listen", "127.0.0.1:0", "--lease-seconds",
+                                            "2", "--verification-seconds", "1"},
+                                           {stdout_file, log_file, ""});
     const std::string prefix = "listening on 127.0.0.1:";
-    if (line.rfind(prefix, 0) == 0) port = static_cast<unsigned short>(std::stoi(line.substr(prefix.size())));
-  }
-  int stop(int signal) {
-    kill(pid, signal);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    pid = -1;
-    return status;
-  }
-  ~ChildServer() {
-    if (pid > 0) stop(SIGKILL);
+    eventually([&] {
+      const std::string out = strider::testing::read_file(stdout_file);
+      if (out.rfind(prefix, 0) != 0 || out.find('\n') == std::string::npos) return !process || !process->running();
+      port = static_cast<unsigned short>(std::stoi(out.substr(prefix.size())));
+      return true;
+    });
   }
 };
 
@@ -404,7 +387,7 @@ TEST(ServerProcess, KilledMidGenerationResumesWithNothingAcknowledgedLost) {
   const auto run = create_run(path, params, 61);
   std::set<std::uint64_t> acked;
   {
-    ChildServer child(path, dir.file("server.log"));
+    ChildServer child(path, dir.file("server.out"), dir.file("server.log"));
     ASSERT_NE(child.port, 0);
     FakeClient c(child.port);
     ASSERT_TRUE(c.handshake("", "survivor")->ok);
@@ -420,8 +403,8 @@ TEST(ServerProcess, KilledMidGenerationResumesWithNothingAcknowledgedLost) {
       auto s = reader->run_status(run).value();
       return s.generation >= 2 && s.generation_evaluated > 2;
     }));
-    const int status = child.stop(SIGKILL);
-    EXPECT_TRUE(WIFSIGNALED(status));
+    child.process->kill_now();
+    EXPECT_EQ(child.process->term_signal(), SIGKILL);
     stop = true;
     worker.join();
   }
@@ -438,7 +421,7 @@ TEST(ServerProcess, KilledMidGenerationResumesWithNothingAcknowledgedLost) {
     }
     EXPECT_LT(reader->run_status(run).value().generation, params.max_generations - 1);  // really interrupted
   }
-  ChildServer child(path, dir.file("server.log"));
+  ChildServer child(path, dir.file("server2.out"), dir.file("server2.log"));
   ASSERT_NE(child.port, 0);
   FakeClient c(child.port);
   ASSERT_TRUE(c.handshake("", "survivor")->ok);
@@ -447,8 +430,8 @@ TEST(ServerProcess, KilledMidGenerationResumesWithNothingAcknowledgedLost) {
   EXPECT_TRUE(eventually([&] { return run_state(path, run) == store::RunState::done; }));
   stop = true;
   worker.join();
-  const int status = child.stop(SIGTERM);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  EXPECT_TRUE(child.process->stop(std::chrono::seconds(10)));
+  EXPECT_EQ(child.process->exit_code(), 0) << child.process->describe_exit();
   expect_same_as_reference(path, run, params, 61);
 }
 

@@ -16,6 +16,7 @@
 #include <string>
 #include <thread>
 
+#include "tests/support/child_process.hpp"
 #include "tests/support/shell_command.hpp"
 
 namespace {
@@ -114,35 +115,23 @@ TEST(ServiceLocal, ModelRunPrintsGait) {
 TEST(ServiceLocal, SigtermStopsEverythingAndLeavesRunPaused) {
   const std::string db = ::testing::TempDir() + "/svc-local-term-" + std::to_string(::getpid()) + ".db";
   for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, 1);
-    dup2(null, 2);
-    // A population large enough that the stall stop cannot end the run
-    // before the SIGTERM (population 50 stalled within a second).
-    execl(STRIDER_BIN, STRIDER_BIN, "local", "--objective", "rastrigin", "--budget", "population=5000,generations=100000",
-          "--threads", "1", "--db", db.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  // A population large enough that the stall stop cannot end the run
+  // before the SIGTERM (population 50 stalled within a second).
+  const auto local = strider::testing::ChildProcess::spawn(
+      {STRIDER_BIN, "local", "--objective", "rastrigin", "--budget", "population=5000,generations=100000", "--threads",
+       "1", "--db", db},
+      {"/dev/null", "", ""});
+  ASSERT_TRUE(local);
   // Wait (bounded) until the server has written its first heartbeat.
   bool started = false;
   for (int i = 0; i < 200 && !started; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     started = strider("status --db " + db).out.find("server: running") != std::string::npos;
   }
-  kill(pid, SIGTERM);
-  int st = 0;
-  for (int i = 0; i < 300 && waitpid(pid, &st, WNOHANG) == 0; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  if (waitpid(pid, &st, WNOHANG) == 0) {
-    kill(pid, SIGKILL);
-    waitpid(pid, &st, 0);
-    FAIL() << "strider local did not stop within 15 s of SIGTERM";
-  }
+  ::kill(local->pid(), SIGTERM);  // the process itself: it stops its own children in order
+  ASSERT_TRUE(local->wait_for(std::chrono::seconds(15))) << "strider local did not stop within 15 s of SIGTERM";
   ASSERT_TRUE(started) << "the server never reported a heartbeat";
-  EXPECT_TRUE(WIFEXITED(st));
-  EXPECT_EQ(WEXITSTATUS(st), 128 + SIGTERM);
+  EXPECT_EQ(local->exit_code(), 128 + SIGTERM) << local->describe_exit();
   EXPECT_EQ(count_processes(db), 0) << "a server or client is still running";
   const CmdRun list = strider("run list --db " + db + " --json");
   EXPECT_NE(list.out.find("\"state\":\"paused\""), std::string::npos) << list.out;

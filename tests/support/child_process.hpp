@@ -1,7 +1,8 @@
 #pragma once
-// Child processes for the integration tests: strider-server, strider-client
-// and strider commands, each in its own process group, optionally inside a
-// network namespace, with stdout and stderr in log files.
+// Child processes for the tests and benchmarks (the one fork/exec helper):
+// strider-server, strider-client and strider commands, each in its own
+// process group, optionally inside a network namespace, with stdout and
+// stderr in log files.
 //
 // Never a process left behind: the ChildProcess destructor kills the whole
 // group with SIGKILL and reaps it (so a failed ASSERT that returns early
@@ -25,7 +26,7 @@
 #include <thread>
 #include <vector>
 
-namespace strider::integration {
+namespace strider::testing {
 
 inline std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -198,7 +199,7 @@ class ChildProcess {
   int status_ = 0;
 };
 
-struct CommandResult {
+struct ProcessResult {
   int status = -1;  // exit status; -1 when killed or not started
   bool timed_out = false;
   std::string out, err;
@@ -206,12 +207,12 @@ struct CommandResult {
 
 // Runs a command to completion (killed after `limit`), capturing its output
 // through files in `dir`.
-inline CommandResult run_command(const std::vector<std::string>& argv, const std::string& dir,
+inline ProcessResult run_command(const std::vector<std::string>& argv, const std::string& dir,
                                  std::chrono::milliseconds limit = std::chrono::seconds(60),
                                  const std::string& netns = "") {
   static int counter = 0;
   const std::string base = dir + "/cmd-" + std::to_string(++counter);
-  CommandResult r;
+  ProcessResult r;
   std::string error;
   auto child = ChildProcess::spawn(argv, {base + ".out", base + ".err", netns}, &error);
   if (!child) {
@@ -230,4 +231,4 @@ inline CommandResult run_command(const std::vector<std::string>& argv, const std
   return r;
 }
 
-}  // namespace strider::integration
+}  // namespace strider::testing
