@@ -13,9 +13,8 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 
-#include "common/protocol/frame_decoder.hpp"
-#include "common/protocol/message_codec.hpp"
 #include "common/protocol/messages.hpp"
+#include "tests/support/message_socket.hpp"
 
 namespace strider::client::testing {
 
@@ -23,8 +22,7 @@ using namespace std::chrono_literals;
 
 class FakePeer {
  public:
-  FakePeer(boost::asio::io_context& io, boost::asio::ip::tcp::socket socket);
-  ~FakePeer();
+  FakePeer(boost::asio::io_context& io, boost::asio::ip::tcp::socket socket) : socket_(io, std::move(socket)) {}
 
   // The next message from the client; nullopt on timeout, on close (see
   // closed()) or on a bad frame (see error()).
@@ -58,10 +56,10 @@ class FakePeer {
       return std::nullopt;
     }
   }
-  void send(const protocol::Message& message);
-  void close();
+  void send(const protocol::Message& message) { socket_.send(message); }
+  void close() { socket_.close(); }
   // True once the client closed its side.
-  bool closed() const { return closed_; }
+  bool closed() const { return socket_.closed(); }
   const std::string& error() const { return error_; }
   const std::vector<protocol::Heartbeat>& heartbeats() const { return heartbeats_; }
 
@@ -79,11 +77,7 @@ class FakePeer {
   std::optional<Handshake> handshake(const std::string& token = "", const std::string& refuse_reason = "");
 
  private:
-  boost::asio::io_context& io_;
-  boost::asio::ip::tcp::socket socket_;
-  protocol::FrameDecoder decoder_;
-  std::vector<std::uint8_t> pending_;  // received, not yet fed
-  bool closed_ = false;
+  strider::testing::MessageSocket socket_;
   std::string error_;
   std::vector<protocol::Heartbeat> heartbeats_;
 };

@@ -3,7 +3,6 @@
 // server in-process on its own io thread, and a scripted fake client that
 // speaks the protocol over a blocking loopback socket (every read has a
 // timeout, so no test can hang).
-#include <sys/socket.h>
 
 #include <atomic>
 #include <boost/asio.hpp>
@@ -18,11 +17,11 @@
 #include "common/core/sha256.hpp"
 #include "common/objective/synthetic_objective.hpp"
 #include "common/protocol/auth.hpp"
-#include "common/protocol/frame_decoder.hpp"
 #include "common/protocol/message_codec.hpp"
 #include "server/net/server.hpp"
 #include "server/opt/genetic_algorithm.hpp"
 #include "server/store/store.hpp"
+#include "tests/support/message_socket.hpp"
 
 namespace strider::server::testing {
 
@@ -150,52 +149,22 @@ class InProcessServer {
   std::thread thread_;
 };
 
-// A scripted client over a blocking socket with a receive timeout.
+// A scripted client (tests/support/message_socket.hpp) with a timeout on
+// every wait.
 class FakeClient {
  public:
   explicit FakeClient(unsigned short port, std::chrono::milliseconds timeout = std::chrono::milliseconds(5000))
-      : socket_(io_) {
-    boost::system::error_code ec;
-    socket_.connect({boost::asio::ip::make_address("127.0.0.1"), port}, ec);
-    connected = !ec;
-    timeval tv{static_cast<time_t>(timeout.count() / 1000), static_cast<suseconds_t>((timeout.count() % 1000) * 1000)};
-    ::setsockopt(socket_.native_handle(), SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+      : socket_(io_), timeout_(timeout) {
+    connected = socket_.connect(port);
   }
 
-  void send_raw(const std::vector<std::uint8_t>& bytes) {
-    boost::system::error_code ec;
-    boost::asio::write(socket_, boost::asio::buffer(bytes), ec);
-  }
+  void send_raw(const std::vector<std::uint8_t>& bytes) { socket_.send_raw(bytes); }
   template <class M>
   void send(const M& m) {
-    std::vector<std::uint8_t> out;
-    protocol::encode_frame(m, out, version);
-    send_raw(out);
+    socket_.send(m, version);
   }
   // The next message, or nothing on timeout or close.
-  std::optional<protocol::Message> receive() {
-    for (;;) {
-      while (pending_pos_ < pending_.size()) {
-        const std::span<const std::uint8_t> bytes(pending_.data() + pending_pos_, pending_.size() - pending_pos_);
-        pending_pos_ += decoder_.feed(bytes);
-        if (decoder_.failed()) return std::nullopt;
-        if (auto f = decoder_.frame()) {
-          auto m = protocol::decode_message(*f);
-          if (!m.ok()) return std::nullopt;
-          return std::move(m).value();
-        }
-      }
-      pending_.resize(65536);
-      pending_pos_ = 0;
-      boost::system::error_code ec;
-      const std::size_t n = socket_.read_some(boost::asio::buffer(pending_), ec);
-      if (ec) {
-        pending_.clear();
-        return std::nullopt;
-      }
-      pending_.resize(n);
-    }
-  }
+  std::optional<protocol::Message> receive() { return socket_.read(timeout_); }
   template <class M>
   std::optional<M> receive_as() {
     auto m = receive();
@@ -206,15 +175,8 @@ class FakeClient {
     }
     return std::get<M>(*m);
   }
-  // True when the server closed the connection (EOF) within the timeout.
-  bool closed_by_server() {
-    std::array<std::uint8_t, 4096> buf{};
-    for (;;) {
-      boost::system::error_code ec;
-      socket_.read_some(boost::asio::buffer(buf), ec);
-      if (ec) return ec == boost::asio::error::eof || ec == boost::asio::error::connection_reset;
-    }
-  }
+  // True when the server closed the connection within the timeout.
+  bool closed_by_server() { return socket_.wait_for_close(timeout_); }
 
   // Hello .. AuthResult; returns the AuthResult (or nothing).
   std::optional<protocol::AuthResult> handshake(const std::string& token = "", const std::string& id = "fake-1") {
@@ -222,7 +184,7 @@ class FakeClient {
     auto challenge = receive_as<protocol::Challenge>();
     if (!challenge) return std::nullopt;
     version = challenge->protocol_version;
-    decoder_.set_versions(version, version);
+    socket_.set_versions(version, version);
     const auto nonce = protocol::make_nonce().value();
     send(protocol::AuthResponse{nonce, protocol::compute_auth_mac(token, challenge->server_nonce, nonce, id)});
     return receive_as<protocol::AuthResult>();
@@ -287,10 +249,8 @@ class FakeClient {
 
  private:
   boost::asio::io_context io_;
-  boost::asio::ip::tcp::socket socket_;
-  protocol::FrameDecoder decoder_;
-  std::vector<std::uint8_t> pending_;
-  std::size_t pending_pos_ = 0;
+  strider::testing::MessageSocket socket_;
+  std::chrono::milliseconds timeout_;
 };
 
 // Polls `condition` every 10 ms for up to `limit`.
