@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/campaign_settings_json.hpp"
 #include "common/core/exact_number.hpp"
 #include "common/core/result.hpp"
 #include "common/core/sha256.hpp"
@@ -76,45 +77,8 @@ inline Result<CampaignRecord> read_campaign_record(const std::string& dir) {
     if (!o.contains(k) || !o[k].is_number_integer() || o[k].get<long long>() < lo || o[k].get<long long>() > hi) bad = k;
     else *v = o[k].get<long long>();
   };
-  std::string state;
-  long long phase = 0, seed = 0, max_tries = 0, min_rounds = 0, max_rounds = 0;
-  str(j, "name", &c.name);
-  str(j, "model_hash", &c.model_hash);
-  str(j, "state", &state);
-  integer(j, "phase", 1, 2, &phase);
-  integer(j, "seed", 0, std::numeric_limits<long long>::max(), &seed);
-  str(j, "optimiser", &c.optimiser_kind);
-  str(j, "optimiser_params", &c.optimiser_params);
-  integer(j, "max_tries", 1, 1000, &max_tries);
-  integer(j, "min_rounds", 0, 100000, &min_rounds);
-  integer(j, "max_rounds", 0, 100000, &max_rounds);
-  num(j, "plateau", &c.plateau);
-  if (bad.empty() && !(j.contains("rounds") && j["rounds"].is_array())) bad = "rounds";
-  if (!bad.empty()) return error(file, bad, "missing or not a valid value");
-  const auto parsed_state = store::parse_campaign_state(state);
-  if (!parsed_state) return error(file, "state", "'" + state + "' is not running, paused, done or cancelled");
-  c.state = *parsed_state == store::CampaignState::paused ? store::CampaignState::running : *parsed_state;
-  c.phase = static_cast<int>(phase);
-  c.seed = static_cast<std::uint64_t>(seed);
-  c.max_tries = static_cast<int>(max_tries);
-  c.min_rounds = static_cast<int>(min_rounds);
-  c.max_rounds = static_cast<int>(max_rounds);
-  if (j.contains("outcome") && j["outcome"].is_string()) c.outcome = j["outcome"].get<std::string>();
-  // Records from before try_optimiser_params have no such key: the tries ran
-  // with optimiser_params.
-  if (j.contains("try_optimiser_params") && !j["try_optimiser_params"].is_null()) {
-    if (!j["try_optimiser_params"].is_string()) return error(file, "try_optimiser_params", "not a string or null");
-    c.try_optimiser_params = j["try_optimiser_params"].get<std::string>();
-  }
-  // Records from before morph_optimiser have no such keys: the morphing
-  // rounds ran with the campaign's optimiser.
-  if (j.contains("morph_optimiser") && !j["morph_optimiser"].is_null()) {
-    if (!j["morph_optimiser"].is_string()) return error(file, "morph_optimiser", "not a string or null");
-    if (!j.contains("morph_optimiser_params") || !j["morph_optimiser_params"].is_string())
-      return error(file, "morph_optimiser_params", "missing or not a string (morph_optimiser is set)");
-    c.morph_optimiser = store::CampaignInfo::OptimiserSpec{j["morph_optimiser"].get<std::string>(),
-                                                           j["morph_optimiser_params"].get<std::string>()};
-  }
+  if (const auto problem = read_campaign_settings(j, c)) return error(file, problem->first, problem->second);
+  if (!(j.contains("rounds") && j["rounds"].is_array())) return error(file, "rounds", "missing or not a valid value");
   const auto kind_errors = [](const std::string& kind) {
     return kind == "ga" || kind == "cmaes" ? std::optional<std::string>()
                                            : std::optional<std::string>("'" + kind + "' is not ga or cmaes");
@@ -140,7 +104,6 @@ inline Result<CampaignRecord> read_campaign_record(const std::string& dir) {
         !d.empty())
       return error(file, "morph_optimiser_params", d.front().message);
   }
-  if (!(c.plateau >= 0 && c.plateau <= 1)) return error(file, "plateau", "must be a fraction in [0, 1]");
 
   int expected_round = 0;
   for (const nlohmann::json& r : j["rounds"]) {

@@ -11,6 +11,7 @@
 
 #include "cli/args.hpp"
 #include "cli/campaign_record.hpp"
+#include "cli/campaign_settings_json.hpp"
 #include "cli/gait_check.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/gait_json.hpp"
@@ -198,14 +199,8 @@ int campaign_create(const std::vector<std::string>& args) {
 
 void campaign_json(Json& j, const store::CampaignInfo& c, const std::vector<store::CampaignRound>& rounds) {
   j["campaign"] = c.id;
-  j["name"] = c.name;
-  j["state"] = std::string(store::to_string(c.state));
-  j["phase"] = c.phase;
   j["top_speed_m_s"] = json_number(campaign::top_speed(rounds));
-  if (c.outcome) j["outcome"] = *c.outcome; else j["outcome"] = nullptr;
-  j["model_hash"] = c.model_hash;
-  j["seed"] = static_cast<long long>(c.seed);
-  j["optimiser"] = c.optimiser_kind;
+  write_campaign_settings(j, c);
 }
 
 int campaign_list(const std::vector<std::string>& args) {
@@ -366,20 +361,6 @@ int campaign_export(const std::vector<std::string>& args) {
 
   Json j = Json::object();
   campaign_json(j, c.value(), rounds.value());
-  j["max_tries"] = c.value().max_tries;
-  j["min_rounds"] = c.value().min_rounds;
-  j["max_rounds"] = c.value().max_rounds;
-  j["plateau"] = json_number(c.value().plateau);
-  j["optimiser_params"] = c.value().optimiser_params;
-  if (c.value().try_optimiser_params) j["try_optimiser_params"] = *c.value().try_optimiser_params;
-  else j["try_optimiser_params"] = nullptr;
-  if (const auto& m = c.value().morph_optimiser) {
-    j["morph_optimiser"] = m->kind;
-    j["morph_optimiser_params"] = m->params;
-  } else {
-    j["morph_optimiser"] = nullptr;
-    j["morph_optimiser_params"] = nullptr;
-  }
   Json list = Json::array();
   const auto run_best = [&rd](std::int64_t run) { return rd.best_genome(run); };
   long long evaluations = 0;

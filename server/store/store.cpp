@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <variant>
 
 #include "common/core/byte_codec.hpp"
 #include "common/core/reported_metrics.hpp"
+#include "server/store/campaign_fields.hpp"
 #include "server/store/genome_blob.hpp"
 #include "server/store/migrations.hpp"
 
@@ -289,13 +292,41 @@ Status insert_round(SqliteDb& db, std::int64_t campaign, int round, int phase, s
                     });
 }
 
-// campaigns.morph_optimiser_kind and _params at `first` and first + 1.
-void bind_morph_optimiser(SqliteStatement& st, int first, const CampaignInfo& c) {
-  if (c.morph_optimiser) {
-    st.bind(first, c.morph_optimiser->kind).bind(first + 1, c.morph_optimiser->params);
-  } else {
-    st.bind_null(first).bind_null(first + 1);
+// One campaigns row: the declared settings (campaign_fields.hpp), the state,
+// the morphing rounds' optimiser and the times.
+Status insert_campaign(SqliteDb& db, const CampaignInfo& c, std::int64_t now) {
+  std::string columns, marks;
+  for (const CampaignField& f : campaign_fields()) {
+    columns += std::string(f.column) + ", ";
+    marks += "?, ";
   }
+  return exec_bound(
+      db,
+      "INSERT INTO campaigns (" + columns + "state, morph_optimiser_kind, morph_optimiser_params, created_ms, updated_ms) "
+      "VALUES (" + marks + "?, ?, ?, ?, ?)",
+      [&](SqliteStatement& st) {
+        int i = 1;
+        for (const CampaignField& f : campaign_fields()) {
+          std::visit(
+              [&](auto member) {
+                const auto& v = c.*member;
+                using T = std::decay_t<decltype(v)>;
+                if constexpr (std::is_same_v<T, std::optional<std::string>>) {
+                  if (v) st.bind(i, *v); else st.bind_null(i);
+                } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+                  st.bind(i, static_cast<std::int64_t>(v));
+                } else {
+                  st.bind(i, v);
+                }
+              },
+              f.member);
+          ++i;
+        }
+        st.bind(i++, std::string(to_string(c.state)));
+        if (c.morph_optimiser) st.bind(i, c.morph_optimiser->kind).bind(i + 1, c.morph_optimiser->params);
+        else st.bind_null(i).bind_null(i + 1);
+        st.bind(i + 2, now).bind(i + 3, now);
+      });
 }
 
 }  // namespace
@@ -318,21 +349,12 @@ std::future<WriteResult> Store::create_campaign(const CampaignInfo& campaign, co
                  done);
   return writer_->submit(
       [c = campaign, snap = snap.value(), now](SqliteDb& db) -> WriteResult {
-        Status s = exec_bound(
-            db,
-            "INSERT INTO campaigns (name, model_hash, state, phase, seed, optimiser_kind, optimiser_params, max_tries, "
-            "min_rounds, max_rounds, plateau, created_ms, updated_ms, try_optimiser_params, morph_optimiser_kind, "
-            "morph_optimiser_params, spot_check_fraction) "
-            "VALUES (?, ?, 'running', 1, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-            [&](SqliteStatement& st) {
-              st.bind(1, c.name).bind(2, c.model_hash).bind(3, static_cast<std::int64_t>(c.seed));
-              st.bind(4, snap->kind).bind(5, c.optimiser_params).bind(6, static_cast<std::int64_t>(c.max_tries));
-              st.bind(7, static_cast<std::int64_t>(c.min_rounds)).bind(8, static_cast<std::int64_t>(c.max_rounds));
-              st.bind(9, c.plateau).bind(10, now).bind(11, now);
-              if (c.try_optimiser_params) st.bind(12, *c.try_optimiser_params); else st.bind_null(12);
-              bind_morph_optimiser(st, 13, c);
-              st.bind(15, c.spot_check_fraction);
-            });
+        CampaignInfo row = c;  // a new campaign starts in phase 1 with its first run's optimiser
+        row.state = CampaignState::running;
+        row.phase = 1;
+        row.optimiser_kind = snap->kind;
+        row.outcome.reset();
+        Status s = insert_campaign(db, row, now);
         if (!s.ok()) return s.errors();
         const std::int64_t id = db.last_insert_rowid();
         const WriteResult run = insert_run(db, *snap, now);
@@ -415,23 +437,7 @@ std::future<WriteResult> Store::import_campaign(const CampaignInfo& campaign, co
                                 [&](SqliteStatement& st) { st.bind(1, hash).bind(2, c.name).bind(3, xml).bind(4, now); });
           if (!s.ok()) return s.errors();
         }
-        Status s = exec_bound(
-            db,
-            "INSERT INTO campaigns (name, model_hash, state, phase, seed, optimiser_kind, optimiser_params, max_tries, "
-            "min_rounds, max_rounds, plateau, outcome, created_ms, updated_ms, try_optimiser_params, "
-            "morph_optimiser_kind, morph_optimiser_params) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-            [&](SqliteStatement& st) {
-              st.bind(1, c.name).bind(2, c.model_hash).bind(3, std::string(to_string(c.state)));
-              st.bind(4, static_cast<std::int64_t>(c.phase)).bind(5, static_cast<std::int64_t>(c.seed));
-              st.bind(6, c.optimiser_kind).bind(7, c.optimiser_params).bind(8, static_cast<std::int64_t>(c.max_tries));
-              st.bind(9, static_cast<std::int64_t>(c.min_rounds)).bind(10, static_cast<std::int64_t>(c.max_rounds));
-              st.bind(11, c.plateau);
-              if (c.outcome) st.bind(12, *c.outcome); else st.bind_null(12);
-              st.bind(13, now).bind(14, now);
-              if (c.try_optimiser_params) st.bind(15, *c.try_optimiser_params); else st.bind_null(15);
-              bind_morph_optimiser(st, 16, c);
-            });
+        Status s = insert_campaign(db, c, now);
         if (!s.ok()) return s.errors();
         const std::int64_t id = db.last_insert_rowid();
         for (std::size_t i = 0; i < rounds.size(); ++i) {

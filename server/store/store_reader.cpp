@@ -1,10 +1,13 @@
 #include "server/store/store_reader.hpp"
 
 #include <algorithm>
+#include <type_traits>
+#include <variant>
 
 #include "common/core/reported_metrics.hpp"
 #include "server/opt/cmaes_params.hpp"
 #include "server/opt/ga_params.hpp"
+#include "server/store/campaign_fields.hpp"
 #include "server/store/genome_blob.hpp"
 #include "server/store/migrations.hpp"
 
@@ -459,36 +462,48 @@ Result<ResumePoint> StoreReader::resume_point(std::int64_t run) {
 }
 
 namespace {
-constexpr const char* kCampaignColumns =
-    "SELECT id, name, model_hash, state, phase, seed, optimiser_kind, optimiser_params, max_tries, min_rounds, "
-    "max_rounds, plateau, outcome, try_optimiser_params, morph_optimiser_kind, morph_optimiser_params, "
-    "spot_check_fraction FROM campaigns";
+// SELECT id, the declared settings (campaign_fields.hpp), state and the
+// morphing rounds' optimiser FROM campaigns.
+const std::string& campaign_select() {
+  static const std::string sql = [] {
+    std::string s = "SELECT id, ";
+    for (const CampaignField& f : campaign_fields()) s += std::string(f.column) + ", ";
+    return s + "state, morph_optimiser_kind, morph_optimiser_params FROM campaigns";
+  }();
+  return sql;
+}
 
 CampaignInfo campaign_row(const SqliteStatement& r) {
   CampaignInfo c;
   c.id = r.column_int64(0);
-  c.name = r.column_text(1);
-  c.model_hash = r.column_text(2);
-  c.state = parse_campaign_state(r.column_text(3)).value_or(CampaignState::running);
-  c.phase = static_cast<int>(r.column_int64(4));
-  c.seed = static_cast<std::uint64_t>(r.column_int64(5));
-  c.optimiser_kind = r.column_text(6);
-  c.optimiser_params = r.column_text(7);
-  c.max_tries = static_cast<int>(r.column_int64(8));
-  c.min_rounds = static_cast<int>(r.column_int64(9));
-  c.max_rounds = static_cast<int>(r.column_int64(10));
-  c.plateau = r.column_double(11);
-  if (!r.is_null(12)) c.outcome = r.column_text(12);
-  if (!r.is_null(13)) c.try_optimiser_params = r.column_text(13);
-  if (!r.is_null(14)) c.morph_optimiser = CampaignInfo::OptimiserSpec{r.column_text(14), r.column_text(15)};
-  c.spot_check_fraction = r.column_double(16);
+  int col = 1;
+  for (const CampaignField& f : campaign_fields()) {
+    std::visit(
+        [&](auto member) {
+          auto& v = c.*member;
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, std::optional<std::string>>) {
+            if (!r.is_null(col)) v = r.column_text(col);
+          } else if constexpr (std::is_same_v<T, std::string>) {
+            v = r.column_text(col);
+          } else if constexpr (std::is_same_v<T, double>) {
+            v = r.column_double(col);
+          } else {
+            v = static_cast<T>(r.column_int64(col));
+          }
+        },
+        f.member);
+    ++col;
+  }
+  c.state = parse_campaign_state(r.column_text(col)).value_or(CampaignState::running);
+  if (!r.is_null(col + 1)) c.morph_optimiser = CampaignInfo::OptimiserSpec{r.column_text(col + 1), r.column_text(col + 2)};
   return c;
 }
 }  // namespace
 
 Result<std::vector<CampaignInfo>> StoreReader::campaigns() {
   ReadTransaction tx(db_);
-  auto st = db_.cached(std::string(kCampaignColumns) + " ORDER BY id");
+  auto st = db_.cached(campaign_select() + " ORDER BY id");
   if (!st.ok()) return st.errors();
   std::vector<CampaignInfo> out;
   for (;;) {
@@ -503,7 +518,7 @@ Result<std::vector<CampaignInfo>> StoreReader::campaigns() {
 
 Result<CampaignInfo> StoreReader::campaign(std::int64_t campaign) {
   ReadTransaction tx(db_);
-  auto st = db_.cached(std::string(kCampaignColumns) + " WHERE id = ?");
+  auto st = db_.cached(campaign_select() + " WHERE id = ?");
   if (!st.ok()) return st.errors();
   auto row = st.value()->bind(1, campaign).step();
   if (!row.ok()) return row.errors();

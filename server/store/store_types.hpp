@@ -197,6 +197,8 @@ struct CampaignInfo {
   int max_rounds = 100;
   double plateau = 0.01;
   std::optional<std::string> outcome;
+
+  bool operator==(const CampaignInfo&) const = default;
 };
 
 struct CampaignRound {

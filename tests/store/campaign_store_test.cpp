@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <optional>
+#include <variant>
 
 #include "server/opt/genetic_algorithm.hpp"
+#include "server/store/campaign_fields.hpp"
 #include "server/store/store.hpp"
 #include "common/objective/synthetic_objective.hpp"
 #include "tests/store/temp_dir.hpp"
@@ -200,6 +202,48 @@ TEST(CampaignStore, ACampaignsFirstRunMustBeOnItsModel) {
   const auto r = store->create_campaign(info, run, *ga(1)).get();
   ASSERT_FALSE(r.ok());
   EXPECT_NE(to_string(r.errors()).find("its first run is not on its model"), std::string::npos);
+}
+
+// A campaign whose every declared setting (campaign_fields.hpp), state and
+// morphing optimiser differ from CampaignInfo's defaults.
+CampaignInfo every_setting_changed() {
+  CampaignInfo c;
+  c.name = "every setting";
+  c.model_hash = "h0";
+  c.state = CampaignState::done;
+  c.phase = 2;
+  c.seed = 1234567890123ull;
+  c.optimiser_kind = "cmaes";
+  c.optimiser_params = "population_size = 16\n";
+  c.try_optimiser_params = "population_size = 32\n";
+  c.morph_optimiser = CampaignInfo::OptimiserSpec{"ga", "population_size = 50\n"};
+  c.max_tries = 7;
+  c.spot_check_fraction = 0.25;
+  c.min_rounds = 3;
+  c.max_rounds = 9;
+  c.plateau = 0.125;
+  c.outcome = "plateau";
+  return c;
+}
+
+TEST(CampaignStore, EveryDeclaredSettingSurvivesAnImport) {
+  const CampaignInfo defaults;
+  CampaignInfo c = every_setting_changed();
+  for (const CampaignField& f : campaign_fields())
+    std::visit([&](auto member) { EXPECT_NE(c.*member, defaults.*member) << f.column << " is left at its default"; },
+               f.member);
+  testing::TempDir dir;
+  auto store = std::move(Store::open(dir.file("c.db"))).value();
+  CampaignRound round;
+  round.round = 0;
+  round.model_hash = "h0";
+  round.good_quality = true;
+  round.best_fitness = 15.5;
+  const auto id = store->import_campaign(c, {round}, {{"h0", "<model/>"}}).get();
+  ASSERT_TRUE(id.ok()) << to_string(id.errors());
+  auto reader = std::move(StoreReader::open(dir.file("c.db"))).value();
+  c.id = id.value();
+  EXPECT_TRUE(reader->campaign(id.value()).value() == c);
 }
 
 }  // namespace

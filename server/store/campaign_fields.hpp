@@ -1,0 +1,54 @@
+#pragma once
+// A campaign's settings, declared once: the campaigns table's columns (the
+// store's INSERT and row reader) and the campaign record's JSON keys (its
+// export and import, cli/campaign_record.hpp) all come from this list.
+// Adding a setting is a CampaignInfo member, a line here and a db/
+// migration adding its column. Two parts are not plain columns and are
+// written beside the list: the state (an enum) and the morphing rounds'
+// optimiser (two columns, or none).
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "server/store/store_types.hpp"
+
+namespace strider::store {
+
+struct CampaignField {
+  const char* column;    // in table campaigns
+  const char* json_key;  // in a campaign record's campaign.json
+  std::variant<std::string CampaignInfo::*, std::optional<std::string> CampaignInfo::*, int CampaignInfo::*,
+               std::uint64_t CampaignInfo::*, double CampaignInfo::*>
+      member;
+  // A number's valid range on import (integers and reals alike).
+  double lo = 0, hi = 0;
+  // A record that lacks the key keeps the CampaignInfo default: settings
+  // added after the first records were written. Optional texts may always
+  // be absent (null).
+  bool required = true;
+};
+
+inline constexpr double kMaxSeed = 9.2e18;  // below 2^63: the record's integers are signed
+
+inline const std::array<CampaignField, 13>& campaign_fields() {
+  static const std::array<CampaignField, 13> fields = {{
+      {"name", "name", &CampaignInfo::name},
+      {"phase", "phase", &CampaignInfo::phase, 1, 2},
+      {"outcome", "outcome", &CampaignInfo::outcome},
+      {"model_hash", "model_hash", &CampaignInfo::model_hash},
+      {"seed", "seed", &CampaignInfo::seed, 0, kMaxSeed},
+      {"optimiser_kind", "optimiser", &CampaignInfo::optimiser_kind},
+      {"max_tries", "max_tries", &CampaignInfo::max_tries, 1, 1000},
+      {"min_rounds", "min_rounds", &CampaignInfo::min_rounds, 0, 100000},
+      {"max_rounds", "max_rounds", &CampaignInfo::max_rounds, 0, 100000},
+      {"plateau", "plateau", &CampaignInfo::plateau, 0, 1},
+      {"optimiser_params", "optimiser_params", &CampaignInfo::optimiser_params},
+      {"try_optimiser_params", "try_optimiser_params", &CampaignInfo::try_optimiser_params},
+      {"spot_check_fraction", "spot_check_fraction", &CampaignInfo::spot_check_fraction, 0, 1, false},
+  }};
+  return fields;
+}
+
+}  // namespace strider::store
