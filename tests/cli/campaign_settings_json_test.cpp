@@ -5,28 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/store/every_campaign_setting.hpp"
+
 namespace strider::cli {
 namespace {
 
-store::CampaignInfo changed() {
-  store::CampaignInfo c;
-  c.name = "every setting";
-  c.model_hash = "h0";
-  c.state = store::CampaignState::done;
-  c.phase = 2;
-  c.seed = 1234567890123ull;
-  c.optimiser_kind = "cmaes";
-  c.optimiser_params = "population_size = 16\n";
-  c.try_optimiser_params = "population_size = 32\n";
-  c.morph_optimiser = store::CampaignInfo::OptimiserSpec{"ga", "population_size = 50\n"};
-  c.max_tries = 7;
-  c.spot_check_fraction = 0.25;
-  c.min_rounds = 3;
-  c.max_rounds = 9;
-  c.plateau = 0.125;
-  c.outcome = "plateau";
-  return c;
-}
+store::CampaignInfo changed() { return store::testing::every_setting_changed(); }
 
 nlohmann::json written(const store::CampaignInfo& c) {
   Json j = Json::object();

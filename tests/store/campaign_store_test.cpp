@@ -10,6 +10,7 @@
 #include "server/store/campaign_fields.hpp"
 #include "server/store/store.hpp"
 #include "common/objective/synthetic_objective.hpp"
+#include "tests/store/every_campaign_setting.hpp"
 #include "tests/store/temp_dir.hpp"
 
 namespace strider::store {
@@ -204,31 +205,9 @@ TEST(CampaignStore, ACampaignsFirstRunMustBeOnItsModel) {
   EXPECT_NE(to_string(r.errors()).find("its first run is not on its model"), std::string::npos);
 }
 
-// A campaign whose every declared setting (campaign_fields.hpp), state and
-// morphing optimiser differ from CampaignInfo's defaults.
-CampaignInfo every_setting_changed() {
-  CampaignInfo c;
-  c.name = "every setting";
-  c.model_hash = "h0";
-  c.state = CampaignState::done;
-  c.phase = 2;
-  c.seed = 1234567890123ull;
-  c.optimiser_kind = "cmaes";
-  c.optimiser_params = "population_size = 16\n";
-  c.try_optimiser_params = "population_size = 32\n";
-  c.morph_optimiser = CampaignInfo::OptimiserSpec{"ga", "population_size = 50\n"};
-  c.max_tries = 7;
-  c.spot_check_fraction = 0.25;
-  c.min_rounds = 3;
-  c.max_rounds = 9;
-  c.plateau = 0.125;
-  c.outcome = "plateau";
-  return c;
-}
-
 TEST(CampaignStore, EveryDeclaredSettingSurvivesAnImport) {
   const CampaignInfo defaults;
-  CampaignInfo c = every_setting_changed();
+  CampaignInfo c = testing::every_setting_changed();
   for (const CampaignField& f : campaign_fields())
     std::visit([&](auto member) { EXPECT_NE(c.*member, defaults.*member) << f.column << " is left at its default"; },
                f.member);
