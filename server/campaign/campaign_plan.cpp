@@ -84,6 +84,29 @@ bool good_quality(const std::optional<store::GenomeRecord>& best) {
   return d && *d >= sim::kGoodQualityDistanceM;
 }
 
+// How phase 1's tries fell short, for the outcome of a campaign that found
+// no good-quality gait: the try whose best went farthest without falling,
+// and why it does not count (under 15 m, or a fall at half the step), or,
+// when every try's best fell, how the last one did.
+std::string farthest_try(const std::vector<store::CampaignRound>& rounds, const std::optional<store::GenomeRecord>& last) {
+  const store::CampaignRound* far = nullptr;
+  int index = 0, far_index = 0;
+  for (const store::CampaignRound& r : rounds) {
+    if (r.phase != 1) continue;
+    ++index;
+    if (r.best_distance_m && (!far || *r.best_distance_m > *far->best_distance_m)) {
+      far = &r;
+      far_index = index;
+    }
+  }
+  if (far)
+    return "the farthest, try " + std::to_string(far_index) + ", went " + fmt("%.2f m", *far->best_distance_m) +
+           " without falling" +
+           (*far->best_distance_m >= sim::kGoodQualityDistanceM ? " but fell at half the step" : "");
+  if (!last) return "the last try's best is missing";
+  return "every try's best fell, the last at t = " + fmt("%.3f s", last->metrics.fall_time_s.value_or(0));
+}
+
 Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::CampaignRound>& in_rounds,
                        const PlanInputs& inputs) {
   if (in_rounds.empty()) return Result<Plan>::failure(error(c, "has no rounds"));
@@ -130,11 +153,8 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   std::optional<std::int64_t> parent;
   if (c.phase == 1 && !a.good_quality) {
     if (tries >= c.max_tries) {
-      const auto& b = best.value();
-      a.outcome = "no good-quality gait (no fall, at least 15 m) in " + std::to_string(tries) + (tries == 1 ? " try" : " tries") + "; the last try's best " +
-                  (!b ? std::string("is missing")
-                   : a.best_distance_m ? "went " + fmt("%.2f m", *a.best_distance_m) + " without falling"
-                                       : "fell at t = " + fmt("%.3f s", b->metrics.fall_time_s.value_or(0)));
+      a.outcome = "no good-quality gait (no fall, at least 15 m) in " + std::to_string(tries) +
+                  (tries == 1 ? " try" : " tries") + "; " + farthest_try(rounds, best.value());
       return plan;
     }
   } else {

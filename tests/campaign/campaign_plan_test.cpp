@@ -139,8 +139,21 @@ TEST(CampaignPlan, PhaseOneEndsAfterMaxTriesSayingSo) {
   ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
   EXPECT_FALSE(plan.value().advance.next.has_value());
   EXPECT_EQ(plan.value().advance.outcome,
-            "no good-quality gait (no fall, at least 15 m) in 3 tries; the last try's best fell at t = 2.500 s");
+            "no good-quality gait (no fall, at least 15 m) in 3 tries; every try's best fell, the last at t = 2.500 s");
   EXPECT_EQ(plan.value().optimizer, nullptr);
+  // The try that went farthest is named, and why it does not count.
+  auto far = round(0, 1, 100, h, false);
+  far.best_distance_m = 15.2;  // upright, so it fell at half the step
+  auto near = round(1, 1, 101, h, false);
+  near.best_distance_m = 12.5;
+  const auto named = plan_next(campaign(1), {far, near, round(2, 1, 102, h)}, f.inputs());
+  ASSERT_TRUE(named.ok()) << to_string(named.errors());
+  EXPECT_EQ(named.value().advance.outcome,
+            "no good-quality gait (no fall, at least 15 m) in 3 tries; the farthest, try 1, went 15.20 m without "
+            "falling but fell at half the step");
+  far.best_distance_m = 14.0;
+  EXPECT_EQ(plan_next(campaign(1), {far, near, round(2, 1, 102, h)}, f.inputs()).value().advance.outcome,
+            "no good-quality gait (no fall, at least 15 m) in 3 tries; the farthest, try 1, went 14.00 m without falling");
 }
 
 // Phase 1's tries may search longer than the morphing rounds (their own
