@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/gait_check.hpp"
 #include "cli/json_output.hpp"
@@ -27,10 +28,8 @@ constexpr const char* kUsage =
     "  --species NAME  only this species (case-insensitive; model name, objective name or hash)\n"
     "  --json          a list of objects: species, run, optimiser, fitness, speed_m_s, verified, genome, ...\n";
 
-int fail(const std::string& message, int status = 2) {
-  std::fprintf(stderr, "strider best: %s\n", message.c_str());
-  return status;
-}
+constexpr CommandErrors kErrors{"best"};
+int fail(const std::string& message, int status = 2) { return kErrors.fail(message, status); }
 
 struct Entry {
   std::string species;      // display name
@@ -42,19 +41,13 @@ struct Entry {
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db", "--species"}, {"--json", "--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db"}, [](const std::string& m) { return fail(m); })) return *stop;
+  if (auto stop = service::check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
   auto reader = service::open_reader(*a.value("--db"));
-  if (!reader.ok()) {
-    service::print_errors("best", reader.errors());
-    return 1;
-  }
+  if (!reader.ok()) return kErrors.fail_diagnostics(reader.errors());
   auto runs = service::list_runs(*reader.value());
   auto verified = runs.ok() ? reader.value()->best_verified_per_species()
                             : Result<std::vector<store::SpeciesBest>>(runs.errors());
-  if (!verified.ok()) {
-    service::print_errors("best", verified.errors());
-    return 1;
-  }
+  if (!verified.ok()) return kErrors.fail_diagnostics(verified.errors());
 
   // Species in order of their first run; which ones --species selects.
   const std::optional<std::string> wanted = a.value("--species");
@@ -100,10 +93,7 @@ int run(const std::vector<std::string>& args) {
       // Best unverified over the species' runs; ties to the lower run.
       for (std::int64_t id : runs_of[key]) {
         auto g = reader.value()->best_genome(id);
-        if (!g.ok()) {
-          service::print_errors("best", g.errors());
-          return 1;
-        }
+        if (!g.ok()) return kErrors.fail_diagnostics(g.errors());
         if (g.value() && g.value()->status != "rejected" && (!found || g.value()->fitness > e.best.fitness)) {
           e.best = *g.value();
           found = true;
@@ -126,10 +116,7 @@ int run(const std::vector<std::string>& args) {
   struct CampaignTop { std::int64_t campaign; std::string name; std::optional<double> speed; int round = -1; };
   std::map<std::string, std::vector<CampaignTop>> campaigns_of;  // species name -> campaigns
   auto campaigns = reader.value()->campaigns();
-  if (!campaigns.ok()) {
-    service::print_errors("best", campaigns.errors());
-    return 1;
-  }
+  if (!campaigns.ok()) return kErrors.fail_diagnostics(campaigns.errors());
   for (const auto& c : campaigns.value()) {
     const auto xml = reader.value()->model_xml(c.model_hash);
     if (!xml.ok() || !xml.value()) continue;

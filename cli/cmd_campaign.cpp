@@ -13,6 +13,7 @@
 #include "cli/campaign_record.hpp"
 #include "cli/campaign_settings_json.hpp"
 #include "cli/gait_check.hpp"
+#include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/gait_json.hpp"
 #include "cli/install_paths.hpp"
@@ -63,15 +64,10 @@ constexpr const char* kUsage =
     "          clients' build fingerprints), rounds/round-NN.xml|.genome (each round's model and\n"
     "          best), top.xml, top.genome and top-kinematics.csv (the top-speed round's)\n";
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "strider campaign: %s\n", message.c_str());
-  return 2;
-}
+constexpr CommandErrors kErrors{"campaign"};
+int fail(const std::string& message, int status = 2) { return kErrors.fail(message, status); }
 
-int fail_diagnostics(const Diagnostics& errors) {
-  service::print_errors("campaign", errors);
-  return 1;
-}
+int fail_diagnostics(const Diagnostics& errors) { return kErrors.fail_diagnostics(errors); }
 
 std::optional<long long> parse_id(const std::string& text) {
   const auto id = service::parse_run_id(text);  // the same rule: a positive integer
@@ -113,7 +109,7 @@ int campaign_create(const std::vector<std::string>& args) {
     flags.with_value.insert(morph_twin(f));
   }
   const ParsedArgs a = parse_args(args, flags);
-  if (auto stop = service::check_usage(a, kUsage, {"--db"}, fail)) return *stop;
+  if (auto stop = service::check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
   if (a.has("--species") == a.has("--model")) return fail(std::string("give exactly one of --species and --model\n") + kUsage);
   const auto seed = parse_u64(a.value("--seed").value_or("1"));
   if (!seed) return fail("--seed '" + *a.value("--seed") + "' is not a seed (a non-negative integer below 2^64)");
@@ -205,7 +201,7 @@ void campaign_json(Json& j, const store::CampaignInfo& c, const std::vector<stor
 
 int campaign_list(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db"}, {"--json", "--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db"}, fail)) return *stop;
+  if (auto stop = service::check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
   auto reader = service::open_reader(*a.value("--db"));
   if (!reader.ok()) return fail_diagnostics(reader.errors());
   auto all = reader.value()->campaigns();
@@ -236,7 +232,7 @@ int campaign_list(const std::vector<std::string>& args) {
 
 int campaign_status(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db", "--campaign"}, {"--json", "--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db", "--campaign"}, fail)) return *stop;
+  if (auto stop = service::check_usage(a, kUsage, {"--db", "--campaign"}, kErrors)) return *stop;
   const auto id = parse_id(*a.value("--campaign"));
   if (!id) return fail("--campaign '" + *a.value("--campaign") + "' is not a campaign id (a positive integer)");
   auto reader = service::open_reader(*a.value("--db"));
@@ -286,7 +282,7 @@ int campaign_status(const std::vector<std::string>& args) {
 
 int campaign_set_state(const std::vector<std::string>& args, const std::string& verb) {
   const ParsedArgs a = parse_args(args, {{"--db", "--campaign"}, {"--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db", "--campaign"}, fail)) return *stop;
+  if (auto stop = service::check_usage(a, kUsage, {"--db", "--campaign"}, kErrors)) return *stop;
   const auto id = parse_id(*a.value("--campaign"));
   if (!id) return fail("--campaign '" + *a.value("--campaign") + "' is not a campaign id (a positive integer)");
   store::CampaignState current;
@@ -344,7 +340,7 @@ void gait_json(Json& j, const CompiledModel& model, const std::vector<double>& g
 
 int campaign_export(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db", "--campaign", "-o"}, {"--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db", "--campaign", "-o"}, fail)) return *stop;
+  if (auto stop = service::check_usage(a, kUsage, {"--db", "--campaign", "-o"}, kErrors)) return *stop;
   const auto id = parse_id(*a.value("--campaign"));
   if (!id) return fail("--campaign '" + *a.value("--campaign") + "' is not a campaign id (a positive integer)");
   auto reader = service::open_reader(*a.value("--db"));
@@ -479,7 +475,7 @@ int campaign_import(const std::vector<std::string>& args) {
   std::vector<std::string> rest{args[0]};
   rest.insert(rest.end(), args.begin() + 2, args.end());
   const ParsedArgs a = parse_args(rest, {{"--db"}, {"--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db"}, fail)) return *stop;
+  if (auto stop = service::check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
   const auto record = read_campaign_record(dir);
   if (!record.ok()) return fail_diagnostics(record.errors());
   auto store = service::open_store(*a.value("--db"));

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/gait_check.hpp"
 #include "cli/service_db.hpp"
@@ -21,26 +22,18 @@ constexpr const char* kUsage =
     "  --model-out FILE  also write the run's model (with the run's settings: step, robust\n"
     "                    start speeds), the model that reproduces the fitness exactly\n";
 
-int fail(const std::string& message, int status = 2) {
-  std::fprintf(stderr, "strider export: %s\n", message.c_str());
-  return status;
-}
+constexpr CommandErrors kErrors{"export"};
+int fail(const std::string& message, int status = 2) { return kErrors.fail(message, status); }
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db", "--run", "-o", "--model-out"}, {"--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db", "--run", "-o"}, [](const std::string& m) { return fail(m); })) return *stop;
+  if (auto stop = service::check_usage(a, kUsage, {"--db", "--run", "-o"}, kErrors)) return *stop;
   const auto id = service::parse_run_id(*a.value("--run"));
   if (!id) return fail("--run '" + *a.value("--run") + "' is not a run id (a positive integer)");
   auto reader = service::open_reader(*a.value("--db"));
-  if (!reader.ok()) {
-    service::print_errors("export", reader.errors());
-    return 1;
-  }
+  if (!reader.ok()) return kErrors.fail_diagnostics(reader.errors());
   auto best = reader.value()->best_genome(*id);
-  if (!best.ok()) {
-    service::print_errors("export", best.errors());
-    return 1;
-  }
+  if (!best.ok()) return kErrors.fail_diagnostics(best.errors());
   if (!best.value()) return fail("run " + std::to_string(*id) + " has no evaluated genome yet", 1);
   const std::string path = *a.value("-o");
   {
@@ -54,10 +47,7 @@ int run(const std::vector<std::string>& args) {
               g.generation, g.index, service::fmt(g.fitness, 17).c_str(), g.status.c_str(), g.genes.size(),
               path.c_str());
   auto run_row = service::find_run(*reader.value(), *id);
-  if (!run_row.ok()) {
-    service::print_errors("export", run_row.errors());
-    return 1;
-  }
+  if (!run_row.ok()) return kErrors.fail_diagnostics(run_row.errors());
   if (const auto& hash = run_row.value().model_hash) {
     if (const auto check = check_gait(*reader.value(), *hash, g.genes)) std::fputs(describe(*check).c_str(), stdout);
     if (const auto model_out = a.value("--model-out")) {

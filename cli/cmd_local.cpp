@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/gait_check.hpp"
 #include "cli/install_paths.hpp"
@@ -76,15 +77,10 @@ constexpr const char* kUsage =
 volatile sig_atomic_t g_signal = 0;
 extern "C" void on_signal(int signo) { g_signal = signo; }
 
-int fail(const std::string& message, int status = 2) {
-  std::fprintf(stderr, "strider local: %s\n", message.c_str());
-  return status;
-}
+constexpr CommandErrors kErrors{"local"};
+int fail(const std::string& message, int status = 2) { return kErrors.fail(message, status); }
 
-int fail_diagnostics(const Diagnostics& errors) {
-  service::print_errors("local", errors);
-  return 1;
-}
+int fail_diagnostics(const Diagnostics& errors) { return kErrors.fail_diagnostics(errors); }
 
 struct Budget {
   int population = 100;
@@ -276,7 +272,7 @@ void print_gait(const Target& t, const store::GenomeRecord& best, const std::str
     sim::prepare_ode_for_this_thread();
     const auto r = sim::evaluate(*t.model, best.genes, {}, genome_path);
     if (!r.ok()) {
-      service::print_errors("local", r.errors());
+      kErrors.fail_diagnostics(r.errors());
     } else {
       const sim::EvaluationResult& e = r.value();
       std::printf("re-simulated   fitness %s m (%s)\n", service::fmt(e.fitness, 10).c_str(),

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/json_output.hpp"
 #include "common/genome/genome_file.hpp"
@@ -25,10 +26,8 @@ constexpr const char* kUsage =
     "                 gait's state at the end of its last whole cycle\n"
     "  --json         one JSON object on stdout\n";
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "strider morph: %s\n", message.c_str());
-  return 2;
-}
+constexpr CommandErrors kErrors{"morph"};
+int fail(const std::string& message, int status = 2) { return kErrors.fail(message, status); }
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--model", "--genome", "-o"}, {"--json", "--help"}});

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/report_figure_data.hpp"
@@ -40,15 +41,10 @@ constexpr const char* kUsage =
 constexpr const char* kPython = "/usr/bin/python3";
 constexpr const char* kFigureScript = "report_figures.py";
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "strider report: %s\n", message.c_str());
-  return 2;
-}
+constexpr CommandErrors kErrors{"report"};
+int fail(const std::string& message, int status = 2) { return kErrors.fail(message, status); }
 
-int fail_diagnostics(const Diagnostics& errors) {
-  service::print_errors("report", errors);
-  return 1;
-}
+int fail_diagnostics(const Diagnostics& errors) { return kErrors.fail_diagnostics(errors); }
 
 bool write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -151,7 +147,7 @@ std::string index_md(const std::vector<SpeciesRow>& rows, const std::vector<Repo
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--results", "-o"}, {"--help", "--no-figures"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--results", "-o"}, fail)) return *stop;
+  if (auto stop = service::check_usage(a, kUsage, {"--results", "-o"}, kErrors)) return *stop;
   const auto started = std::chrono::steady_clock::now();
   const std::string results = *a.value("--results"), out = *a.value("-o");
   if (!std::filesystem::is_directory(results)) return fail("--results '" + results + "' is not a directory");

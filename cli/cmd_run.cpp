@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/json_output.hpp"
 #include "cli/optimiser_flags.hpp"
@@ -56,15 +57,10 @@ constexpr const char* kUsage =
     "  resume  a paused run becomes running again\n"
     "  cancel  the run ends for good (its results stay in the database)\n";
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "strider run: %s\n", message.c_str());
-  return 2;
-}
+constexpr CommandErrors kErrors{"run"};
+int fail(const std::string& message, int status = 2) { return kErrors.fail(message, status); }
 
-int fail_diagnostics(const Diagnostics& errors) {
-  service::print_errors("run", errors);
-  return 1;
-}
+int fail_diagnostics(const Diagnostics& errors) { return kErrors.fail_diagnostics(errors); }
 
 int run_create(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(
@@ -73,7 +69,7 @@ int run_create(const std::vector<std::string>& args) {
               "--optimiser", "--sigma0", "--restarts", "--dt", "--robust", "--fall-penalty",
               "--spot-check-fraction"},
              {"--help", "--step-robust"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db"}, fail)) return *stop;
+  if (auto stop = service::check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
   if (a.has("--model") == a.has("--objective"))
     return fail(std::string("give exactly one of --model and --objective\n") + kUsage);
   if (!a.has("--seed")) return fail(std::string("--seed is required\n") + kUsage);
@@ -168,7 +164,7 @@ int run_create(const std::vector<std::string>& args) {
 
 int run_list(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db"}, {"--json", "--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db"}, fail)) return *stop;
+  if (auto stop = service::check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
   auto reader = service::open_reader(*a.value("--db"));
   if (!reader.ok()) return fail_diagnostics(reader.errors());
   auto runs = service::list_runs(*reader.value());
@@ -215,7 +211,7 @@ int run_list(const std::vector<std::string>& args) {
 // pause / resume / cancel: the allowed transitions only.
 int run_set_state(const std::vector<std::string>& args, const std::string& verb) {
   const ParsedArgs a = parse_args(args, {{"--db", "--run"}, {"--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db", "--run"}, fail)) return *stop;
+  if (auto stop = service::check_usage(a, kUsage, {"--db", "--run"}, kErrors)) return *stop;
   const auto id = service::parse_run_id(*a.value("--run"));
   if (!id) return fail("--run '" + *a.value("--run") + "' is not a run id (a positive integer)");
   store::RunState current;

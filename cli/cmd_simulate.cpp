@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/gait_json.hpp"
 #include "cli/json_output.hpp"
@@ -29,10 +30,8 @@ constexpr const char* kUsage =
     "  --dt SECONDS          override the model's time step (convergence studies)\n"
     "  --no-early-stop       simulate the whole time limit even after a fall\n";
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "strider simulate: %s\n", message.c_str());
-  return 2;
-}
+constexpr CommandErrors kErrors{"simulate"};
+int fail(const std::string& message, int status = 2) { return kErrors.fail(message, status); }
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(

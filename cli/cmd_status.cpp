@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/gait_check.hpp"
 #include "cli/json_output.hpp"
@@ -25,25 +26,16 @@ constexpr const char* kUsage =
     "  is shown as not running (0 evaluations/s, 0 clients, 0 leases).\n"
     "  --json  a list of objects, one per run\n";
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "strider status: %s\n", message.c_str());
-  return 2;
-}
+constexpr CommandErrors kErrors{"status"};
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db"}, {"--json", "--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db"}, [](const std::string& m) { return fail(m); })) return *stop;
+  if (auto stop = service::check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
   auto reader = service::open_reader(*a.value("--db"));
-  if (!reader.ok()) {
-    service::print_errors("status", reader.errors());
-    return 1;
-  }
+  if (!reader.ok()) return kErrors.fail_diagnostics(reader.errors());
   auto live = service::live_view(*reader.value(), service::now_ms());
   auto runs = live.ok() ? service::list_runs(*reader.value()) : Result<std::vector<service::RunRow>>(live.errors());
-  if (!runs.ok()) {
-    service::print_errors("status", runs.errors());
-    return 1;
-  }
+  if (!runs.ok()) return kErrors.fail_diagnostics(runs.errors());
   const service::LiveView& lv = live.value();
   const bool json = a.has("--json");
   const long long clients_connected = lv.server_running ? lv.heartbeat->clients_connected : 0;
@@ -65,16 +57,10 @@ int run(const std::vector<std::string>& args) {
   std::map<std::int64_t, RoundOf> round_of;
   std::string campaign_lines;
   auto campaigns = reader.value()->campaigns();
-  if (!campaigns.ok()) {
-    service::print_errors("status", campaigns.errors());
-    return 1;
-  }
+  if (!campaigns.ok()) return kErrors.fail_diagnostics(campaigns.errors());
   for (const store::CampaignInfo& c : campaigns.value()) {
     auto rounds = reader.value()->campaign_rounds(c.id);
-    if (!rounds.ok()) {
-      service::print_errors("status", rounds.errors());
-      return 1;
-    }
+    if (!rounds.ok()) return kErrors.fail_diagnostics(rounds.errors());
     for (const auto& r : rounds.value()) round_of[r.run] = {c.id, r.round};
     const std::optional<double> top = campaign::top_speed(rounds.value());
     campaign_lines += "campaign " + std::to_string(c.id) + " '" + c.name + "': " + std::string(store::to_string(c.state)) +
@@ -84,10 +70,7 @@ int run(const std::vector<std::string>& args) {
   std::string checks;
   for (const service::RunRow& r : runs.value()) {
     auto s = reader.value()->run_status(r.id);
-    if (!s.ok()) {
-      service::print_errors("status", s.errors());
-      return 1;
-    }
+    if (!s.ok()) return kErrors.fail_diagnostics(s.errors());
     const store::RunStatus& st = s.value();
     const store::RunLiveStats* rl = lv.run(r.id);
     const double rate = rl ? rl->evaluations_per_s : 0.0;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/install_paths.hpp"
 #include "common/builder/model_builder.hpp"
@@ -36,10 +37,8 @@ std::string usage() {
          "  Prints each campaign's id, one per line, as strider campaign create does.\n";
 }
 
-int fail(const std::string& message) {
-  std::fprintf(stderr, "strider sweep: %s\n", message.c_str());
-  return 2;
-}
+constexpr CommandErrors kErrors{"sweep"};
+int fail(const std::string& message, int status = 2) { return kErrors.fail(message, status); }
 
 struct Variant {
   const builder::OverrideName* override_name;

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/command_errors.hpp"
 #include "cli/json_output.hpp"
 #include "common/core/exact_number.hpp"
 #include "common/core/result.hpp"
@@ -35,16 +36,15 @@ namespace strider::cli::service {
 // How every database command starts: --help prints the usage (exit 0); a
 // parse error or a missing required flag is a usage error reported through
 // `fail`. Returns the exit status to stop with, or nothing to go on.
-template <class Fail>
-std::optional<int> check_usage(const ParsedArgs& a, const char* usage, std::initializer_list<const char*> required,
-                               Fail&& fail) {
+inline std::optional<int> check_usage(const ParsedArgs& a, const char* usage, std::initializer_list<const char*> required,
+                                      const CommandErrors& errors) {
   if (a.has("--help")) {
     std::fputs(usage, stdout);
     return 0;
   }
-  if (!a.error.empty()) return fail(a.error + "\n" + usage);
+  if (!a.error.empty()) return errors.fail(a.error + "\n" + usage);
   for (const char* flag : required)
-    if (!a.has(flag)) return fail(std::string(flag) + " is required\n" + usage);
+    if (!a.has(flag)) return errors.fail(std::string(flag) + " is required\n" + usage);
   return std::nullopt;
 }
 
@@ -186,10 +186,6 @@ inline std::string fmt(std::optional<double> v, int precision = 6) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.*g", precision, *v);
   return buf;
-}
-
-inline void print_errors(const char* command, const Diagnostics& errors) {
-  for (const auto& d : errors) std::fprintf(stderr, "strider %s: %s\n", command, d.str().c_str());
 }
 
 }  // namespace strider::cli::service
