@@ -20,10 +20,6 @@ Diagnostic cmaes_error(std::string element, std::string message) {
   return Diagnostic{"cmaes", 0, std::move(element), "", std::move(message)};
 }
 
-std::string where(int generation, int index) {
-  return "generation " + std::to_string(generation) + " individual " + std::to_string(index);
-}
-
 // Brings a normalised coordinate into [0, 1].
 double repair(double u, BoundaryMode mode) {
   if (u >= 0.0 && u <= 1.0) return u;
@@ -105,7 +101,7 @@ void Cmaes::sample_generation(const std::vector<double>* first_genome) {
   const int n = genes();
   const int lambda = params_.population_of_restart(n, restart_);
   population_.assign(static_cast<std::size_t>(lambda), Candidate{});
-  told_ = 0;
+  tally_.told = 0;
   Eigen::VectorXd z(n), x(n);
   for (int k = 0; k < lambda; ++k) {
     Candidate& c = population_[static_cast<std::size_t>(k)];
@@ -152,46 +148,15 @@ Result<Cmaes> Cmaes::create(const CmaesParams& params, std::vector<GeneBound> bo
   return es;
 }
 
-std::vector<int> Cmaes::pending() const {
-  std::vector<int> out;
-  for (const auto& c : population_)
-    if (!c.fitness) out.push_back(c.index);
-  return out;
-}
+std::vector<int> Cmaes::pending() const { return pending_indices(population_); }
 
 Result<TellOutcome> Cmaes::tell(int index, double fitness) {
-  if (index < 0 || index >= static_cast<int>(population_.size()))
-    return Result<TellOutcome>::failure(cmaes_error(
-        where(generation_, index), "index out of range (population " + std::to_string(population_.size()) + ")"));
-  if (!std::isfinite(fitness))
-    return Result<TellOutcome>::failure(
-        cmaes_error(where(generation_, index),
-                    "fitness " + exact_number(fitness) + " is not finite; score a failed evaluation with a finite penalty"));
-  Candidate& c = population_[static_cast<std::size_t>(index)];
-  if (c.fitness) {
-    if (*c.fitness == fitness) return TellOutcome::duplicate;
-    return Result<TellOutcome>::failure(cmaes_error(where(generation_, index), "already has fitness " + exact_number(*c.fitness) +
-                                                                                   "; refusing a different value " +
-                                                                                   exact_number(fitness)));
-  }
-  c.fitness = fitness;
-  ++evaluations_;
-  ++told_;
-  if (!best_ || better(fitness, generation_, index, *best_))
-    best_ = BestIndividual{generation_, index, fitness, c.genes};
-  return TellOutcome::recorded;
+  return tell_candidate(kind(), generation_, index, fitness, population_, tally_);
 }
 
 std::optional<GenerationSummary> Cmaes::summary() const {
   if (!generation_complete()) return std::nullopt;
-  GenerationSummary s{generation_, population_[0].fitness.value(), 0.0};
-  double sum = 0.0;  // summed in index order: same bits whatever the tell order
-  for (const auto& c : population_) {
-    s.best_fitness = std::max(s.best_fitness, *c.fitness);
-    sum += *c.fitness;
-  }
-  s.mean_fitness = sum / static_cast<double>(population_.size());
-  return s;
+  return summarise(generation_, population_);
 }
 
 // One CMA-ES update from the complete current generation. Pure: done() and
@@ -302,7 +267,7 @@ bool Cmaes::done() const {
 Result<int> Cmaes::advance() {
   if (!generation_complete())
     return Result<int>::failure(cmaes_error("generation " + std::to_string(generation_),
-                                            std::to_string(population_.size() - static_cast<std::size_t>(told_)) +
+                                            std::to_string(population_.size() - static_cast<std::size_t>(tally_.told)) +
                                                 " individuals still have no fitness"));
   if (generation_ + 1 >= params_.max_generations)
     return Result<int>::failure(cmaes_error("generation " + std::to_string(generation_), "the run is done"));
@@ -359,8 +324,8 @@ std::vector<std::uint8_t> Cmaes::save_state() const {
   w.u32(static_cast<std::uint32_t>(recent_best_.size()));
   for (double f : recent_best_) w.f64(f);
   write_population(w, population_);
-  write_best(w, best_);
-  w.u64(static_cast<std::uint64_t>(evaluations_));
+  write_best(w, tally_.best);
+  w.u64(static_cast<std::uint64_t>(tally_.evaluations));
   return out;
 }
 
@@ -490,7 +455,7 @@ Result<Cmaes> Cmaes::restore(std::span<const std::uint8_t> bytes) {
     if (told) {
       if (!std::isfinite(f)) return fail("individual " + std::to_string(i) + " has a non-finite fitness");
       c.fitness = f;
-      ++es.told_;
+      ++es.tally_.told;
     }
   }
   std::uint8_t has_best = 0;
@@ -507,15 +472,15 @@ Result<Cmaes> Cmaes::restore(std::span<const std::uint8_t> bytes) {
     for (double& g : b.genes)
       if (!r.f64(g)) return fail("truncated in the best individual");
     if (!std::isfinite(b.fitness) || !inside(b.genes, es.bounds_)) return fail("the best individual is invalid");
-    es.best_ = std::move(b);
+    es.tally_.best = std::move(b);
   }
   std::uint64_t evals = 0;
   if (!r.u64(evals)) return fail("truncated at the evaluation count");
-  if (evals < static_cast<std::uint64_t>(es.told_) || evals > (std::uint64_t{1} << 62))
+  if (evals < static_cast<std::uint64_t>(es.tally_.told) || evals > (std::uint64_t{1} << 62))
     return fail("evaluation count " + std::to_string(evals) + " is inconsistent with the population");
-  es.evaluations_ = static_cast<std::int64_t>(evals);
+  es.tally_.evaluations = static_cast<std::int64_t>(evals);
   if (r.remaining() != 0) return fail(std::to_string(r.remaining()) + " unexpected bytes after the state");
-  if ((es.told_ > 0 || evals > 0) && !es.best_) return fail("fitness values were told but there is no best individual");
+  if ((es.tally_.told > 0 || evals > 0) && !es.tally_.best) return fail("fitness values were told but there is no best individual");
   return es;
 }
 

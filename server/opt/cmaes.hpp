@@ -42,6 +42,7 @@
 #include "common/objective/gene_bound.hpp"
 #include "server/opt/cmaes_params.hpp"
 #include "server/opt/optimizer.hpp"
+#include "server/opt/optimizer_state.hpp"
 
 namespace strider::opt {
 
@@ -59,12 +60,12 @@ class Cmaes final : public Optimizer {
   const std::vector<Candidate>& ask() const override { return population_; }
   std::vector<int> pending() const override;
   Result<TellOutcome> tell(int index, double fitness) override;
-  bool generation_complete() const override { return told_ == static_cast<int>(population_.size()); }
+  bool generation_complete() const override { return tally_.told == static_cast<int>(population_.size()); }
   std::optional<GenerationSummary> summary() const override;
   Result<int> advance() override;
-  std::optional<BestIndividual> best() const override { return best_; }
+  std::optional<BestIndividual> best() const override { return tally_.best; }
   bool done() const override;
-  std::int64_t evaluations() const override { return evaluations_; }
+  std::int64_t evaluations() const override { return tally_.evaluations; }
   std::vector<std::uint8_t> save_state() const override;
 
   const CmaesParams& params() const { return params_; }
@@ -113,9 +114,7 @@ class Cmaes final : public Optimizer {
   int decomposed_at_ = 0;
   std::vector<double> recent_best_;  // best fitness of this restart's last generations (tol_fun)
   std::vector<Candidate> population_;
-  int told_ = 0;
-  std::optional<BestIndividual> best_;
-  std::int64_t evaluations_ = 0;
+  GenerationTally tally_;
 };
 
 }  // namespace strider::opt

@@ -18,10 +18,6 @@ Diagnostic ga_error(std::string element, std::string message) {
   return Diagnostic{"ga", 0, std::move(element), "", std::move(message)};
 }
 
-std::string where(int generation, int index) {
-  return "generation " + std::to_string(generation) + " individual " + std::to_string(index);
-}
-
 }  // namespace
 
 GeneticAlgorithm::GeneticAlgorithm(GaParams params, std::vector<GeneBound> bounds, std::uint64_t seed)
@@ -57,50 +53,17 @@ Result<GeneticAlgorithm> GeneticAlgorithm::create(const GaParams& params, std::v
   return ga;
 }
 
-std::vector<int> GeneticAlgorithm::pending() const {
-  std::vector<int> out;
-  for (const auto& c : population_)
-    if (!c.fitness) out.push_back(c.index);
-  return out;
-}
+std::vector<int> GeneticAlgorithm::pending() const { return pending_indices(population_); }
 
 Result<TellOutcome> GeneticAlgorithm::tell(int index, double fitness) {
-  if (index < 0 || index >= static_cast<int>(population_.size()))
-    return Result<TellOutcome>::failure(ga_error(where(generation_, index), "index out of range (population " +
-                                                                               std::to_string(population_.size()) + ")"));
-  if (!std::isfinite(fitness))
-    return Result<TellOutcome>::failure(
-        ga_error(where(generation_, index),
-                 "fitness " + exact_number(fitness) + " is not finite; score a failed evaluation with a finite penalty"));
-  Candidate& c = population_[static_cast<std::size_t>(index)];
-  if (c.fitness) {
-    if (*c.fitness == fitness) return TellOutcome::duplicate;
-    return Result<TellOutcome>::failure(ga_error(
-        where(generation_, index), "already has fitness " + exact_number(*c.fitness) + "; refusing a different value " + exact_number(fitness)));
-  }
-  c.fitness = fitness;
-  ++evaluations_;
-  on_fitness(index, fitness);
-  return TellOutcome::recorded;
-}
-
-void GeneticAlgorithm::on_fitness(int index, double fitness) {
-  ++told_;
-  if (!best_ || better(fitness, generation_, index, *best_))
-    best_ = BestIndividual{generation_, index, fitness, population_[static_cast<std::size_t>(index)].genes};
-  if (generation_complete()) best_history_.push_back(best_->fitness);
+  auto told = tell_candidate(kind(), generation_, index, fitness, population_, tally_);
+  if (told.ok() && told.value() == TellOutcome::recorded && generation_complete()) best_history_.push_back(tally_.best->fitness);
+  return told;
 }
 
 std::optional<GenerationSummary> GeneticAlgorithm::summary() const {
   if (!generation_complete()) return std::nullopt;
-  GenerationSummary s{generation_, population_[0].fitness.value(), 0.0};
-  double sum = 0.0;  // summed in index order: same bits whatever the tell order
-  for (const auto& c : population_) {
-    s.best_fitness = std::max(s.best_fitness, *c.fitness);
-    sum += *c.fitness;
-  }
-  s.mean_fitness = sum / static_cast<double>(population_.size());
-  return s;
+  return summarise(generation_, population_);
 }
 
 bool GeneticAlgorithm::stalled() const {
@@ -118,7 +81,7 @@ bool GeneticAlgorithm::done() const {
 Result<int> GeneticAlgorithm::advance() {
   if (!generation_complete())
     return Result<int>::failure(ga_error("generation " + std::to_string(generation_),
-                                         std::to_string(population_.size() - static_cast<std::size_t>(told_)) +
+                                         std::to_string(population_.size() - static_cast<std::size_t>(tally_.told)) +
                                              " individuals still have no fitness"));
   if (done()) return Result<int>::failure(ga_error("generation " + std::to_string(generation_), "the run is done"));
   const std::size_t n = population_.size();
@@ -148,10 +111,10 @@ Result<int> GeneticAlgorithm::advance() {
   }
   population_ = std::move(next);
   ++generation_;
-  told_ = 0;
+  tally_.told = 0;
   for (const auto& c : population_)
-    if (c.fitness) ++told_;  // elites; best_ already covers them
-  if (generation_complete()) best_history_.push_back(best_->fitness);
+    if (c.fitness) ++tally_.told;  // elites; tally_.best already covers them
+  if (generation_complete()) best_history_.push_back(tally_.best->fitness);
   return generation_;
 }
 
@@ -167,10 +130,10 @@ std::vector<std::uint8_t> GeneticAlgorithm::save_state() const {
   write_rng(w, rng_);
   w.u32(static_cast<std::uint32_t>(generation_));
   write_population(w, population_);
-  write_best(w, best_);
+  write_best(w, tally_.best);
   w.u32(static_cast<std::uint32_t>(best_history_.size()));
   for (double h : best_history_) w.f64(h);
-  w.u64(static_cast<std::uint64_t>(evaluations_));
+  w.u64(static_cast<std::uint64_t>(tally_.evaluations));
   return out;
 }
 
@@ -231,7 +194,7 @@ Result<GeneticAlgorithm> GeneticAlgorithm::restore(std::span<const std::uint8_t>
     if (told) {
       if (!std::isfinite(f)) return fail("individual " + std::to_string(i) + " has a non-finite fitness");
       c.fitness = f;
-      ++ga.told_;
+      ++ga.tally_.told;
     }
   }
   std::uint8_t has_best = 0;
@@ -246,7 +209,7 @@ Result<GeneticAlgorithm> GeneticAlgorithm::restore(std::span<const std::uint8_t>
     for (double& g : b.genes)
       if (!r.f64(g)) return fail("truncated in the best individual");
     if (!std::isfinite(b.fitness) || !inside(b.genes, ga.bounds_)) return fail("the best individual is invalid");
-    ga.best_ = std::move(b);
+    ga.tally_.best = std::move(b);
   }
   std::uint32_t n_hist = 0;
   if (!r.u32(n_hist) || n_hist > generation + 1) return fail("invalid best-fitness history length");
@@ -255,9 +218,9 @@ Result<GeneticAlgorithm> GeneticAlgorithm::restore(std::span<const std::uint8_t>
     if (!r.f64(h)) return fail("truncated in the best-fitness history");
   std::uint64_t evals = 0;
   if (!r.u64(evals)) return fail("truncated at the evaluation count");
-  ga.evaluations_ = static_cast<std::int64_t>(evals);
+  ga.tally_.evaluations = static_cast<std::int64_t>(evals);
   if (r.remaining() != 0) return fail(std::to_string(r.remaining()) + " unexpected bytes after the state");
-  if (ga.told_ > 0 && !ga.best_) return fail("individuals have fitness but there is no best individual");
+  if (ga.tally_.told > 0 && !ga.tally_.best) return fail("individuals have fitness but there is no best individual");
   return ga;
 }
 

@@ -20,6 +20,7 @@
 #include "server/opt/ga_params.hpp"
 #include "common/objective/gene_bound.hpp"
 #include "server/opt/optimizer.hpp"
+#include "server/opt/optimizer_state.hpp"
 
 namespace strider::opt {
 
@@ -36,12 +37,12 @@ class GeneticAlgorithm final : public Optimizer {
   const std::vector<Candidate>& ask() const override { return population_; }
   std::vector<int> pending() const override;
   Result<TellOutcome> tell(int index, double fitness) override;
-  bool generation_complete() const override { return told_ == static_cast<int>(population_.size()); }
+  bool generation_complete() const override { return tally_.told == static_cast<int>(population_.size()); }
   std::optional<GenerationSummary> summary() const override;
   Result<int> advance() override;
-  std::optional<BestIndividual> best() const override { return best_; }
+  std::optional<BestIndividual> best() const override { return tally_.best; }
   bool done() const override;
-  std::int64_t evaluations() const override { return evaluations_; }
+  std::int64_t evaluations() const override { return tally_.evaluations; }
   std::vector<std::uint8_t> save_state() const override;
 
   const GaParams& params() const { return params_; }
@@ -52,7 +53,6 @@ class GeneticAlgorithm final : public Optimizer {
 
  private:
   GeneticAlgorithm(GaParams params, std::vector<GeneBound> bounds, std::uint64_t seed);
-  void on_fitness(int index, double fitness);
   bool stalled() const;
 
   GaParams params_;
@@ -61,10 +61,8 @@ class GeneticAlgorithm final : public Optimizer {
   Rng rng_;
   int generation_ = 0;
   std::vector<Candidate> population_;
-  int told_ = 0;
-  std::optional<BestIndividual> best_;
+  GenerationTally tally_;
   std::vector<double> best_history_;
-  std::int64_t evaluations_ = 0;
 };
 
 }  // namespace strider::opt

@@ -1,5 +1,6 @@
 #include "server/opt/optimizer_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace strider::opt {
@@ -8,6 +9,50 @@ bool better(double fitness, int generation, int index, const BestIndividual& bes
   if (fitness != best.fitness) return fitness > best.fitness;
   if (generation != best.generation) return generation < best.generation;
   return index < best.index;
+}
+
+Result<TellOutcome> tell_candidate(std::string_view source, int generation, int index, double fitness,
+                                   std::vector<Candidate>& population, GenerationTally& tally) {
+  auto error = [&](std::string message) {
+    return Result<TellOutcome>::failure(Diagnostic{std::string(source), 0,
+                                                   "generation " + std::to_string(generation) + " individual " +
+                                                       std::to_string(index),
+                                                   "", std::move(message)});
+  };
+  if (index < 0 || index >= static_cast<int>(population.size()))
+    return error("index out of range (population " + std::to_string(population.size()) + ")");
+  if (!std::isfinite(fitness))
+    return error("fitness " + exact_number(fitness) + " is not finite; score a failed evaluation with a finite penalty");
+  Candidate& c = population[static_cast<std::size_t>(index)];
+  if (c.fitness) {
+    if (*c.fitness == fitness) return TellOutcome::duplicate;
+    return error("already has fitness " + exact_number(*c.fitness) + "; refusing a different value " +
+                 exact_number(fitness));
+  }
+  c.fitness = fitness;
+  ++tally.evaluations;
+  ++tally.told;
+  if (!tally.best || better(fitness, generation, index, *tally.best))
+    tally.best = BestIndividual{generation, index, fitness, c.genes};
+  return TellOutcome::recorded;
+}
+
+std::vector<int> pending_indices(const std::vector<Candidate>& population) {
+  std::vector<int> out;
+  for (const auto& c : population)
+    if (!c.fitness) out.push_back(c.index);
+  return out;
+}
+
+GenerationSummary summarise(int generation, const std::vector<Candidate>& population) {
+  GenerationSummary s{generation, population[0].fitness.value(), 0.0};
+  double sum = 0.0;
+  for (const auto& c : population) {
+    s.best_fitness = std::max(s.best_fitness, *c.fitness);
+    sum += *c.fitness;
+  }
+  s.mean_fitness = sum / static_cast<double>(population.size());
+  return s;
 }
 
 Diagnostics check_bounds(const std::vector<GeneBound>& bounds, std::string_view source, std::size_t max_genes) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/core/diagnostic.hpp"
+#include "common/core/result.hpp"
 #include "common/core/exact_number.hpp"
 #include "common/core/rng.hpp"
 #include "common/objective/gene_bound.hpp"
@@ -33,6 +34,26 @@ Diagnostics check_bounds(const std::vector<GeneBound>& bounds, std::string_view 
 
 // Right length and every gene within its bounds (NaN is not).
 bool inside(const std::vector<double>& genes, const std::vector<GeneBound>& bounds);
+
+// The current generation as every optimiser keeps it: its candidates, how
+// many are told, and over the run the best individual and the evaluations.
+struct GenerationTally {
+  int told = 0;
+  std::optional<BestIndividual> best;
+  std::int64_t evaluations = 0;
+};
+
+// The tell rules every optimiser shares (optimizer.hpp): a known index and a
+// finite fitness; the same value twice is a harmless duplicate, a different
+// one an error. Records the fitness in population[index] and the tally.
+// Diagnostics come from `source` ("ga", "cmaes").
+Result<TellOutcome> tell_candidate(std::string_view source, int generation, int index, double fitness,
+                                   std::vector<Candidate>& population, GenerationTally& tally);
+// Indices still waiting for a fitness, ascending.
+std::vector<int> pending_indices(const std::vector<Candidate>& population);
+// Best and mean of a complete generation, summed in index order (the same
+// bits whatever the tell order).
+GenerationSummary summarise(int generation, const std::vector<Candidate>& population);
 
 // Magic, NUL, tag, version, params text, seed, gene count, bounds.
 void write_state_header(ByteWriter& w, std::string_view kind, std::uint32_t version, const std::string& params_text,
