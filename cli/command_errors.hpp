@@ -2,7 +2,7 @@
 // Header-only: cli/CMakeLists.txt compiles only cmd_*.cpp files.
 // How a subcommand reports a problem: one line "strider NAME: ..." on
 // standard error per problem; a usage problem exits 2, a failure 1
-// (docs/usage.md "Exit codes").
+// (docs/usage.md "Command lines and exit codes").
 #include <cstdio>
 #include <string>
 
