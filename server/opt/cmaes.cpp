@@ -334,27 +334,19 @@ Result<Cmaes> Cmaes::restore(std::span<const std::uint8_t> bytes) {
   auto fail = [&](const std::string& what) {
     return Result<Cmaes>::failure(Diagnostic{"cmaes state", 0, "byte " + std::to_string(r.position()), "", what});
   };
-  std::string magic, tag, params_text;
-  std::uint8_t nul = 1;
-  if (!r.raw(kStateMagic.size(), magic) || magic != kStateMagic || !r.u8(nul) || nul != 0)
-    return fail("not a saved optimiser state (bad magic)");
-  if (!r.str(tag, 16) || tag != "cmaes") return fail("optimiser type is '" + tag + "', expected 'cmaes'");
-  std::uint32_t version = 0;
-  if (!r.u32(version) || version != kCmaesVersion)
-    return fail("unsupported CMA-ES state version " + std::to_string(version));
-  if (!r.str(params_text, 1 << 16)) return fail("truncated in the parameters");
-  Result<CmaesParams> params = CmaesParams::from_text(params_text, "cmaes state params");
-  if (!params) return params.errors();
+  std::string params_text;
   std::uint64_t seed = 0;
   std::uint32_t n_genes = 0;
-  if (!r.u64(seed) || !r.u32(n_genes)) return fail("truncated in the header");
+  if (auto why = read_state_start(r, "cmaes", "CMA-ES", kCmaesVersion, params_text, seed, n_genes); !why.empty())
+    return fail(why);
+  Result<CmaesParams> params = CmaesParams::from_text(params_text, "cmaes state params");
+  if (!params) return params.errors();
   if (n_genes == 0 || n_genes > kMaxGenes) return fail("implausible gene count " + std::to_string(n_genes));
   const std::size_t n = n_genes;
   // Everything of size n x n must fit in what is left before it is allocated.
   if (r.remaining() < 16 * n + 2 * 8 * n * n) return fail("truncated: too short for " + std::to_string(n) + " genes");
-  std::vector<GeneBound> bounds(n);
-  for (auto& b : bounds)
-    if (!r.f64(b.lo) || !r.f64(b.hi)) return fail("truncated in the bounds");
+  std::vector<GeneBound> bounds;
+  if (auto why = read_bounds(r, n_genes, bounds); !why.empty()) return fail(why);
   if (Diagnostics d = check_bounds(bounds, "cmaes", kMaxGenes); !d.empty()) return d;
 
   Cmaes es(params.value(), std::move(bounds), seed);
@@ -362,15 +354,7 @@ Result<Cmaes> Cmaes::restore(std::span<const std::uint8_t> bytes) {
   const int ni = static_cast<int>(n);
   if ((static_cast<long long>(p.initial_population(ni)) << p.max_restarts) > kCmaesMaxPopulation)
     return fail("parameters allow a population above " + std::to_string(kCmaesMaxPopulation));
-  Rng::State s{};
-  for (auto& word : s)
-    if (!r.u64(word)) return fail("truncated in the random state");
-  std::uint8_t has_spare = 0;
-  double spare = 0.0;
-  if (!r.u8(has_spare) || !r.f64(spare)) return fail("truncated in the random state");
-  if (has_spare > 1 || !std::isfinite(spare)) return fail("invalid cached normal deviate");
-  es.rng_ = Rng::from_state(s);
-  es.rng_.set_spare_normal(has_spare != 0, spare);
+  if (auto why = read_rng(r, es.rng_); !why.empty()) return fail(why);
 
   std::uint32_t generation = 0, restart = 0, restart_generation = 0, decomposed_at = 0;
   if (!r.u32(generation) || !r.u32(restart) || !r.u32(restart_generation) || !r.u32(decomposed_at))
@@ -439,41 +423,10 @@ Result<Cmaes> Cmaes::restore(std::span<const std::uint8_t> bytes) {
   if (pop != static_cast<std::uint32_t>(lambda))
     return fail("population has " + std::to_string(pop) + " individuals, restart " + std::to_string(restart) +
                 " has " + std::to_string(lambda));
-  if (r.remaining() / (8 * n + 9) < pop) return fail("truncated: too short for " + std::to_string(pop) + " individuals");
-  es.population_.resize(pop);
-  for (std::uint32_t i = 0; i < pop; ++i) {
-    Candidate& c = es.population_[i];
-    c.index = static_cast<int>(i);
-    c.genes.resize(n);
-    for (double& g : c.genes)
-      if (!r.f64(g)) return fail("truncated in individual " + std::to_string(i));
-    std::uint8_t told = 0;
-    double f = 0.0;
-    if (!r.u8(told) || !r.f64(f)) return fail("truncated in individual " + std::to_string(i));
-    if (!inside(c.genes, es.bounds_)) return fail("individual " + std::to_string(i) + " has a gene outside its bounds");
-    if (told > 1) return fail("individual " + std::to_string(i) + " has an invalid told flag");
-    if (told) {
-      if (!std::isfinite(f)) return fail("individual " + std::to_string(i) + " has a non-finite fitness");
-      c.fitness = f;
-      ++es.tally_.told;
-    }
-  }
-  std::uint8_t has_best = 0;
-  if (!r.u8(has_best) || has_best > 1) return fail("truncated or invalid before the best individual");
-  if (has_best) {
-    BestIndividual b;
-    std::uint32_t bg = 0, bi = 0;
-    if (!r.u32(bg) || !r.u32(bi) || !r.f64(b.fitness)) return fail("truncated in the best individual");
-    if (bg > generation || bi >= static_cast<std::uint32_t>(kCmaesMaxPopulation))
-      return fail("the best individual's generation or index is out of range");
-    b.generation = static_cast<int>(bg);
-    b.index = static_cast<int>(bi);
-    b.genes.resize(n);
-    for (double& g : b.genes)
-      if (!r.f64(g)) return fail("truncated in the best individual");
-    if (!std::isfinite(b.fitness) || !inside(b.genes, es.bounds_)) return fail("the best individual is invalid");
-    es.tally_.best = std::move(b);
-  }
+  if (auto why = read_population(r, pop, es.bounds_, es.population_, es.tally_); !why.empty()) return fail(why);
+  if (auto why = read_best(r, generation, static_cast<std::uint32_t>(kCmaesMaxPopulation), es.bounds_, es.tally_);
+      !why.empty())
+    return fail(why);
   std::uint64_t evals = 0;
   if (!r.u64(evals)) return fail("truncated at the evaluation count");
   if (evals < static_cast<std::uint64_t>(es.tally_.told) || evals > (std::uint64_t{1} << 62))

@@ -143,35 +143,19 @@ Result<GeneticAlgorithm> GeneticAlgorithm::restore(std::span<const std::uint8_t>
     return Result<GeneticAlgorithm>::failure(
         Diagnostic{"ga state", 0, "byte " + std::to_string(r.position()), "", what});
   };
-  std::string magic, tag, params_text;
-  std::uint8_t nul = 1;
-  if (!r.raw(kStateMagic.size(), magic) || magic != kStateMagic || !r.u8(nul) || nul != 0)
-    return fail("not a saved optimiser state (bad magic)");
-  if (!r.str(tag, 16) || tag != "ga") return fail("optimiser type is '" + tag + "', expected 'ga'");
-  std::uint32_t version = 0;
-  if (!r.u32(version) || version != kGaVersion) return fail("unsupported GA state version " + std::to_string(version));
-  if (!r.str(params_text, 1 << 16)) return fail("truncated in the parameters");
-  Result<GaParams> params = GaParams::from_text(params_text, "ga state params");
-  if (!params) return params.errors();
+  std::string params_text;
   std::uint64_t seed = 0;
   std::uint32_t n_genes = 0;
-  if (!r.u64(seed) || !r.u32(n_genes)) return fail("truncated in the header");
+  if (auto why = read_state_start(r, "ga", "GA", kGaVersion, params_text, seed, n_genes); !why.empty()) return fail(why);
+  Result<GaParams> params = GaParams::from_text(params_text, "ga state params");
+  if (!params) return params.errors();
   if (n_genes == 0 || n_genes > 100000) return fail("implausible gene count " + std::to_string(n_genes));
-  std::vector<GeneBound> bounds(n_genes);
-  for (auto& b : bounds)
-    if (!r.f64(b.lo) || !r.f64(b.hi)) return fail("truncated in the bounds");
+  std::vector<GeneBound> bounds;
+  if (auto why = read_bounds(r, n_genes, bounds); !why.empty()) return fail(why);
   if (Diagnostics d = check_bounds(bounds, "ga"); !d.empty()) return d;
 
   GeneticAlgorithm ga(params.value(), std::move(bounds), seed);
-  Rng::State s{};
-  for (auto& word : s)
-    if (!r.u64(word)) return fail("truncated in the random state");
-  std::uint8_t has_spare = 0;
-  double spare = 0.0;
-  if (!r.u8(has_spare) || !r.f64(spare)) return fail("truncated in the random state");
-  ga.rng_ = Rng::from_state(s);
-  ga.rng_.set_spare_normal(has_spare != 0, spare);
-
+  if (auto why = read_rng(r, ga.rng_); !why.empty()) return fail(why);
   std::uint32_t generation = 0, pop = 0;
   if (!r.u32(generation) || !r.u32(pop)) return fail("truncated before the population");
   if (generation >= static_cast<std::uint32_t>(ga.params_.max_generations))
@@ -180,37 +164,8 @@ Result<GeneticAlgorithm> GeneticAlgorithm::restore(std::span<const std::uint8_t>
     return fail("population has " + std::to_string(pop) + " individuals, parameters say " +
                 std::to_string(ga.params_.population_size));
   ga.generation_ = static_cast<int>(generation);
-  ga.population_.resize(pop);
-  for (std::uint32_t i = 0; i < pop; ++i) {
-    Candidate& c = ga.population_[i];
-    c.index = static_cast<int>(i);
-    c.genes.resize(n_genes);
-    for (double& g : c.genes)
-      if (!r.f64(g)) return fail("truncated in individual " + std::to_string(i));
-    std::uint8_t told = 0;
-    double f = 0.0;
-    if (!r.u8(told) || !r.f64(f)) return fail("truncated in individual " + std::to_string(i));
-    if (!inside(c.genes, ga.bounds_)) return fail("individual " + std::to_string(i) + " has a gene outside its bounds");
-    if (told) {
-      if (!std::isfinite(f)) return fail("individual " + std::to_string(i) + " has a non-finite fitness");
-      c.fitness = f;
-      ++ga.tally_.told;
-    }
-  }
-  std::uint8_t has_best = 0;
-  if (!r.u8(has_best)) return fail("truncated before the best individual");
-  if (has_best) {
-    BestIndividual b;
-    std::uint32_t bg = 0, bi = 0;
-    if (!r.u32(bg) || !r.u32(bi) || !r.f64(b.fitness)) return fail("truncated in the best individual");
-    b.generation = static_cast<int>(bg);
-    b.index = static_cast<int>(bi);
-    b.genes.resize(n_genes);
-    for (double& g : b.genes)
-      if (!r.f64(g)) return fail("truncated in the best individual");
-    if (!std::isfinite(b.fitness) || !inside(b.genes, ga.bounds_)) return fail("the best individual is invalid");
-    ga.tally_.best = std::move(b);
-  }
+  if (auto why = read_population(r, pop, ga.bounds_, ga.population_, ga.tally_); !why.empty()) return fail(why);
+  if (auto why = read_best(r, generation, pop, ga.bounds_, ga.tally_); !why.empty()) return fail(why);
   std::uint32_t n_hist = 0;
   if (!r.u32(n_hist) || n_hist > generation + 1) return fail("invalid best-fitness history length");
   ga.best_history_.resize(n_hist);

@@ -117,4 +117,82 @@ void write_best(ByteWriter& w, const std::optional<BestIndividual>& best) {
   for (double g : best->genes) w.f64(g);
 }
 
+std::string read_state_start(ByteCursor& r, std::string_view kind, std::string_view label, std::uint32_t version,
+                             std::string& params_text, std::uint64_t& seed, std::uint32_t& genes) {
+  std::string magic, tag;
+  std::uint8_t nul = 1;
+  if (!r.raw(kStateMagic.size(), magic) || magic != kStateMagic || !r.u8(nul) || nul != 0)
+    return "not a saved optimiser state (bad magic)";
+  if (!r.str(tag, 16) || tag != kind) return "optimiser type is '" + tag + "', expected '" + std::string(kind) + "'";
+  std::uint32_t v = 0;
+  if (!r.u32(v) || v != version) return "unsupported " + std::string(label) + " state version " + std::to_string(v);
+  if (!r.str(params_text, 1 << 16)) return "truncated in the parameters";
+  if (!r.u64(seed) || !r.u32(genes)) return "truncated in the header";
+  return "";
+}
+
+std::string read_bounds(ByteCursor& r, std::uint32_t genes, std::vector<GeneBound>& bounds) {
+  bounds.resize(genes);
+  for (auto& b : bounds)
+    if (!r.f64(b.lo) || !r.f64(b.hi)) return "truncated in the bounds";
+  return "";
+}
+
+std::string read_rng(ByteCursor& r, Rng& rng) {
+  Rng::State s{};
+  for (auto& word : s)
+    if (!r.u64(word)) return "truncated in the random state";
+  std::uint8_t has_spare = 0;
+  double spare = 0.0;
+  if (!r.u8(has_spare) || !r.f64(spare)) return "truncated in the random state";
+  if (has_spare > 1 || !std::isfinite(spare)) return "invalid cached normal deviate";
+  rng = Rng::from_state(s);
+  rng.set_spare_normal(has_spare != 0, spare);
+  return "";
+}
+
+std::string read_population(ByteCursor& r, std::uint32_t count, const std::vector<GeneBound>& bounds,
+                            std::vector<Candidate>& population, GenerationTally& tally) {
+  const std::size_t n = bounds.size();
+  if (r.remaining() / (8 * n + 9) < count) return "truncated: too short for " + std::to_string(count) + " individuals";
+  population.resize(count);
+  for (std::uint32_t i = 0; i < count; ++i) {
+    Candidate& c = population[i];
+    c.index = static_cast<int>(i);
+    c.genes.resize(n);
+    for (double& g : c.genes)
+      if (!r.f64(g)) return "truncated in individual " + std::to_string(i);
+    std::uint8_t told = 0;
+    double f = 0.0;
+    if (!r.u8(told) || !r.f64(f)) return "truncated in individual " + std::to_string(i);
+    if (!inside(c.genes, bounds)) return "individual " + std::to_string(i) + " has a gene outside its bounds";
+    if (told > 1) return "individual " + std::to_string(i) + " has an invalid told flag";
+    if (told) {
+      if (!std::isfinite(f)) return "individual " + std::to_string(i) + " has a non-finite fitness";
+      c.fitness = f;
+      ++tally.told;
+    }
+  }
+  return "";
+}
+
+std::string read_best(ByteCursor& r, std::uint32_t generation, std::uint32_t index_limit,
+                      const std::vector<GeneBound>& bounds, GenerationTally& tally) {
+  std::uint8_t has_best = 0;
+  if (!r.u8(has_best) || has_best > 1) return "truncated or invalid before the best individual";
+  if (!has_best) return "";
+  BestIndividual b;
+  std::uint32_t bg = 0, bi = 0;
+  if (!r.u32(bg) || !r.u32(bi) || !r.f64(b.fitness)) return "truncated in the best individual";
+  if (bg > generation || bi >= index_limit) return "the best individual's generation or index is out of range";
+  b.generation = static_cast<int>(bg);
+  b.index = static_cast<int>(bi);
+  b.genes.resize(bounds.size());
+  for (double& g : b.genes)
+    if (!r.f64(g)) return "truncated in the best individual";
+  if (!std::isfinite(b.fitness) || !inside(b.genes, bounds)) return "the best individual is invalid";
+  tally.best = std::move(b);
+  return "";
+}
+
 }  // namespace strider::opt

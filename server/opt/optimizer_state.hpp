@@ -65,4 +65,20 @@ void write_population(ByteWriter& w, const std::vector<Candidate>& population);
 // has-best flag, then generation, index, fitness and genes.
 void write_best(ByteWriter& w, const std::optional<BestIndividual>& best);
 
+// Readers of those parts, for restore(). Each returns "" or why the bytes
+// are not a valid state (the caller names the byte offset).
+// The header up to the gene count: magic, type tag `kind`, `version`
+// (`label` names the optimiser in messages: "GA"), params text, seed.
+std::string read_state_start(ByteCursor& r, std::string_view kind, std::string_view label, std::uint32_t version,
+                             std::string& params_text, std::uint64_t& seed, std::uint32_t& genes);
+std::string read_bounds(ByteCursor& r, std::uint32_t genes, std::vector<GeneBound>& bounds);
+std::string read_rng(ByteCursor& r, Rng& rng);
+// `count` individuals inside `bounds`; tally.told counts those with a fitness.
+std::string read_population(ByteCursor& r, std::uint32_t count, const std::vector<GeneBound>& bounds,
+                            std::vector<Candidate>& population, GenerationTally& tally);
+// The best individual, from a generation up to `generation` and an index
+// below `index_limit`.
+std::string read_best(ByteCursor& r, std::uint32_t generation, std::uint32_t index_limit,
+                      const std::vector<GeneBound>& bounds, GenerationTally& tally);
+
 }  // namespace strider::opt
