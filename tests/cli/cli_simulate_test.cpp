@@ -15,7 +15,7 @@ using CmdRun = strider::testing::CommandResult;  // stdout and stderr
 
 // `strider ARGS`, killed after 120 s (status 124): no test hangs.
 CmdRun run(const std::string& args) {
-  return strider::testing::run_shell("timeout 120 " + std::string(STRIDER_BIN) + " " + args + " 2>&1");
+  return strider::testing::run_executable(STRIDER_BIN, args);
 }
 
 const std::string kModel = std::string("--model ") + STRIDER_MODELS_DIR + "/test-biped.xml";

@@ -34,7 +34,7 @@ const std::string kRecords = STRIDER_REPORT_RECORDS;
 
 using CmdRun = strider::testing::CommandResult;  // stdout and stderr
 
-CmdRun run(const std::string& args) { return strider::testing::run_shell(std::string(STRIDER_BIN) + " " + args + " 2>&1"); }
+CmdRun run(const std::string& args) { return strider::testing::run_executable(STRIDER_BIN, args); }
 
 std::string read(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

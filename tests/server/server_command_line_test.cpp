@@ -11,7 +11,7 @@ namespace strider {
 namespace {
 
 testing::CommandResult server(const std::string& args) {
-  return testing::run_shell("timeout 20 " + std::string(STRIDER_SERVER_EXE) + " " + args + " 2>&1");
+  return testing::run_executable(STRIDER_SERVER_EXE, args, 20);
 }
 
 TEST(ServerCommandLine, EveryProblemNamesTheFlagAndExitsTwo) {

@@ -44,8 +44,7 @@ CmdRun strider(const std::string& args) {
   static int n = 0;
   const std::string err_path = ::testing::TempDir() + "/svc-err-" + std::to_string(::getpid()) + "-" +
                                std::to_string(++n);
-  const std::string cmd = std::string("timeout 60 ") + STRIDER_BIN + " " + args + " 2>" + err_path;
-  const auto ran = strider::testing::run_shell(cmd);
+  const auto ran = strider::testing::run_executable(STRIDER_BIN, args, 60, err_path);
   CmdRun r;
   r.status = ran.status;
   r.out = ran.out;

@@ -25,7 +25,7 @@ using CmdRun = strider::testing::CommandResult;  // stdout and stderr
 
 CmdRun strider(const std::string& args) {
   // Bounded: a hang is a failure (status 124), never a stuck test.
-  return strider::testing::run_shell(std::string("timeout -k 5 90 ") + STRIDER_BIN + " " + args + " 2>&1");
+  return strider::testing::run_executable(STRIDER_BIN, args, 90);
 }
 
 // Processes whose command line contains `needle` (our children would).

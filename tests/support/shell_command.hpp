@@ -27,4 +27,12 @@ inline CommandResult run_shell(const std::string& command) {
   return r;
 }
 
+// Runs a built executable (strider, strider-server, ...) with `args` (shell
+// words) for at most `limit_s` seconds (then status 124), its standard error
+// into the output unless `stderr_to` names a file for it.
+inline CommandResult run_executable(const std::string& exe, const std::string& args, int limit_s = 120,
+                                    const std::string& stderr_to = "&1") {
+  return run_shell("timeout -k 5 " + std::to_string(limit_s) + " " + exe + " " + args + " 2>" + stderr_to);
+}
+
 }  // namespace strider::testing
