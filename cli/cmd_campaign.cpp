@@ -12,6 +12,7 @@
 #include "cli/args.hpp"
 #include "cli/campaign_record.hpp"
 #include "cli/campaign_settings_json.hpp"
+#include "cli/command_actions.hpp"
 #include "cli/gait_check.hpp"
 #include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
@@ -492,20 +493,19 @@ int campaign_import(const std::vector<std::string>& args) {
 }
 
 int run(const std::vector<std::string>& args) {
-  if (args.size() < 2 || args[1] == "--help" || args[1] == "-h") {
-    std::fputs(kUsage, args.size() < 2 ? stderr : stdout);
-    return args.size() < 2 ? 2 : 0;
-  }
-  // args[1] is the action; drop "campaign" so the action's flags start at [1].
-  const std::vector<std::string> rest(args.begin() + 1, args.end());
-  const std::string& action = args[1];
-  if (action == "create") return campaign_create(rest);
-  if (action == "list") return campaign_list(rest);
-  if (action == "status") return campaign_status(rest);
-  if (action == "export") return campaign_export(rest);
-  if (action == "import") return campaign_import(rest);
-  if (action == "pause" || action == "resume" || action == "cancel") return campaign_set_state(rest, action);
-  return fail("unknown action '" + action + "' (create, list, status, pause, resume, cancel, export, import)\n" + kUsage);
+  const auto set_state = [](const char* state) {
+    return [state](const std::vector<std::string>& rest) { return campaign_set_state(rest, state); };
+  };
+  return run_action(args, kUsage,
+                    {{"create", campaign_create},
+                     {"list", campaign_list},
+                     {"status", campaign_status},
+                     {"pause", set_state("pause")},
+                     {"resume", set_state("resume")},
+                     {"cancel", set_state("cancel")},
+                     {"export", campaign_export},
+                     {"import", campaign_import}},
+                    kErrors);
 }
 
 const bool kRegistered = register_command(

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/command_actions.hpp"
 #include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/json_output.hpp"
@@ -256,17 +257,16 @@ int run_set_state(const std::vector<std::string>& args, const std::string& verb)
 }
 
 int run(const std::vector<std::string>& args) {
-  if (args.size() < 2 || args[1] == "--help" || args[1] == "-h") {
-    std::fputs(kUsage, args.size() < 2 ? stderr : stdout);
-    return args.size() < 2 ? 2 : 0;
-  }
-  // args[1] is the action; drop "run" so the action's flags start at [1].
-  const std::vector<std::string> rest(args.begin() + 1, args.end());
-  const std::string& action = args[1];
-  if (action == "create") return run_create(rest);
-  if (action == "list") return run_list(rest);
-  if (action == "pause" || action == "resume" || action == "cancel") return run_set_state(rest, action);
-  return fail("unknown action '" + action + "' (create, list, pause, resume, cancel)\n" + kUsage);
+  const auto set_state = [](const char* state) {
+    return [state](const std::vector<std::string>& rest) { return run_set_state(rest, state); };
+  };
+  return run_action(args, kUsage,
+                    {{"create", run_create},
+                     {"list", run_list},
+                     {"pause", set_state("pause")},
+                     {"resume", set_state("resume")},
+                     {"cancel", set_state("cancel")}},
+                    kErrors);
 }
 
 const bool kRegistered = register_command(
