@@ -79,8 +79,8 @@ bool parse_vary(const std::string& text, std::vector<Variant>* out, std::string*
 
 int run(const std::vector<std::string>& args) {
   // Its own flags; every other argument is passed on to campaign create.
-  const flags::ParsedFlags a =
-      flags::parse_flags(std::span(args).subspan(args.empty() ? 0 : 1), {{"--db", "--species", "--models-dir"}, {"--help", "-h"}, {"--vary"}});
+  const flags::ParsedFlags a = flags::parse_flags(std::span(args).subspan(args.empty() ? 0 : 1),
+                                                  {{"--db", "--species", "--models-dir"}, {"--help", "-h"}, {"--vary"}});
   if (a.has("--help") || a.has("-h")) {
     std::fputs(usage().c_str(), stdout);
     return 0;
