@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <tuple>
 
 #include "common/objective/synthetic_objective.hpp"
 
@@ -323,6 +324,20 @@ TEST(GeneticAlgorithm, CorruptStateIsDiagnosedNotTrusted) {
   auto o = Optimizer::restore(wrong_tag);
   ASSERT_FALSE(o.ok());
   EXPECT_EQ(o.errors()[0].str(), "optimiser state: unknown optimiser type 'xa'");
+  // Each part is validated, not only its length (layout: genetic_algorithm.cpp).
+  const std::size_t n = synthetic_genome_bounds().size();
+  const std::size_t spare_flag = 8 + 4 + 2 + 4 + 4 + p.to_text().size() + 8 + 4 + 16 * n + 32;
+  const std::size_t first_told = spare_flag + 1 + 8 + 4 + 4 + 8 * n;
+  for (const auto& [offset, value, message] : std::initializer_list<std::tuple<std::size_t, std::uint8_t, std::string>>{
+           {spare_flag, 2, "invalid cached normal deviate"},
+           {first_told, 2, "individual 0 has an invalid told flag"},
+       }) {
+    auto bad = bytes;
+    bad[offset] = value;
+    auto b = GeneticAlgorithm::restore(bad);
+    ASSERT_FALSE(b.ok()) << message;
+    EXPECT_EQ(b.errors()[0].message, message);
+  }
 }
 
 }  // namespace
