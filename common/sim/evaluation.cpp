@@ -176,6 +176,7 @@ Result<EvaluationResult> evaluate_once(const CompiledModel& model, const genome:
         r.diverged_reason = "implausible state at t = " + fmt(t) + " s: the bodies gained " + fmt(gained) +
                             " J, more than the bound of " + fmt(bound) + " J the muscles could supply";
       }
+
     } else {
       r.diverged_reason = "non-finite body state at t = " + fmt(t) + " s";
     }
@@ -225,6 +226,13 @@ Result<EvaluationResult> evaluate_once(const CompiledModel& model, const genome:
             break;
           }
         }
+        // A fibre no longer than zero: the joint has folded past anything
+        // the muscle allows (the model has no force-length limit to stop
+        // it), a collapse, so it ends the gait as a fall does.
+        for (std::size_t m = 0; reason.empty() && options.muscles_enabled && m < model.muscles.size(); ++m)
+          if (const double x = world.ce_length_m(MuscleIndex(m)); !(x > 0))
+            reason = "muscle " + model.muscles[m].name + " collapsed: its contractile element is " + fmt(x) +
+                     " m long";
       }
     }
     if (capture_step > 0 && world.steps() == capture_step && finite && reason.empty() && !r.fell) {

@@ -342,6 +342,7 @@ Vec2 SimWorld::point_m(SegmentIndex s, const Vec2& in_segment_m) const {
 bool SimWorld::contact_active(ContactIndex c) const { return impl_->contact_points[c.value].active; }
 double SimWorld::tension_n(MuscleIndex m) const { return impl_->muscles[m.value].tension_n; }
 double SimWorld::path_length_m(MuscleIndex m) const { return impl_->muscles[m.value].length_m; }
+double SimWorld::ce_length_m(MuscleIndex m) const { return impl_->muscles[m.value].ce_length_m; }
 
 double SimWorld::out_of_plane_m() const {
   double worst = 0;

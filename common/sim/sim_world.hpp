@@ -69,6 +69,10 @@ class SimWorld {
   // Tension of muscle m in the last step (N) and its path length (m).
   double tension_n(MuscleIndex m) const;
   double path_length_m(MuscleIndex m) const;
+  // Contractile element (fibre) length of muscle m now (m). The muscle model
+  // has no force-length limit, so a path far shorter than the tendon can
+  // drive it to zero or below: a state no body can be in.
+  double ce_length_m(MuscleIndex m) const;
   // Largest |z| of any body centre and largest tilt of any body's z axis
   // away from world z, now (m, rad).
   double out_of_plane_m() const;

@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <regex>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/http/raw_http.hpp"
 #include "tests/integration/integration_fixture.hpp"
 
@@ -176,7 +178,11 @@ TEST_F(Dashboard, BrowserShowsRunCurveAndGaitAndTheServerRefusesBadRequests) {
   EXPECT_TRUE(std::regex_search(html, std::regex("<polyline id=\"curve-best\"[^>]*points=\"[0-9.]+,[0-9.]+ ")));
   ASSERT_TRUE(std::regex_search(html, m, std::regex("<canvas id=\"gait-canvas\"[^>]*data-frames=\"(\\d+)\"")))
       << "no gait canvas with frames:\n" << html;
-  EXPECT_GT(std::stoi(m[1]), 10);
+  // Every frame the API served for the best run (one per frame_interval_s
+  // until the run ends), and more than a still picture.
+  const auto served = nlohmann::json::parse(body_of(gait))["gait"]["frames"].size();
+  EXPECT_GT(served, 5u);
+  EXPECT_EQ(static_cast<std::size_t>(std::stoi(m[1])), served);
   EXPECT_NE(html.find("<td>alpha</td>"), std::string::npos) << "clients table";
 
   // A screenshot to look at.

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "common/core/rng.hpp"
+#include "common/genome/genome_file.hpp"
 #include "common/model/model_loader.hpp"
 
 namespace strider::sim {
@@ -235,6 +236,27 @@ TEST(PlausibilityGuard, AbsurdMuscleForceIsDivergedNotRewarded) {
     EXPECT_LE(r.value().fitness, 0.0) << "seed " << seed;
     EXPECT_NE(r.value().diverged_reason.find("more than the bound"), std::string::npos) << r.value().diverged_reason;
   }
+}
+
+TEST(FallRules, AMuscleThatCollapsesEndsTheGaitAsAFall) {
+  // A gait found on a build without this rule: upright for 5 s, 43.9 m, but
+  // at t = 0.95 s its right ankle extensor's fibre is driven below zero
+  // length (the muscle model has no force-length limit to stop the joint).
+  const auto m = load_model_file(STRIDER_TESTS_DIR "/sim/data/tyrannosaurus-extensor-mass-percent-7.5.xml");
+  ASSERT_TRUE(m.ok()) << to_string(m.errors());
+  const auto g = genome::load_genome_file(STRIDER_TESTS_DIR "/sim/data/tyrannosaurus-extensor-mass-percent-7.5-try1-best.genome");
+  ASSERT_TRUE(g.ok()) << to_string(g.errors());
+  EvaluationOptions o;
+  o.dt_s = 1e-3;  // the search step it was found at
+  const auto r = evaluate(m.value(), g.value(), o);
+  ASSERT_TRUE(r.ok()) << to_string(r.errors());
+  EXPECT_TRUE(r.value().fell);
+  EXPECT_FALSE(r.value().diverged);
+  EXPECT_NEAR(r.value().fall_time_s, 0.953, 0.001);
+  EXPECT_NE(r.value().fall_reason.find("muscle ankle_extensor_right collapsed: its contractile element is -"),
+            std::string::npos)
+      << r.value().fall_reason;
+  EXPECT_LT(r.value().distance_m, 10.0);
 }
 
 TEST(PlausibilityGuard, OrdinaryGaitsStayFarBelowTheBound) {
