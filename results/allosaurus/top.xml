@@ -63,36 +63,37 @@
     <item what="input swing_passive_torque_fraction = 0.5" status="PLACEHOLDER" note="builder rule: the swing hip and knee start flexed until the stretched extensor's passive torque is half what its flexor holds at full activation, leaving the flexor the other half to drive the swing (issue 7: the start state may not put more passive torque on a joint than its antagonist can hold)" />
     <item what="world dt_s" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model allosaurus 7b8f0959f8be4cb3929d2500714924e6c36504106447885d22b25a5ca878962d, whose step is 1e-04 s" />
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model allosaurus 7b8f0959f8be4cb3929d2500714924e6c36504106447885d22b25a5ca878962d: a fall costs this fraction of a whole time limit at the start speed" />
-    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model allosaurus ce63f46ccbf5689259058d44cb82ed296eaa7ecad6791a59956523a553e39bdb: the state at the end of whole cycle 8 (t = 4.447 s, cycle time 0.555868 s) of genome the best gait of campaign round 0 on model ce63f46ccbf5" />
     <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model allosaurus 9b3336b085eaf8004633a395c99a7da0a2e1adf3a88679f2036cd876e5f25d5e: fitness is the worst distance over these fractions of the time step" />
+    <item what="genome cycle_time_min_s" status="DERIVED" note="run setting (campaign round 2: lower cycle-time bound 0.5307 s was binding) on model allosaurus d18dad8e718126f4f28b85b598b57bce512898fe84d4e3bb27c7257cacc2ffb2, whose bound is 0.5307448924342753 s" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model allosaurus 98cc8a47cc84cab74365373d16be9074129181a895cfbdfeca7a7d47d55ca319: the state at the end of whole cycle 11 (t = 4.889 s, cycle time 0.488849 s) of genome the best gait of campaign round 4 on model 98cc8a47cc84" />
   </provenance>
   <!-- Allosaurus fragilis: body mass 1400 kg, leg length 1.75 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
   <world dt_s="0.001" erp="0.2" cfm="1e-10" gravity_m_s2="9.81" time_limit_s="5" contact_stiffness_n_m="1569599.9999999998" contact_damping_n_s_m="46876.85996309906" friction="1" />
   <fall min_trunk_com_height_m="0.875" max_trunk_pitch_rad="1.0471975511965976" />
-  <genome cycle_time_min_s="0.5307448924342753" cycle_time_max_s="1.0614897848685505" activation_min="0" activation_max="1" />
+  <genome cycle_time_min_s="0.4245959139474202" cycle_time_max_s="1.0614897848685505" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
   <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
-  <start_state phase="9.662157291856488e-05" note="the state at the end of whole cycle 8 (t = 4.447 s, cycle time 0.555868 s) of genome the best gait of campaign round 0 on model ce63f46ccbf5">
-    <body segment="trunk" x_m="0" y_m="1.287531715150016" angle_rad="-0.1910367536935552" vx_m_s="6.189574908752146" vy_m_s="0.6924319517667179" omega_rad_s="0.23050499038019454" />
-    <body segment="thigh_left" x_m="-0.08486863991874927" y_m="1.0636239570859145" angle_rad="-0.9776902717105292" vx_m_s="4.690429050182503" vy_m_s="-0.3787411978179755" omega_rad_s="-5.391791342830776" />
-    <body segment="shank_left" x_m="-0.08014408216576996" y_m="0.5244891415355241" angle_rad="-2.531240815803732" vx_m_s="2.093802997105349" vy_m_s="-0.8512312146981725" omega_rad_s="-3.5860214495817004" />
-    <body segment="foot_left" x_m="-0.3451759194483053" y_m="0.14454415363994505" angle_rad="-1.6430477638963386" vx_m_s="0.6501085689683668" vy_m_s="0.10240162653372924" omega_rad_s="-3.9740130320467357" />
-    <body segment="thigh_right" x_m="-0.1609870383638352" y_m="1.0254598368747287" angle_rad="-1.2338996020089024" vx_m_s="5.954212472760578" vy_m_s="0.551801479088502" omega_rad_s="-0.709833589380616" />
-    <body segment="shank_right" x_m="-0.3068113666426662" y_m="0.5532498930360926" angle_rad="-2.9636188016750724" vx_m_s="5.740957896785002" vy_m_s="-0.01612416118412681" omega_rad_s="1.5844163222685315" />
-    <body segment="foot_right" x_m="-0.6722645864018553" y_m="0.30424140056295396" angle_rad="-1.8923897903962235" vx_m_s="7.443414267196467" vy_m_s="-1.042463331467424" omega_rad_s="8.306767835903862" />
-    <muscle name="hip_extensor_left" ce_length_m="0.12435905623328755" path_velocity_m_s="-0.8543063666083262" />
-    <muscle name="hip_flexor_left" ce_length_m="0.15144607764408102" path_velocity_m_s="0.8547055721176977" />
-    <muscle name="knee_extensor_left" ce_length_m="0.08561178588058538" path_velocity_m_s="-0.16194900724783579" />
-    <muscle name="knee_flexor_left" ce_length_m="0.09334706091731992" path_velocity_m_s="0.16252792647802883" />
-    <muscle name="ankle_extensor_left" ce_length_m="0.08038432036932969" path_velocity_m_s="-0.02343730302811764" />
-    <muscle name="ankle_flexor_left" ce_length_m="0.07144781506052231" path_velocity_m_s="0.023086991757237385" />
-    <muscle name="hip_extensor_right" ce_length_m="0.07683009641591185" path_velocity_m_s="-0.13255720733096332" />
-    <muscle name="hip_flexor_right" ce_length_m="0.1827918928326952" path_velocity_m_s="0.1361597252725888" />
-    <muscle name="knee_extensor_right" ce_length_m="0.10544008628922094" path_velocity_m_s="-0.20668593102834976" />
-    <muscle name="knee_flexor_right" ce_length_m="0.07179675676406663" path_velocity_m_s="0.20496646545542507" />
-    <muscle name="ankle_extensor_right" ce_length_m="0.09682649174143888" path_velocity_m_s="0.40398289879162164" />
-    <muscle name="ankle_flexor_right" ce_length_m="0.06600819154736241" path_velocity_m_s="-0.4001769927473031" />
+  <start_state phase="0.0007618344911755059" note="the state at the end of whole cycle 11 (t = 4.889 s, cycle time 0.488849 s) of genome the best gait of campaign round 4 on model 98cc8a47cc84">
+    <body segment="trunk" x_m="0" y_m="1.2519986499083462" angle_rad="-0.2965738182934492" vx_m_s="15.14563162579353" vy_m_s="0.35016676550619513" omega_rad_s="-0.3319405504099289" />
+    <body segment="thigh_left" x_m="-0.19254227252049816" y_m="1.0070771714029363" angle_rad="-1.354489581286333" vx_m_s="11.417691646487423" vy_m_s="-0.3972292839719882" omega_rad_s="-11.533447858353954" />
+    <body segment="shank_left" x_m="-0.3374215416122013" y_m="0.39733309169014636" angle_rad="-2.511277590671658" vx_m_s="4.671179881327073" vy_m_s="0.8422452383096044" omega_rad_s="-9.833205364759865" />
+    <body segment="foot_left" x_m="-0.429894513539395" y_m="0.08151313945349482" angle_rad="-0.7220573555963744" vx_m_s="1.2796497301354661" vy_m_s="1.3961411593550672" omega_rad_s="-11.97131119236753" />
+    <body segment="thigh_right" x_m="-0.21253530932622766" y_m="1.0033211840533196" angle_rad="-1.41545145454876" vx_m_s="20.053627761579612" vy_m_s="1.1590419338503546" omega_rad_s="14.801971067045068" />
+    <body segment="shank_right" x_m="-0.43718642130181706" y_m="0.514726442966535" angle_rad="-2.97545433162155" vx_m_s="27.0753707549996" vy_m_s="-1.0221902224468562" omega_rad_s="10.702117029470896" />
+    <body segment="foot_right" x_m="-0.8023027095968445" y_m="0.26892278122635427" angle_rad="-1.8870584825186278" vx_m_s="26.68107194482797" vy_m_s="-3.9477101552384943" omega_rad_s="-4.7053105962747335" />
+    <muscle name="hip_extensor_left" ce_length_m="0.08557521872526788" path_velocity_m_s="-1.5785741993249447" />
+    <muscle name="hip_flexor_left" ce_length_m="0.187504169102744" path_velocity_m_s="1.6251842996224397" />
+    <muscle name="knee_extensor_left" ce_length_m="0.05503311672407042" path_velocity_m_s="-0.16717930331669462" />
+    <muscle name="knee_flexor_left" ce_length_m="0.12471912437482395" path_velocity_m_s="0.15235730060453312" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.09384677201032575" path_velocity_m_s="-0.12884428889015087" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.03224210253120757" path_velocity_m_s="0.1358946523782878" />
+    <muscle name="hip_extensor_right" ce_length_m="0.0735641965578639" path_velocity_m_s="2.02649219691961" />
+    <muscle name="hip_flexor_right" ce_length_m="0.19887769601327007" path_velocity_m_s="-2.1366778018120924" />
+    <muscle name="knee_extensor_right" ce_length_m="0.08700837850456444" path_velocity_m_s="0.3764323852103735" />
+    <muscle name="knee_flexor_right" ce_length_m="0.08325898989568814" path_velocity_m_s="-0.3665758670666208" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.09877573220076453" path_velocity_m_s="-0.9273233239488476" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.06512669531508748" path_velocity_m_s="0.92239404637251" />
   </start_state>
   <!-- trunk: two cones base to base, rear cone 2.7266137500000003 m, base radius 0.41425896977456655 m; limbs: frusta; density 1000 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="980" inertia_kg_m2="753.8001517092144" length_m="5.453227500000001" com_x_m="2.7266137500000003" com_y_m="0" />
