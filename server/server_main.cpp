@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -66,18 +67,17 @@ int main(int argc, char** argv) {
   const std::string db = a.value("--db").value_or(""), listen = a.value("--listen").value_or("");
   const std::string token_file = a.value("--token-file").value_or(""), http_listen = a.value("--http").value_or("");
   const bool http_no_token_on_loopback = a.has("--http-no-token-on-loopback");
-  // A whole number of seconds from 1 to 86400, else the flag's usage error.
-  auto seconds = [&](const std::string& flag, int fallback, int& out) {
-    const std::string value = a.value(flag).value_or(std::to_string(fallback));
-    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), out);
-    return ec == std::errc() && end == value.data() + value.size() && out >= 1 && out <= 86400;
+  int lease_seconds = 60, verification_seconds = 10;
+  // A given value must be a whole number of seconds from 1 to 86400.
+  auto seconds = [&](const std::string& flag, int& out) -> std::optional<std::string> {
+    const auto value = a.value(flag);
+    if (!value) return std::nullopt;
+    const auto [end, ec] = std::from_chars(value->data(), value->data() + value->size(), out);
+    if (ec == std::errc() && end == value->data() + value->size() && out >= 1 && out <= 86400) return std::nullopt;
+    return flag + " must be a whole number from 1 to 86400, got '" + *value + "'";
   };
-  int lease_seconds = 0, verification_seconds = 0;
-  if (!seconds("--lease-seconds", 60, lease_seconds))
-    return usage_error("--lease-seconds must be a whole number from 1 to 86400, got '" + *a.value("--lease-seconds") + "'");
-  if (!seconds("--verification-seconds", 10, verification_seconds))
-    return usage_error("--verification-seconds must be a whole number from 1 to 86400, got '" +
-                       *a.value("--verification-seconds") + "'");
+  if (const auto bad = seconds("--lease-seconds", lease_seconds)) return usage_error(*bad);
+  if (const auto bad = seconds("--verification-seconds", verification_seconds)) return usage_error(*bad);
   if (db.empty()) return usage_error("--db FILE is required");
   if (listen.empty()) return usage_error("--listen ADDR:PORT is required");
   if (http_no_token_on_loopback && http_listen.empty())

@@ -295,15 +295,18 @@ Status insert_round(SqliteDb& db, std::int64_t campaign, int round, int phase, s
 // One campaigns row: the declared settings (campaign_fields.hpp), the state,
 // the morphing rounds' optimiser and the times.
 Status insert_campaign(SqliteDb& db, const CampaignInfo& c, std::int64_t now) {
-  std::string columns, marks;
-  for (const CampaignField& f : campaign_fields()) {
-    columns += std::string(f.column) + ", ";
-    marks += "?, ";
-  }
+  static const std::string sql = [] {
+    std::string columns, marks;
+    for (const CampaignField& f : campaign_fields()) {
+      columns += std::string(f.column) + ", ";
+      marks += "?, ";
+    }
+    return "INSERT INTO campaigns (" + columns +
+           "state, morph_optimiser_kind, morph_optimiser_params, created_ms, updated_ms) VALUES (" + marks +
+           "?, ?, ?, ?, ?)";
+  }();
   return exec_bound(
-      db,
-      "INSERT INTO campaigns (" + columns + "state, morph_optimiser_kind, morph_optimiser_params, created_ms, updated_ms) "
-      "VALUES (" + marks + "?, ?, ?, ?, ?)",
+      db, sql,
       [&](SqliteStatement& st) {
         int i = 1;
         for (const CampaignField& f : campaign_fields()) {
