@@ -23,7 +23,7 @@ inline void write_campaign_settings(Json& j, const store::CampaignInfo& c) {
         [&](auto member) {
           const auto& v = c.*member;
           using T = std::decay_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, std::optional<std::string>>) {
+          if constexpr (std::is_same_v<T, std::optional<std::string>> || std::is_same_v<T, std::optional<std::int64_t>>) {
             if (v) j[f.json_key] = *v; else j[f.json_key] = nullptr;
           } else if constexpr (std::is_same_v<T, std::uint64_t>) {
             j[f.json_key] = static_cast<long long>(v);
@@ -62,6 +62,11 @@ inline std::optional<std::pair<std::string, std::string>> read_campaign_settings
             if (!present) v.reset();
             else if (!j[k].is_string()) p = {{k, "not a string or null"}};
             else v = j[k].get<std::string>();
+          } else if constexpr (std::is_same_v<T, std::optional<std::int64_t>>) {
+            if (!present) v.reset();
+            else if (!j[k].is_number_integer() || j[k].get<double>() < f.lo || j[k].get<double>() > f.hi)
+              p = {{k, "not an integer in range or null"}};
+            else v = j[k].get<std::int64_t>();
           } else if (!present) {
             if (f.required) p = {{k, missing}};  // else: the CampaignInfo default
           } else if constexpr (std::is_same_v<T, std::string>) {

@@ -148,19 +148,31 @@ void Coordinator::poll_campaigns() {
       return *xml.value();
     };
     auto plan = campaign::plan_next(c, rounds.value(), inputs);
+    std::weak_ptr<Coordinator> weak = weak_from_this();
+    const std::int64_t id = c.id;
     if (!plan.ok()) {
-      if (campaigns_failed_.insert(c.id).second)
-        log("campaign " + std::to_string(c.id) + " cannot go on: " + to_string(plan.errors()));
+      // Paused, saying why, rather than left "running" with nothing to run:
+      // `strider campaign status` shows it, and `campaign resume` tries the
+      // plan again once the cause is put right. The open round stays open,
+      // so nothing it found is lost.
+      const std::string why = "paused: round " + std::to_string(open.round + 1) +
+                              " cannot be planned: " + to_string(plan.errors());
+      log("campaign " + std::to_string(id) + " " + why);
+      campaigns_advancing_.insert(id);
+      store_.set_campaign_state(id, store::CampaignState::paused, why, [weak, id](const store::WriteResult& r) {
+        if (auto self = weak.lock())
+          self->post([self, id, ok = r.ok(), err = r.ok() ? std::string() : to_string(r.errors())] {
+            self->campaigns_advancing_.erase(id);
+            if (!ok) self->log("campaign " + std::to_string(id) + " could not be paused: " + err);
+          });
+      });
       continue;
     }
-    campaigns_failed_.erase(c.id);
     const store::CampaignAdvance& a = plan.value().advance;
     log("campaign " + std::to_string(c.id) + " round " + std::to_string(a.round) + " done (" +
         (a.good_quality ? "good quality" : "not good quality") + "): " +
         (a.next ? "round " + std::to_string(a.round + 1) + " starts (" + a.next->run.name + ")" : "ends: " + a.outcome));
     campaigns_advancing_.insert(c.id);
-    std::weak_ptr<Coordinator> weak = weak_from_this();
-    const std::int64_t id = c.id;
     store_.advance_campaign(a, plan.value().optimizer.get(), [weak, id](const store::WriteResult& r) {
       if (auto self = weak.lock())
         self->post([self, id, ok = r.ok(), why = r.ok() ? std::string() : to_string(r.errors())] {

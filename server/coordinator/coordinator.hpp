@@ -116,8 +116,7 @@ class Coordinator : public std::enable_shared_from_this<Coordinator> {
   std::int64_t started_ms_ = 0;
   std::map<std::int64_t, std::unique_ptr<RunCoordinator>> runs_;
   std::set<std::int64_t> dropped_;  // runs paused, cancelled or finished while this server ran
-  std::set<std::int64_t> campaigns_advancing_;  // advance written, not yet committed
-  std::set<std::int64_t> campaigns_failed_;     // plan failed (logged once)
+  std::set<std::int64_t> campaigns_advancing_;  // advance (or pause) written, not yet committed
   std::int64_t round_robin_ = 0;    // last run served
   std::unordered_map<std::int64_t, std::string> flagged_;
   ClientTrust trust_;  // spot-check rates, shared by every run

@@ -1,36 +1,20 @@
 #pragma once
-// A campaign's settings, declared once: the campaigns table's columns (the
-// store's INSERT and row reader) and the campaign record's JSON keys (its
-// export and import, cli/campaign_record.hpp) all come from this list.
+// A campaign's settings, declared once (record_fields.hpp): the campaigns
+// table's columns (the store's INSERT and row reader) and the campaign
+// record's JSON keys (its export and import, cli/campaign_record.hpp) all
+// come from this list.
 // Adding a setting is a CampaignInfo member, a line here and a db/
 // migration adding its column. Two parts are not plain columns and are
 // written beside the list: the state (an enum) and the morphing rounds'
 // optimiser (two columns, or none).
 #include <array>
-#include <cstdint>
-#include <optional>
-#include <string>
-#include <variant>
 
+#include "server/store/record_fields.hpp"
 #include "server/store/store_types.hpp"
 
 namespace strider::store {
 
-struct CampaignField {
-  const char* column;    // in table campaigns
-  const char* json_key;  // in a campaign record's campaign.json
-  std::variant<std::string CampaignInfo::*, std::optional<std::string> CampaignInfo::*, int CampaignInfo::*,
-               std::uint64_t CampaignInfo::*, double CampaignInfo::*>
-      member;
-  // A number's valid range on import (integers and reals alike).
-  double lo = 0, hi = 0;
-  // A record that lacks the key keeps the CampaignInfo default: settings
-  // added after the first records were written. Optional texts may always
-  // be absent (null).
-  bool required = true;
-};
-
-inline constexpr double kMaxSeed = 9.2e18;  // below 2^63: the record's integers are signed
+using CampaignField = RecordField<CampaignInfo>;
 
 inline const std::array<CampaignField, 13>& campaign_fields() {
   static const std::array<CampaignField, 13> fields = {{

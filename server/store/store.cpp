@@ -8,6 +8,7 @@
 #include "common/core/byte_codec.hpp"
 #include "common/core/reported_metrics.hpp"
 #include "server/store/campaign_fields.hpp"
+#include "server/store/run_fields.hpp"
 #include "server/store/genome_blob.hpp"
 #include "server/store/migrations.hpp"
 
@@ -259,20 +260,16 @@ Result<std::shared_ptr<NewRun>> snapshot_new_run(const RunInfo& info, const opt:
   return snap;
 }
 
-// The runs row, its optimiser state and generation 0; returns the run id.
+// The runs row (its declared settings, run_fields.hpp), its optimiser state
+// and generation 0; returns the run id.
 WriteResult insert_run(SqliteDb& db, const NewRun& n, std::int64_t now) {
   const RunInfo& r = n.info;
-  Status s = exec_bound(
-      db,
-      "INSERT INTO runs (name, model_hash, objective, state, seed, ga_params, optimiser_kind, "
-      "generation, parent_run, created_ms, updated_ms, spot_check_fraction) VALUES (?, ?, ?, ?, ?, ?, ?, 0, ?, ?, ?, ?)",
-      [&](SqliteStatement& st) {
-        st.bind(1, r.name);
-        if (r.model_hash) st.bind(2, *r.model_hash); else st.bind_null(2);
-        if (r.objective) st.bind(3, *r.objective); else st.bind_null(3);
-        st.bind(4, to_string(r.state)).bind(5, static_cast<std::int64_t>(r.seed)).bind(6, r.ga_params);
-        st.bind(7, n.kind).bind(8, r.parent_run).bind(9, now).bind(10, now).bind(11, r.spot_check_fraction);
-      });
+  static const std::string sql =
+      insert_statement("runs", run_fields(), {"state", "optimiser_kind", "generation", "created_ms", "updated_ms"});
+  Status s = exec_bound(db, sql, [&](SqliteStatement& st) {
+    const int i = bind_fields(st, 1, r, run_fields());
+    st.bind(i, to_string(r.state)).bind(i + 1, n.kind).bind(i + 2, 0).bind(i + 3, now).bind(i + 4, now);
+  });
   if (!s.ok()) return s.errors();
   const std::int64_t run = db.last_insert_rowid();
   s = exec_bound(db, "INSERT INTO optimiser_states (run, state) VALUES (?, ?)",
@@ -295,36 +292,12 @@ Status insert_round(SqliteDb& db, std::int64_t campaign, int round, int phase, s
 // One campaigns row: the declared settings (campaign_fields.hpp), the state,
 // the morphing rounds' optimiser and the times.
 Status insert_campaign(SqliteDb& db, const CampaignInfo& c, std::int64_t now) {
-  static const std::string sql = [] {
-    std::string columns, marks;
-    for (const CampaignField& f : campaign_fields()) {
-      columns += std::string(f.column) + ", ";
-      marks += "?, ";
-    }
-    return "INSERT INTO campaigns (" + columns +
-           "state, morph_optimiser_kind, morph_optimiser_params, created_ms, updated_ms) VALUES (" + marks +
-           "?, ?, ?, ?, ?)";
-  }();
+  static const std::string sql = insert_statement(
+      "campaigns", campaign_fields(), {"state", "morph_optimiser_kind", "morph_optimiser_params", "created_ms", "updated_ms"});
   return exec_bound(
       db, sql,
       [&](SqliteStatement& st) {
-        int i = 1;
-        for (const CampaignField& f : campaign_fields()) {
-          std::visit(
-              [&](auto member) {
-                const auto& v = c.*member;
-                using T = std::decay_t<decltype(v)>;
-                if constexpr (std::is_same_v<T, std::optional<std::string>>) {
-                  if (v) st.bind(i, *v); else st.bind_null(i);
-                } else if constexpr (std::is_same_v<T, std::uint64_t>) {
-                  st.bind(i, static_cast<std::int64_t>(v));
-                } else {
-                  st.bind(i, v);
-                }
-              },
-              f.member);
-          ++i;
-        }
+        int i = bind_fields(st, 1, c, campaign_fields());
         st.bind(i++, std::string(to_string(c.state)));
         if (c.morph_optimiser) st.bind(i, c.morph_optimiser->kind).bind(i + 1, c.morph_optimiser->params);
         else st.bind_null(i).bind_null(i + 1);
@@ -470,10 +443,11 @@ std::future<WriteResult> Store::import_campaign(const CampaignInfo& campaign, co
       std::move(done));
 }
 
-std::future<WriteResult> Store::set_campaign_state(std::int64_t campaign, CampaignState state, Completion done) {
+std::future<WriteResult> Store::set_campaign_state(std::int64_t campaign, CampaignState state,
+                                                  const std::optional<std::string>& outcome, Completion done) {
   const std::int64_t now = options_.clock_ms();
   return writer_->submit(
-      [campaign, state, now](SqliteDb& db) -> WriteResult {
+      [campaign, state, outcome, now](SqliteDb& db) -> WriteResult {
         // The campaign and the run of its open round change together.
         const std::string run_state = state == CampaignState::running ? "running"
                                       : state == CampaignState::paused ? "paused"
@@ -484,10 +458,12 @@ std::future<WriteResult> Store::set_campaign_state(std::int64_t campaign, Campai
                               [&](SqliteStatement& st) { st.bind(1, run_state).bind(2, now).bind(3, campaign); });
         if (!s.ok()) return s.errors();
         return changes_or(db, exec_bound(db,
-                                         "UPDATE campaigns SET state = ?, updated_ms = ? WHERE id = ? AND state IN "
-                                         "('running', 'paused')",
+                                         "UPDATE campaigns SET state = ?, updated_ms = ?, outcome = COALESCE(?, outcome) "
+                                         "WHERE id = ? AND state IN ('running', 'paused')",
                                          [&](SqliteStatement& st) {
-                                           st.bind(1, std::string(to_string(state))).bind(2, now).bind(3, campaign);
+                                           st.bind(1, std::string(to_string(state))).bind(2, now);
+                                           if (outcome) st.bind(3, *outcome); else st.bind_null(3);
+                                           st.bind(4, campaign);
                                          }));
       },
       std::move(done));

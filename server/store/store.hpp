@@ -104,9 +104,13 @@ class Store {
   std::future<WriteResult> import_campaign(const CampaignInfo& campaign, const std::vector<CampaignRound>& rounds,
                                            const std::vector<std::pair<std::string, std::string>>& models,
                                            Completion done = {});
-  // Pause, resume or cancel a campaign (with the run of its open round).
-  // Returns 1, or 0 if the campaign had already ended.
-  std::future<WriteResult> set_campaign_state(std::int64_t campaign, CampaignState state, Completion done = {});
+  // Pause, resume or cancel a campaign (with the run of its open round),
+  // and with `outcome` also say why (a server that cannot plan the next
+  // round pauses the campaign saying so). Returns 1, or 0 if the campaign
+  // had already ended.
+  std::future<WriteResult> set_campaign_state(std::int64_t campaign, CampaignState state,
+                                              const std::optional<std::string>& outcome = std::nullopt,
+                                              Completion done = {});
   // Returns the client's id (existing one for the same name and fingerprint).
   std::future<WriteResult> register_client(std::string name, std::string build_fingerprint, Completion done = {});
   std::future<WriteResult> flag_client(std::int64_t client, std::string reason, Completion done = {});

@@ -8,6 +8,7 @@
 #include "server/opt/cmaes_params.hpp"
 #include "server/opt/ga_params.hpp"
 #include "server/store/campaign_fields.hpp"
+#include "server/store/run_fields.hpp"
 #include "server/store/genome_blob.hpp"
 #include "server/store/migrations.hpp"
 
@@ -143,24 +144,17 @@ Result<std::vector<RunRow>> StoreReader::run_rows(std::optional<std::int64_t> on
 
 Result<RunInfo> StoreReader::run_info(std::int64_t run) {
   ReadTransaction tx(db_);
-  auto st = db_.cached(
-      "SELECT name, model_hash, objective, state, seed, ga_params, parent_run, optimiser_kind, spot_check_fraction "
-      "FROM runs WHERE id = ?");
+  static const std::string sql = "SELECT " + column_list(run_fields()) + "state, optimiser_kind FROM runs WHERE id = ?";
+  auto st = db_.cached(sql);
   if (!st.ok()) return st.errors();
   auto row = st.value()->bind(1, run).step();
   if (!row.ok()) return row.errors();
   if (!row.value()) return Result<RunInfo>::failure(not_found("run " + std::to_string(run)));
   SqliteStatement& r = *st.value();
   RunInfo info;
-  info.name = r.column_text(0);
-  if (!r.is_null(1)) info.model_hash = r.column_text(1);
-  if (!r.is_null(2)) info.objective = r.column_text(2);
-  info.state = parse_run_state(r.column_text(3)).value_or(RunState::pending);
-  info.seed = static_cast<std::uint64_t>(r.column_int64(4));
-  info.ga_params = r.column_text(5);
-  info.parent_run = optional_int(r, 6);
-  info.optimiser_kind = r.column_text(7);
-  info.spot_check_fraction = r.column_double(8);
+  const int col = read_fields(r, 0, info, run_fields());
+  info.state = parse_run_state(r.column_text(col)).value_or(RunState::pending);
+  info.optimiser_kind = r.column_text(col + 1);
   r.reset();
   return info;
 }
@@ -466,9 +460,8 @@ namespace {
 // morphing rounds' optimiser FROM campaigns.
 const std::string& campaign_select() {
   static const std::string sql = [] {
-    std::string s = "SELECT id, ";
-    for (const CampaignField& f : campaign_fields()) s += std::string(f.column) + ", ";
-    return s + "state, morph_optimiser_kind, morph_optimiser_params FROM campaigns";
+    return "SELECT id, " + column_list(campaign_fields()) +
+           "state, morph_optimiser_kind, morph_optimiser_params FROM campaigns";
   }();
   return sql;
 }
@@ -476,25 +469,7 @@ const std::string& campaign_select() {
 CampaignInfo campaign_row(const SqliteStatement& r) {
   CampaignInfo c;
   c.id = r.column_int64(0);
-  int col = 1;
-  for (const CampaignField& f : campaign_fields()) {
-    std::visit(
-        [&](auto member) {
-          auto& v = c.*member;
-          using T = std::decay_t<decltype(v)>;
-          if constexpr (std::is_same_v<T, std::optional<std::string>>) {
-            if (!r.is_null(col)) v = r.column_text(col);
-          } else if constexpr (std::is_same_v<T, std::string>) {
-            v = r.column_text(col);
-          } else if constexpr (std::is_same_v<T, double>) {
-            v = r.column_double(col);
-          } else {
-            v = static_cast<T>(r.column_int64(col));
-          }
-        },
-        f.member);
-    ++col;
-  }
+  const int col = read_fields(r, 1, c, campaign_fields());
   c.state = parse_campaign_state(r.column_text(col)).value_or(CampaignState::running);
   if (!r.is_null(col + 1)) c.morph_optimiser = CampaignInfo::OptimiserSpec{r.column_text(col + 1), r.column_text(col + 2)};
   return c;

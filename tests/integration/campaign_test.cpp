@@ -5,12 +5,25 @@
 #include <filesystem>
 #include <fstream>
 
+#include "server/store/sqlite_db.hpp"
 #include "tests/integration/integration_fixture.hpp"
 
 namespace strider::integration {
 namespace {
 
-class CampaignLoopback : public IntegrationTest {};
+class CampaignLoopback : public IntegrationTest {
+ protected:
+  // Campaign 1 of `db` reaches "done" within 90 s while `server` runs;
+  // `status_json` is its last `strider campaign status --json`.
+  bool wait_for_campaign_done(const std::string& db, ChildProcess* server, std::string& status_json) {
+    return wait_until(
+        [&] {
+          status_json = strider({"campaign", "status", "--db", db, "--campaign", "1", "--json"}).out;
+          return parse_json(status_json).value("state", "") == "done";
+        },
+        seconds(90), {server});
+  }
+};
 
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -29,12 +42,7 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
   ASSERT_TRUE(server.process);
   for (const char* id : {"alpha", "beta"}) start_client(server.address, id);
   std::string status;
-  const bool ended = wait_until(
-      [&] {
-        status = strider({"campaign", "status", "--db", db, "--campaign", "1", "--json"}).out;
-        return parse_json(status).value("state", "") == "done";
-      },
-      seconds(90), {server.process});
+  const bool ended = wait_for_campaign_done(db, server.process, status);
   ASSERT_TRUE(ended) << status;
   EXPECT_TRUE(parse_json(status)["rounds"].is_array()) << status;
   EXPECT_NE(status.find("\"outcome\":\"no good-quality gait (no fall, at least 15 m) in 2 tries"), std::string::npos)
@@ -134,6 +142,57 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
 // kill -9 the server in the middle of a campaign's second round and start it
 // again: the campaign ends as an uninterrupted one would, every round the
 // reference run of its seed.
+// A round that cannot be planned (here: the tries' optimiser parameters
+// edited into nonsense in the database) pauses the campaign, saying why,
+// instead of leaving it "running" with nothing to run; once put right,
+// `campaign resume` goes on from the round already done.
+TEST_F(CampaignLoopback, ARoundThatCannotBePlannedPausesTheCampaignSayingWhy) {
+  const std::string db = path("c.db");
+  const auto created = strider({"campaign", "create", "--db", db, "--model", kModelsDir + "/test-biped.xml", "--population",
+                                "10", "--generations", "2", "--try-generations", "3", "--stall-generations", "0",
+                                "--max-tries", "2", "--seed", "3"});
+  ASSERT_EQ(created.status, 0) << created.err;
+  std::string good_params;
+  const auto set_try_params = [&](const std::string& text) {
+    auto conn = store::SqliteDb::open(db, false, store::Durability::full, false);
+    ASSERT_TRUE(conn.ok());
+    auto st = conn.value().prepare("UPDATE campaigns SET try_optimiser_params = ?1 WHERE id = 1");
+    ASSERT_TRUE(st.ok());
+    st.value().bind(1, text);
+    ASSERT_TRUE(st.value().step().ok());
+  };
+  good_params = *open_reader(db)->campaign(1).value().try_optimiser_params;
+  ASSERT_NO_FATAL_FAILURE(set_try_params("population_size = banana\n"));
+  const ServerProcess server = start_server(db);
+  ASSERT_TRUE(server.process);
+  start_client(server.address, "alpha");
+  std::string status;
+  const bool paused = wait_until(
+      [&] {
+        status = strider({"campaign", "status", "--db", db, "--campaign", "1", "--json"}).out;
+        return parse_json(status).value("state", "") == "paused";
+      },
+      seconds(60), {server.process});
+  ASSERT_TRUE(paused) << status;
+  const std::string outcome = parse_json(status).value("outcome", "");
+  EXPECT_NE(outcome.find("paused: round 1 cannot be planned"), std::string::npos) << outcome;
+  EXPECT_NE(outcome.find("population_size"), std::string::npos) << outcome;  // names what is wrong
+  EXPECT_NE(server.process->output().find("campaign 1 paused: round 1 cannot be planned"), std::string::npos)
+      << server.process->output();
+  const auto round0 = open_reader(db)->campaign_rounds(1).value();
+  ASSERT_EQ(round0.size(), 1u);  // the round that ran is kept, still open
+  // Put right and resumed: the second try runs and the campaign ends.
+  ASSERT_NO_FATAL_FAILURE(set_try_params(good_params));
+  const auto resumed = strider({"campaign", "resume", "--db", db, "--campaign", "1"});
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  ASSERT_TRUE(wait_for_campaign_done(db, server.process, status)) << status;
+  const auto rounds = open_reader(db)->campaign_rounds(1).value();
+  ASSERT_EQ(rounds.size(), 2u);
+  EXPECT_EQ(rounds[0].run, round0[0].run);
+  EXPECT_NE(status.find("\"outcome\":\"no good-quality gait (no fall, at least 15 m) in 2 tries"), std::string::npos)
+      << status;
+}
+
 TEST_F(CampaignLoopback, ServerKilledMidCampaignAndRestartedEndsTheSame) {
   const std::string db = path("c.db");
   const auto created = strider({"campaign", "create", "--db", db, "--model", kModelsDir + "/test-biped.xml", "--population",
@@ -156,13 +215,7 @@ TEST_F(CampaignLoopback, ServerKilledMidCampaignAndRestartedEndsTheSame) {
   server = start_server(db, "127.0.0.1:" + std::to_string(server.port), {"--lease-seconds", "2"});
   ASSERT_TRUE(server.process);
   std::string status_json;
-  ASSERT_TRUE(wait_until(
-      [&] {
-        status_json = strider({"campaign", "status", "--db", db, "--campaign", "1", "--json"}).out;
-        return parse_json(status_json).value("state", "") == "done";
-      },
-      seconds(90), {server.process}))
-      << status_json;
+  ASSERT_TRUE(wait_for_campaign_done(db, server.process, status_json)) << status_json;
   EXPECT_NE(status_json.find("in 3 tries"), std::string::npos) << status_json;
   const auto rounds = reader->campaign_rounds(1);
   ASSERT_TRUE(rounds.ok());
@@ -204,13 +257,7 @@ TEST_F(CampaignLoopback, ImportedRecordContinuesFromItsLastCompletedRound) {
   ASSERT_TRUE(there.process);
   start_client(there.address, "beta");
   std::string st;
-  ASSERT_TRUE(wait_until(
-      [&] {
-        st = strider({"campaign", "status", "--db", other, "--campaign", "1", "--json"}).out;
-        return parse_json(st).value("state", "") == "done";
-      },
-      seconds(90), {there.process}))
-      << st;
+  ASSERT_TRUE(wait_for_campaign_done(other, there.process, st)) << st;
   EXPECT_NE(st.find("in 3 tries"), std::string::npos) << st;
   auto other_reader = open_reader(other);
   const auto rounds = other_reader->campaign_rounds(1);
