@@ -68,7 +68,7 @@ Strategy strategy(int n_genes, int lambda) {
 }  // namespace
 
 Cmaes::Cmaes(CmaesParams params, std::vector<GeneBound> bounds, std::uint64_t seed)
-    : params_(std::move(params)), bounds_(std::move(bounds)), seed_(seed), rng_(seed) {}
+    : GenerationalOptimizer(std::move(bounds), seed), params_(std::move(params)) {}
 
 double Cmaes::normalised(std::size_t gene, double value) const {
   return (value - bounds_[gene].lo) / bounds_[gene].range();
@@ -146,17 +146,6 @@ Result<Cmaes> Cmaes::create(const CmaesParams& params, std::vector<GeneBound> bo
   es.begin_restart(0, 0, first);
   es.sample_generation(first);
   return es;
-}
-
-std::vector<int> Cmaes::pending() const { return pending_indices(population_); }
-
-Result<TellOutcome> Cmaes::tell(int index, double fitness) {
-  return tell_candidate(kind(), generation_, index, fitness, population_, tally_);
-}
-
-std::optional<GenerationSummary> Cmaes::summary() const {
-  if (!generation_complete()) return std::nullopt;
-  return summarise(generation_, population_);
 }
 
 // One CMA-ES update from the complete current generation. Pure: done() and

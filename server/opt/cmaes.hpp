@@ -41,12 +41,11 @@
 #include "common/core/rng.hpp"
 #include "common/objective/gene_bound.hpp"
 #include "server/opt/cmaes_params.hpp"
-#include "server/opt/optimizer.hpp"
-#include "server/opt/optimizer_state.hpp"
+#include "server/opt/generational_optimizer.hpp"
 
 namespace strider::opt {
 
-class Cmaes final : public Optimizer {
+class Cmaes final : public GenerationalOptimizer {
  public:
   // Validates params, bounds (finite, lo < hi) and initial genomes (right
   // length, inside bounds); only the first initial genome is used (as the
@@ -56,21 +55,11 @@ class Cmaes final : public Optimizer {
   static Result<Cmaes> restore(std::span<const std::uint8_t> bytes);
 
   std::string_view kind() const override { return "cmaes"; }
-  int generation() const override { return generation_; }
-  const std::vector<Candidate>& ask() const override { return population_; }
-  std::vector<int> pending() const override;
-  Result<TellOutcome> tell(int index, double fitness) override;
-  bool generation_complete() const override { return tally_.told == static_cast<int>(population_.size()); }
-  std::optional<GenerationSummary> summary() const override;
   Result<int> advance() override;
-  std::optional<BestIndividual> best() const override { return tally_.best; }
   bool done() const override;
-  std::int64_t evaluations() const override { return tally_.evaluations; }
   std::vector<std::uint8_t> save_state() const override;
 
   const CmaesParams& params() const { return params_; }
-  const std::vector<GeneBound>& bounds() const { return bounds_; }
-  std::uint64_t seed() const { return seed_; }
   // Restarts begun so far (0 during the first run).
   int restarts() const { return restart_; }
   // The current distribution, in normalised coordinates.
@@ -100,10 +89,6 @@ class Cmaes final : public Optimizer {
   double gene_value(std::size_t gene, double u) const;
 
   CmaesParams params_;
-  std::vector<GeneBound> bounds_;
-  std::uint64_t seed_ = 0;
-  Rng rng_;
-  int generation_ = 0;
   int restart_ = 0;
   int restart_generation_ = 0;  // first generation of the current restart
   // Distribution (normalised coordinates). C = B diag(D)^2 B^T as of the
@@ -113,8 +98,6 @@ class Cmaes final : public Optimizer {
   double sigma_ = 0.0;
   int decomposed_at_ = 0;
   std::vector<double> recent_best_;  // best fitness of this restart's last generations (tol_fun)
-  std::vector<Candidate> population_;
-  GenerationTally tally_;
 };
 
 }  // namespace strider::opt

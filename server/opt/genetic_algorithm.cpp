@@ -21,7 +21,7 @@ Diagnostic ga_error(std::string element, std::string message) {
 }  // namespace
 
 GeneticAlgorithm::GeneticAlgorithm(GaParams params, std::vector<GeneBound> bounds, std::uint64_t seed)
-    : params_(std::move(params)), bounds_(std::move(bounds)), seed_(seed), rng_(seed) {}
+    : GenerationalOptimizer(std::move(bounds), seed), params_(std::move(params)) {}
 
 Result<GeneticAlgorithm> GeneticAlgorithm::create(const GaParams& params, std::vector<GeneBound> bounds,
                                                   std::uint64_t seed,
@@ -53,17 +53,10 @@ Result<GeneticAlgorithm> GeneticAlgorithm::create(const GaParams& params, std::v
   return ga;
 }
 
-std::vector<int> GeneticAlgorithm::pending() const { return pending_indices(population_); }
-
 Result<TellOutcome> GeneticAlgorithm::tell(int index, double fitness) {
-  auto told = tell_candidate(kind(), generation_, index, fitness, population_, tally_);
+  auto told = GenerationalOptimizer::tell(index, fitness);
   if (told.ok() && told.value() == TellOutcome::recorded && generation_complete()) best_history_.push_back(tally_.best->fitness);
   return told;
-}
-
-std::optional<GenerationSummary> GeneticAlgorithm::summary() const {
-  if (!generation_complete()) return std::nullopt;
-  return summarise(generation_, population_);
 }
 
 bool GeneticAlgorithm::stalled() const {

@@ -19,12 +19,11 @@
 #include "common/core/rng.hpp"
 #include "server/opt/ga_params.hpp"
 #include "common/objective/gene_bound.hpp"
-#include "server/opt/optimizer.hpp"
-#include "server/opt/optimizer_state.hpp"
+#include "server/opt/generational_optimizer.hpp"
 
 namespace strider::opt {
 
-class GeneticAlgorithm final : public Optimizer {
+class GeneticAlgorithm final : public GenerationalOptimizer {
  public:
   // Validates params, bounds (finite, lo < hi) and initial genomes (right
   // length, inside bounds); at most population_size initial genomes are used.
@@ -33,21 +32,12 @@ class GeneticAlgorithm final : public Optimizer {
   static Result<GeneticAlgorithm> restore(std::span<const std::uint8_t> bytes);
 
   std::string_view kind() const override { return "ga"; }
-  int generation() const override { return generation_; }
-  const std::vector<Candidate>& ask() const override { return population_; }
-  std::vector<int> pending() const override;
   Result<TellOutcome> tell(int index, double fitness) override;
-  bool generation_complete() const override { return tally_.told == static_cast<int>(population_.size()); }
-  std::optional<GenerationSummary> summary() const override;
   Result<int> advance() override;
-  std::optional<BestIndividual> best() const override { return tally_.best; }
   bool done() const override;
-  std::int64_t evaluations() const override { return tally_.evaluations; }
   std::vector<std::uint8_t> save_state() const override;
 
   const GaParams& params() const { return params_; }
-  const std::vector<GeneBound>& bounds() const { return bounds_; }
-  std::uint64_t seed() const { return seed_; }
   // Best fitness so far after each completed generation (stall test input).
   const std::vector<double>& best_history() const { return best_history_; }
 
@@ -56,12 +46,6 @@ class GeneticAlgorithm final : public Optimizer {
   bool stalled() const;
 
   GaParams params_;
-  std::vector<GeneBound> bounds_;
-  std::uint64_t seed_ = 0;
-  Rng rng_;
-  int generation_ = 0;
-  std::vector<Candidate> population_;
-  GenerationTally tally_;
   std::vector<double> best_history_;
 };
 
