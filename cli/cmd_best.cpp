@@ -41,7 +41,7 @@ struct Entry {
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db", "--species"}, {"--json", "--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
+  if (auto stop = check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
   auto reader = service::open_reader(*a.value("--db"));
   if (!reader.ok()) return kErrors.fail_diagnostics(reader.errors());
   auto runs = service::list_runs(*reader.value());

@@ -110,7 +110,7 @@ int campaign_create(const std::vector<std::string>& args) {
     flags.with_value.insert(morph_twin(f));
   }
   const ParsedArgs a = parse_args(args, flags);
-  if (auto stop = service::check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
+  if (auto stop = check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
   if (a.has("--species") == a.has("--model")) return fail(std::string("give exactly one of --species and --model\n") + kUsage);
   const auto seed = parse_u64(a.value("--seed").value_or("1"));
   if (!seed) return fail("--seed '" + *a.value("--seed") + "' is not a seed (a non-negative integer below 2^64)");
@@ -202,7 +202,7 @@ void campaign_json(Json& j, const store::CampaignInfo& c, const std::vector<stor
 
 int campaign_list(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db"}, {"--json", "--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
+  if (auto stop = check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
   auto reader = service::open_reader(*a.value("--db"));
   if (!reader.ok()) return fail_diagnostics(reader.errors());
   auto all = reader.value()->campaigns();
@@ -233,7 +233,7 @@ int campaign_list(const std::vector<std::string>& args) {
 
 int campaign_status(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db", "--campaign"}, {"--json", "--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db", "--campaign"}, kErrors)) return *stop;
+  if (auto stop = check_usage(a, kUsage, {"--db", "--campaign"}, kErrors)) return *stop;
   const auto id = parse_id(*a.value("--campaign"));
   if (!id) return fail("--campaign '" + *a.value("--campaign") + "' is not a campaign id (a positive integer)");
   auto reader = service::open_reader(*a.value("--db"));
@@ -283,7 +283,7 @@ int campaign_status(const std::vector<std::string>& args) {
 
 int campaign_set_state(const std::vector<std::string>& args, const std::string& verb) {
   const ParsedArgs a = parse_args(args, {{"--db", "--campaign"}, {"--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db", "--campaign"}, kErrors)) return *stop;
+  if (auto stop = check_usage(a, kUsage, {"--db", "--campaign"}, kErrors)) return *stop;
   const auto id = parse_id(*a.value("--campaign"));
   if (!id) return fail("--campaign '" + *a.value("--campaign") + "' is not a campaign id (a positive integer)");
   store::CampaignState current;
@@ -341,7 +341,7 @@ void gait_json(Json& j, const CompiledModel& model, const std::vector<double>& g
 
 int campaign_export(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db", "--campaign", "-o"}, {"--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db", "--campaign", "-o"}, kErrors)) return *stop;
+  if (auto stop = check_usage(a, kUsage, {"--db", "--campaign", "-o"}, kErrors)) return *stop;
   const auto id = parse_id(*a.value("--campaign"));
   if (!id) return fail("--campaign '" + *a.value("--campaign") + "' is not a campaign id (a positive integer)");
   auto reader = service::open_reader(*a.value("--db"));
@@ -476,7 +476,7 @@ int campaign_import(const std::vector<std::string>& args) {
   std::vector<std::string> rest{args[0]};
   rest.insert(rest.end(), args.begin() + 2, args.end());
   const ParsedArgs a = parse_args(rest, {{"--db"}, {"--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
+  if (auto stop = check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
   const auto record = read_campaign_record(dir);
   if (!record.ok()) return fail_diagnostics(record.errors());
   auto store = service::open_store(*a.value("--db"));

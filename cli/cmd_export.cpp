@@ -27,7 +27,7 @@ int fail(const std::string& message, int status = 2) { return kErrors.fail(messa
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db", "--run", "-o", "--model-out"}, {"--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db", "--run", "-o"}, kErrors)) return *stop;
+  if (auto stop = check_usage(a, kUsage, {"--db", "--run", "-o"}, kErrors)) return *stop;
   const auto id = service::parse_run_id(*a.value("--run"));
   if (!id) return fail("--run '" + *a.value("--run") + "' is not a run id (a positive integer)");
   auto reader = service::open_reader(*a.value("--db"));

@@ -21,6 +21,7 @@
 #include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/gait_check.hpp"
+#include "cli/gait_text.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/run_settings.hpp"
 #include "cli/service_db.hpp"
@@ -280,11 +281,7 @@ void print_gait(const Target& t, const store::GenomeRecord& best, const std::str
                                             : "DIFFERS from the stored result: the client's build is not this one");
       std::printf("speed          %.4g m/s over %zu whole cycles\n", e.speed_m_s, e.whole_cycles);
       std::printf("cycle time     %.4g s\n", e.cycle_time_s);
-      std::printf("stride length  %.4g m\n", e.stride_length_m);
-      std::printf("leg length h   %.4g m\n", e.leg_length_m);
-      std::printf("l/h            %.4g\n", e.relative_stride);
-      std::printf("Froude u^2/gh  %.4g\n", e.froude);
-      std::printf("duty factor    %.4g\n", e.duty_factor);
+      print_stride_lines(e, 15);
       if (e.fell)
         std::printf("fell           yes, at t = %.4g s (%s)\n", e.fall_time_s, e.fall_reason.c_str());
       else
@@ -306,11 +303,7 @@ int run(const std::vector<std::string>& args) {
       args, {{"--species", "--model", "--objective", "--clients", "--threads", "--budget", "--seed", "--db", "-o",
               "--optimiser", "--dt", "--robust", "--fall-penalty"},
              {"--resume", "--help", "--step-robust"}});
-  if (a.has("--help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
+  if (auto stop = check_usage(a, kUsage, {}, kErrors)) return *stop;
   if (a.has("--species") + a.has("--model") + a.has("--objective") != 1)
     return fail(std::string("give exactly one of --species, --model and --objective\n") + kUsage);
   if (a.has("--resume") && !a.has("--db")) return fail("--resume needs --db FILE (the database to continue)");

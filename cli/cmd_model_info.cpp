@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/json_output.hpp"
 #include "common/genome/genome_layout.hpp"
@@ -15,18 +16,11 @@ namespace strider::cli {
 namespace {
 
 constexpr const char* kUsage = "usage: strider model-info --model FILE [--json]\n";
+constexpr CommandErrors kErrors{"model-info"};
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--model"}, {"--json", "--help"}});
-  if (a.has("--help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  if (!a.error.empty() || !a.has("--model")) {
-    std::fprintf(stderr, "strider model-info: %s\n%s",
-                 a.error.empty() ? "--model is required" : a.error.c_str(), kUsage);
-    return 2;
-  }
+  if (auto stop = check_usage(a, kUsage, {"--model"}, kErrors)) return *stop;
   const auto loaded = load_model_file(*a.value("--model"));
   if (!loaded.ok()) {
     std::fprintf(stderr, "%s\n", to_string(loaded.errors()).c_str());

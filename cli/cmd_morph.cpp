@@ -31,13 +31,7 @@ int fail(const std::string& message, int status = 2) { return kErrors.fail(messa
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--model", "--genome", "-o"}, {"--json", "--help"}});
-  if (a.has("--help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
-  for (const char* need : {"--model", "--genome", "-o"})
-    if (!a.has(need)) return fail(std::string(need) + " is required\n" + kUsage);
+  if (auto stop = check_usage(a, kUsage, {"--model", "--genome", "-o"}, kErrors)) return *stop;
 
   const auto model = load_model_file(*a.value("--model"));
   if (!model.ok()) {

@@ -147,7 +147,7 @@ std::string index_md(const std::vector<SpeciesRow>& rows, const std::vector<Repo
 
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--results", "-o"}, {"--help", "--no-figures"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--results", "-o"}, kErrors)) return *stop;
+  if (auto stop = check_usage(a, kUsage, {"--results", "-o"}, kErrors)) return *stop;
   const auto started = std::chrono::steady_clock::now();
   const std::string results = *a.value("--results"), out = *a.value("-o");
   if (!std::filesystem::is_directory(results)) return fail("--results '" + results + "' is not a directory");

@@ -70,7 +70,7 @@ int run_create(const std::vector<std::string>& args) {
               "--optimiser", "--sigma0", "--restarts", "--dt", "--robust", "--fall-penalty",
               "--spot-check-fraction"},
              {"--help", "--step-robust"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
+  if (auto stop = check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
   if (a.has("--model") == a.has("--objective"))
     return fail(std::string("give exactly one of --model and --objective\n") + kUsage);
   if (!a.has("--seed")) return fail(std::string("--seed is required\n") + kUsage);
@@ -165,7 +165,7 @@ int run_create(const std::vector<std::string>& args) {
 
 int run_list(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--db"}, {"--json", "--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
+  if (auto stop = check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
   auto reader = service::open_reader(*a.value("--db"));
   if (!reader.ok()) return fail_diagnostics(reader.errors());
   auto runs = service::list_runs(*reader.value());
@@ -212,7 +212,7 @@ int run_list(const std::vector<std::string>& args) {
 // pause / resume / cancel: the allowed transitions only.
 int run_set_state(const std::vector<std::string>& args, const std::string& verb) {
   const ParsedArgs a = parse_args(args, {{"--db", "--run"}, {"--help"}});
-  if (auto stop = service::check_usage(a, kUsage, {"--db", "--run"}, kErrors)) return *stop;
+  if (auto stop = check_usage(a, kUsage, {"--db", "--run"}, kErrors)) return *stop;
   const auto id = service::parse_run_id(*a.value("--run"));
   if (!id) return fail("--run '" + *a.value("--run") + "' is not a run id (a positive integer)");
   store::RunState current;

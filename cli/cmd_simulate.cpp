@@ -9,6 +9,7 @@
 #include "cli/command_errors.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/gait_json.hpp"
+#include "cli/gait_text.hpp"
 #include "cli/json_output.hpp"
 #include "common/core/rng.hpp"
 #include "common/genome/genome_file.hpp"
@@ -37,12 +38,7 @@ int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(
       args, {{"--model", "--genome", "--random-genome", "--kinematics", "--dt"},
              {"--json", "--help", "--no-early-stop"}});
-  if (a.has("--help")) {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  if (!a.error.empty()) return fail(a.error + "\n" + kUsage);
-  if (!a.has("--model")) return fail(std::string("--model is required\n") + kUsage);
+  if (auto stop = check_usage(a, kUsage, {"--model"}, kErrors)) return *stop;
   if (a.has("--genome") == a.has("--random-genome"))
     return fail(std::string("give exactly one of --genome and --random-genome\n") + kUsage);
 
@@ -128,11 +124,7 @@ int run(const std::vector<std::string>& args) {
                 sim::describe_binding(model.value(), *side).c_str());
   else
     std::printf("cycle time      %.4g s\n", r.cycle_time_s);
-  std::printf("stride length   %.4g m\n", r.stride_length_m);
-  std::printf("leg length h    %.4g m\n", r.leg_length_m);
-  std::printf("l/h             %.4g\n", r.relative_stride);
-  std::printf("Froude u^2/gh   %.4g\n", r.froude);
-  std::printf("duty factor     %.4g\n", r.duty_factor);
+  print_stride_lines(r, 16);
   std::printf("metabolic       %.6g J\n", r.metabolic_energy_j);
   std::printf("mechanical      %.6g J\n", r.mechanical_energy_j);
   return 0;

@@ -33,21 +33,6 @@
 
 namespace strider::cli::service {
 
-// How every database command starts: --help prints the usage (exit 0); a
-// parse error or a missing required flag is a usage error reported through
-// `fail`. Returns the exit status to stop with, or nothing to go on.
-inline std::optional<int> check_usage(const ParsedArgs& a, const char* usage, std::initializer_list<const char*> required,
-                                      const CommandErrors& errors) {
-  if (a.has("--help")) {
-    std::fputs(usage, stdout);
-    return 0;
-  }
-  if (!a.error.empty()) return errors.fail(a.error + "\n" + usage);
-  for (const char* flag : required)
-    if (!a.has(flag)) return errors.fail(std::string(flag) + " is required\n" + usage);
-  return std::nullopt;
-}
-
 // A heartbeat older than this means the server is not running (it writes
 // one a second).
 inline constexpr std::int64_t kHeartbeatFreshMs = 5000;
