@@ -28,10 +28,12 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "common/flags/flag_parser.hpp"
 #include "common/protocol/auth.hpp"
 #include "common/protocol/frame_decoder.hpp"
 #include "common/protocol/message_codec.hpp"
@@ -272,30 +274,56 @@ class FakeClient : public std::enable_shared_from_this<FakeClient> {
   std::deque<protocol::WorkLease> queue_;
 };
 
-bool parse_args(int argc, char** argv, Options& o) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-    const char* v = nullptr;
-    if (a == "--keep-db") { o.keep_db = true; continue; }
-    if (!(v = next())) { std::fprintf(stderr, "missing value after %s\n", a.c_str()); return false; }
-    if (a == "--clients") o.clients = std::atoi(v);
-    else if (a == "--eval-ms") o.eval_ms = std::atoi(v);
-    else if (a == "--seconds") o.seconds = std::atof(v);
-    else if (a == "--warmup") o.warmup_s = std::atof(v);
-    else if (a == "--threads") o.threads = std::atoi(v);
-    else if (a == "--batch") o.batch = std::atoi(v);
-    else if (a == "--population") o.population = std::atoi(v);
-    else if (a == "--server") o.server = v;
-    else if (a == "--spot-check-fraction") o.spot_check_fraction = std::atof(v);
-    else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return false; }
+constexpr const char* kUsage =
+    "usage: strider-bench-coordinator [--clients N] [--eval-ms T] [--seconds S] [--warmup S] "
+    "[--threads K] [--batch B] [--population P] [--spot-check-fraction F] [--server PATH] [--keep-db]\n";
+
+// Reads the options into o; a message naming the flag at fault if they are
+// wrong. --help prints the usage and exits.
+std::optional<std::string> parse_args(int argc, char** argv, Options& o) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  const flags::ParsedFlags a = flags::parse_flags(
+      args, {{"--clients", "--eval-ms", "--seconds", "--warmup", "--threads", "--batch", "--population", "--server",
+              "--spot-check-fraction"},
+             {"--keep-db", "--help", "-h"},
+             {}});
+  if (a.has("--help") || a.has("-h")) {
+    std::printf("%s", kUsage);
+    std::exit(0);
   }
-  if (o.clients < 1 || o.eval_ms < 0 || o.seconds <= 0 || o.threads < 1 || o.batch < 1 || (o.population != 0 && o.population < 4) ||
-      !(o.spot_check_fraction >= 0 && o.spot_check_fraction <= 1)) {
-    std::fprintf(stderr, "bad option value\n");
-    return false;
+  if (const auto p = a.first_problem()) {
+    using Kind = flags::FlagProblem::Kind;
+    return p->kind == Kind::needs_value    ? "missing value after " + p->flag
+           : p->kind == Kind::given_twice  ? p->flag + " given twice"
+           : p->kind == Kind::unknown_flag ? "unknown option " + p->flag
+                                           : "unexpected argument " + p->flag;
   }
-  return true;
+  o.keep_db = a.has("--keep-db");
+  std::optional<std::string> bad;
+  const auto number = [&](const std::string& flag, auto& out) {
+    const auto v = a.value(flag);
+    if (!v || bad) return;
+    std::istringstream in(*v);
+    if (!(in >> out) || !in.eof()) bad = flag + " '" + *v + "' is not a number";
+  };
+  number("--clients", o.clients);
+  number("--eval-ms", o.eval_ms);
+  number("--seconds", o.seconds);
+  number("--warmup", o.warmup_s);
+  number("--threads", o.threads);
+  number("--batch", o.batch);
+  number("--population", o.population);
+  number("--spot-check-fraction", o.spot_check_fraction);
+  o.server = a.value("--server").value_or(o.server);
+  if (bad) return bad;
+  if (o.clients < 1) return "--clients must be at least 1";
+  if (o.eval_ms < 0) return "--eval-ms must be >= 0";
+  if (o.seconds <= 0) return "--seconds must be > 0";
+  if (o.threads < 1) return "--threads must be at least 1";
+  if (o.batch < 1) return "--batch must be at least 1";
+  if (o.population != 0 && o.population < 4) return "--population must be 0 or at least 4";
+  if (!(o.spot_check_fraction >= 0 && o.spot_check_fraction <= 1)) return "--spot-check-fraction must be in [0, 1]";
+  return std::nullopt;
 }
 
 // utime + stime of a process, in seconds.
@@ -318,10 +346,8 @@ double cpu_seconds(pid_t pid) {
 
 int main(int argc, char** argv) {
   Options o;
-  if (!parse_args(argc, argv, o)) {
-    std::fprintf(stderr,
-                 "usage: strider-bench-coordinator [--clients N] [--eval-ms T] [--seconds S] [--warmup S] "
-                 "[--threads K] [--batch B] [--population P] [--spot-check-fraction F] [--server PATH] [--keep-db]\n");
+  if (const auto problem = parse_args(argc, argv, o)) {
+    std::fprintf(stderr, "strider-bench-coordinator: %s\n%s", problem->c_str(), kUsage);
     return 2;
   }
   if (o.population == 0) o.population = std::max(1000, 8 * o.clients * o.threads * o.batch);

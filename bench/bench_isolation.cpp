@@ -25,6 +25,7 @@
 #include "common/core/denormals.hpp"
 #include "common/core/rng.hpp"
 #include "common/core/sha256.hpp"
+#include "common/flags/flag_parser.hpp"
 #include "common/genome/genome_layout.hpp"
 #include "common/sim/ode_runtime.hpp"
 
@@ -68,9 +69,14 @@ ResultItem fork_per_item(const CachedModel& model, const LeaseItem& item) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string path = argc > 1 ? argv[1] : STRIDER_MODELS_DIR "/homo.xml";
-  const std::string dt = argc > 2 ? argv[2] : "0.001";
-  const int evaluations = argc > 3 ? std::atoi(argv[3]) : 200;
+  constexpr const char* kUsage =
+      "usage: strider-bench-isolation [MODEL [DT_S [EVALUATIONS]]]  (defaults: models/homo.xml, 0.001, 200)\n";
+  const auto parsed = strider::flags::positional_arguments(argc, argv, "strider-bench-isolation", kUsage, 3);
+  if (const int* status = std::get_if<int>(&parsed)) return *status;
+  const auto& given = std::get<std::vector<std::string>>(parsed);
+  const std::string path = given.size() > 0 ? given[0] : STRIDER_MODELS_DIR "/homo.xml";
+  const std::string dt = given.size() > 1 ? given[1] : "0.001";
+  const int evaluations = given.size() > 2 ? std::atoi(given[2].c_str()) : 200;
   std::ifstream in(path, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();

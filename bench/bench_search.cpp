@@ -12,9 +12,16 @@
 //          [--budget 50000] [--population 0] [--robust 0] [--step-robust 0|1] [--dt 0.001]
 //          [--widen 0] [--fall-penalty 0] [--stall 0] [--tries 1] [--centre 0] [--threads N]
 //          [--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR]
+//          [--then ga|cmaes --then-at EVALS --then-params TEXT]
 //
 // --params TEXT: more of the optimiser's parameters in its text form, lines
 // separated by ';', e.g. --params 'crossover = blend;mutation_probability = 0.1'.
+//
+// --then KIND --then-at EVALS [--then-params TEXT]: a hybrid search. At the
+// first generation boundary after EVALS evaluations the seed's optimiser is
+// replaced by a new one of KIND (parameters TEXT, as --params) whose first
+// genome (CMA-ES: first mean) is the best so far, e.g. a GA to find upright
+// gaits, then CMA-ES as a local climber around the best of them.
 //
 // --model FILE: search on this model file instead of DIR/SPECIES.xml, e.g. a
 // campaign round's model (results/homo/rounds/round-02.xml) to measure a
@@ -49,6 +56,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/flags/flag_parser.hpp"
 #include "common/genome/genome_file.hpp"
 #include "common/genome/genome_layout.hpp"
 #include "common/model/model_loader.hpp"
@@ -83,14 +91,18 @@ struct Options {
   double sigma0 = 0;        // CMA-ES sigma0_fraction; 0: its default
   std::string extra_params;  // --params: more `key = value` params lines, ';'-separated
   std::string out_dir;  // non-empty: each seed's best genome and its model written here
+  std::string then;         // non-empty: the optimiser that takes over at then_at evaluations
+  long long then_at = 0;
+  std::string then_params;  // its params, ';'-separated
 };
 
+constexpr const char* kUsage =
+    "usage: strider-bench-search [--optimiser ga|cmaes] [--species NAME] "
+    "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--widen-upright 0|1] [--fall-penalty F] [--stall G] [--tries K] [--centre 0|1] [--dt S] [--threads N] "
+    "[--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR] [--then KIND --then-at EVALS --then-params TEXT]\n";
+
 [[noreturn]] void usage(const std::string& why) {
-  std::fprintf(stderr,
-               "strider-bench-search: %s\nusage: strider-bench-search [--optimiser ga|cmaes] [--species NAME] "
-               "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--widen-upright 0|1] [--fall-penalty F] [--stall G] [--tries K] [--centre 0|1] [--dt S] [--threads N] "
-               "[--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR]\n",
-               why.c_str());
+  std::fprintf(stderr, "strider-bench-search: %s\n%s", why.c_str(), kUsage);
   std::exit(2);
 }
 
@@ -102,11 +114,27 @@ double number(const std::string& flag, const std::string& v) {
 }
 
 Options parse(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  const flags::ParsedFlags a = flags::parse_flags(
+      args, {{"--optimiser", "--species", "--seeds", "--budget", "--population", "--robust", "--step-robust",
+              "--widen", "--widen-upright", "--fall-penalty", "--stall", "--tries", "--centre", "--dt", "--threads",
+              "--models", "--model", "--from", "--sigma0", "--out", "--params", "--then", "--then-at",
+              "--then-params"},
+             {"--help", "-h"},
+             {}});
+  if (a.has("--help") || a.has("-h")) {
+    std::printf("%s", kUsage);
+    std::exit(0);
+  }
+  if (const auto p = a.first_problem()) {
+    using Kind = flags::FlagProblem::Kind;
+    usage(p->kind == Kind::needs_value    ? p->flag + " needs a value"
+          : p->kind == Kind::given_twice  ? p->flag + " given twice"
+          : p->kind == Kind::unknown_flag ? "unknown flag " + p->flag
+                                          : "unexpected argument " + p->flag);
+  }
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string f = argv[i];
-    if (i + 1 >= argc) usage(f + " needs a value");
-    const std::string v = argv[++i];
+  for (const auto& [f, v] : a.values) {
     if (f == "--optimiser") o.optimiser = v;
     else if (f == "--species") o.species = v;
     else if (f == "--seeds") {
@@ -132,7 +160,9 @@ Options parse(int argc, char** argv) {
     else if (f == "--sigma0") o.sigma0 = number(f, v);
     else if (f == "--out") o.out_dir = v;
     else if (f == "--params") o.extra_params = v;
-    else usage("unknown flag " + f);
+    else if (f == "--then") o.then = v;
+    else if (f == "--then-at") o.then_at = static_cast<long long>(number(f, v));
+    else if (f == "--then-params") o.then_params = v;
   }
   if (o.budget < 1) usage("--budget must be at least 1");
   if (!(o.robust >= 0 && o.robust <= 0.5)) usage("--robust must be in [0, 0.5]");
@@ -141,6 +171,8 @@ Options parse(int argc, char** argv) {
   if (o.tries < 1) usage("--tries must be at least 1");
   if (o.centre && !o.from_genome.empty()) usage("--centre and --from both choose the first genome");
   if (o.sigma0 < 0 || (o.sigma0 > 0 && o.optimiser != "cmaes")) usage("--sigma0 is CMA-ES's and must be > 0");
+  if (!o.then.empty() && o.then_at < 1) usage("--then needs --then-at EVALS >= 1");
+  if (!o.then.empty() && o.tries > 1) usage("--then and --tries cannot be combined");
   if (o.threads <= 0) o.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return o;
 }
@@ -231,6 +263,8 @@ int main(int argc, char** argv) {
   if (!o.from_genome.empty()) std::printf("from: %s\n", o.from_genome.c_str());
   if (o.sigma0 > 0) std::printf("sigma0: %g\n", o.sigma0);
   if (!o.extra_params.empty()) std::printf("params: %s\n", o.extra_params.c_str());
+  if (!o.then.empty())
+    std::printf("then: %s at %lld evaluations, params %s\n", o.then.c_str(), o.then_at, o.then_params.c_str());
   std::fflush(stdout);
   const auto t_all = std::chrono::steady_clock::now();
   long long total_evals = 0;
@@ -251,6 +285,8 @@ int main(int argc, char** argv) {
     }
     std::unique_ptr<opt::Optimizer> optimiser = std::move(created).value();
     int widenings = 0, tries = 1;
+    bool handed_over = o.then.empty();
+    std::string kind = o.optimiser;  // --then: o.then once handed over
     long long next_progress = kProgressEvals;
     SeedOutcome out;
     const auto t0 = std::chrono::steady_clock::now();
@@ -300,7 +336,7 @@ int main(int argc, char** argv) {
         const genome::GenomeLayout widened_layout(seed_model);
         std::vector<opt::GeneBound> wb;
         for (const auto& b : widened_layout.all_bounds()) wb.push_back({b.lo, b.hi});
-        auto again = opt::create_optimizer(o.optimiser, params, wb, static_cast<std::uint64_t>(seed) + 1000003ull * ++widenings,
+        auto again = opt::create_optimizer(kind, params, wb, static_cast<std::uint64_t>(seed) + 1000003ull * ++widenings,
                                            {best_genes});
         if (!again.ok()) return 1;
         optimiser = std::move(again).value();
@@ -314,6 +350,27 @@ int main(int argc, char** argv) {
                                            static_cast<std::uint64_t>(seed) + kTrySeedStride * tries++, initial);
         if (!fresh.ok()) return 1;
         optimiser = std::move(fresh).value();
+        continue;
+      }
+      if (!handed_over && out.evaluations >= o.then_at) {
+        handed_over = true;
+        std::string then_params;
+        for (char c : o.then_params) then_params += c == ';' ? '\n' : c;
+        then_params += "\nmax_generations = 100000000\n";
+        const genome::GenomeLayout now_layout(seed_model);
+        std::vector<opt::GeneBound> nb;
+        for (const auto& b : now_layout.all_bounds()) nb.push_back({b.lo, b.hi});
+        auto next = opt::create_optimizer(o.then, then_params, nb, static_cast<std::uint64_t>(seed), {best_genes});
+        if (!next.ok()) {
+          std::fprintf(stderr, "%s\n", to_string(next.errors()).c_str());
+          return 1;
+        }
+        std::printf("seed_%d_then: %s from the best so far (%.4f m) at evaluation %lld\n", seed, o.then.c_str(),
+                    best->distance_m, out.evaluations);
+        std::fflush(stdout);
+        optimiser = std::move(next).value();
+        kind = o.then;  // a later widening goes on with this optimiser
+        params = then_params;
         continue;
       }
       if (opt.done() || !opt.advance().ok()) break;

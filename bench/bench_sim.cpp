@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common/core/rng.hpp"
+#include "common/flags/flag_parser.hpp"
 #include "common/genome/genome_file.hpp"
 #include "common/genome/genome_layout.hpp"
 #include "common/model/model_loader.hpp"
@@ -47,8 +48,12 @@ Timed timed_eval(const strider::CompiledModel& m, const strider::genome::Genome&
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string model_path = argc > 1 ? argv[1] : STRIDER_MODELS_DIR "/test-biped.xml";
-  const std::string genome_path = argc > 2 ? argv[2] : STRIDER_MODELS_DIR "/test-biped.genome";
+  constexpr const char* kUsage = "usage: strider-bench-sim [MODEL [GENOME]]  (defaults: models/test-biped.*)\n";
+  const auto parsed = strider::flags::positional_arguments(argc, argv, "strider-bench-sim", kUsage, 2);
+  if (const int* status = std::get_if<int>(&parsed)) return *status;
+  const auto& given = std::get<std::vector<std::string>>(parsed);
+  const std::string model_path = given.size() > 0 ? given[0] : STRIDER_MODELS_DIR "/test-biped.xml";
+  const std::string genome_path = given.size() > 1 ? given[1] : STRIDER_MODELS_DIR "/test-biped.genome";
   const auto model = strider::load_model_file(model_path);
   if (!model.ok()) {
     std::fprintf(stderr, "%s\n", strider::to_string(model.errors()).c_str());

@@ -1,6 +1,7 @@
 #include "common/flags/flag_parser.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 
 namespace strider::flags {
 
@@ -52,6 +53,24 @@ ParsedFlags parse_flags(std::span<const std::string> args, const FlagSpec& spec)
     if (app.count(name) > 0) out.switches.insert(name);
   out.extras = app.remaining();
   return out;
+}
+
+std::variant<std::vector<std::string>, int> positional_arguments(int argc, char** argv, const char* program,
+                                                                 const char* usage, std::size_t max) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  const ParsedFlags a = parse_flags(args, {{}, {"--help", "-h"}, {}});
+  if (a.has("--help") || a.has("-h")) {
+    std::printf("%s", usage);
+    return 0;
+  }
+  const auto usage_error = [&](const std::string& why) {
+    std::fprintf(stderr, "%s: %s\n%s", program, why.c_str(), usage);
+    return 2;
+  };
+  for (const std::string& arg : a.extras)
+    if (arg.size() > 1 && arg[0] == '-') return usage_error("unknown option " + arg);
+  if (a.extras.size() > max) return usage_error("unexpected argument " + a.extras[max]);
+  return a.extras;
 }
 
 }  // namespace strider::flags

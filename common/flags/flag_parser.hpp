@@ -9,6 +9,7 @@
 #include <set>
 #include <span>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace strider::flags {
@@ -45,5 +46,12 @@ struct ParsedFlags {
 };
 
 ParsedFlags parse_flags(std::span<const std::string> args, const FlagSpec& spec);
+
+// A command line of positional arguments only (the benchmarks'): --help or
+// -h prints `usage` on stdout (status 0); an argument that looks like a flag,
+// or more than `max` arguments, is a usage error: "PROGRAM: why" and the
+// usage on stderr (status 2). Returns the arguments, or the status to exit with.
+std::variant<std::vector<std::string>, int> positional_arguments(int argc, char** argv, const char* program,
+                                                                 const char* usage, std::size_t max);
 
 }  // namespace strider::flags

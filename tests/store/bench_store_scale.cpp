@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/core/rng.hpp"
+#include "common/flags/flag_parser.hpp"
 #include "server/store/genome_blob.hpp"
 #include "server/store/store.hpp"
 
@@ -43,8 +44,12 @@ void check(const Status& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::int64_t n = argc > 1 ? std::atoll(argv[1]) : 1000000;
-  const std::string dir_root = argc > 2 ? argv[2] : "/tmp";
+  constexpr const char* kUsage = "usage: bench_store_scale [individuals=1000000] [dir=/tmp]\n";
+  const auto parsed = flags::positional_arguments(argc, argv, "bench_store_scale", kUsage, 2);
+  if (const int* status = std::get_if<int>(&parsed)) return *status;
+  const auto& given = std::get<std::vector<std::string>>(parsed);
+  const std::int64_t n = given.size() > 0 ? std::atoll(given[0].c_str()) : 1000000;
+  const std::string dir_root = given.size() > 1 ? given[1] : "/tmp";
   const auto dir = std::filesystem::path(dir_root) / ("strider-bench-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "bench.db").string();
