@@ -16,19 +16,7 @@
 namespace strider::builder {
 namespace {
 
-using testing::find_muscle;
-using testing::kSpecies;
-using testing::moment_arm_m;
-using testing::source_path;
-using testing::tension_n;
-
-const char* const kJoints[3] = {"hip", "knee", "ankle"};
-
-CompiledModel load(const std::string& name) {
-  auto m = load_model_file(source_path("models/" + name + ".xml"));
-  if (!m.ok()) throw std::runtime_error(name + "\n" + to_string(m.errors()));
-  return m.value();
-}
+using namespace testing;  // strider::builder::testing
 
 // Isometric torque at full activation in the support leg's mid-stance pose:
 // the figures of issue 7's flexor table (printed, and the method's rule
@@ -36,10 +24,9 @@ CompiledModel load(const std::string& name) {
 TEST(FlexorTorque, FlexorIsometricTorqueIsTheFlexorShareOfTheExtensors) {
   std::printf("species        joint  extensor N m  flexor N m  ratio\n");
   for (const char* name : kSpecies) {
-    const CompiledModel m = load(name);
+    const CompiledModel m = load_committed_model(name);
     for (const char* joint : kJoints) {
-      const Muscle& ext = find_muscle(m, std::string(joint) + "_extensor", m.start.support_side);
-      const Muscle& flex = find_muscle(m, std::string(joint) + "_flexor", m.start.support_side);
+      const auto [ext, flex] = joint_muscles(m, joint, m.start.support_side);
       const double te = tension_n(m, ext, 1) * std::abs(moment_arm_m(m, ext));
       const double tf = tension_n(m, flex, 1) * std::abs(moment_arm_m(m, flex));
       std::printf("%-14s %-6s %12.1f %11.1f %6.3f\n", name, joint, te, tf, tf / te);

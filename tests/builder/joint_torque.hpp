@@ -10,8 +10,12 @@
 #include "common/model/model.hpp"
 #include "common/muscle/muscle_tendon.hpp"
 #include "common/path/muscle_path.hpp"
+#include "tests/builder/committed_model.hpp"
 
 namespace strider::builder::testing {
+
+// Each leg's joints, as muscle groups name them ("knee_flexor").
+inline const char* const kJoints[3] = {"hip", "knee", "ankle"};
 
 // The muscle of `group` (e.g. "knee_flexor") on `side`; throws (a test
 // failure) if the model has none.
@@ -20,6 +24,15 @@ inline const Muscle& find_muscle(const CompiledModel& m, const std::string& grou
     if (mu.group == group && mu.side == side) return mu;
   }
   throw std::runtime_error(m.name + ": no muscle " + group);
+}
+
+// A joint's extensor and flexor on `side`.
+struct JointMuscles {
+  const Muscle& extensor;
+  const Muscle& flexor;
+};
+inline JointMuscles joint_muscles(const CompiledModel& m, const std::string& joint, Side side) {
+  return {find_muscle(m, joint + "_extensor", side), find_muscle(m, joint + "_flexor", side)};
 }
 
 inline Vec2 rotate_vec(const Vec2& v, double a) {

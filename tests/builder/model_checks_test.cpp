@@ -12,6 +12,7 @@
 #include "common/builder/species_input.hpp"
 #include "common/model/model_loader.hpp"
 #include "common/path/muscle_path.hpp"
+#include "tests/builder/joint_torque.hpp"
 #include "tests/builder/species_list.hpp"
 #include "tests/builder/textbook_cones.hpp"
 
@@ -19,6 +20,9 @@ namespace strider::builder {
 namespace {
 
 using testing::kSpecies;
+using testing::moment_arm_m;
+using testing::path_length;
+using testing::world_point;
 using testing::source_path;
 
 struct Loaded {
@@ -33,34 +37,6 @@ Loaded load(const std::string& name) {
   if (!in.ok()) throw std::runtime_error(to_string(in.errors()));
   if (!m.ok()) throw std::runtime_error(name + "\n" + to_string(m.errors()));
   return {in.value(), m.value()};
-}
-
-Vec2 rotate(const Vec2& v, double a) {
-  return {std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y()};
-}
-
-// World position of a point in a segment's frame in the initial pose, with
-// the segment optionally turned by `turn_rad` about `pivot`.
-Vec2 world_point(const Segment& s, const Vec2& local, double turn_rad = 0, const Vec2& pivot = Vec2::Zero()) {
-  const Vec2 p = s.initial_com_m + rotate(local - s.com_m, s.initial_angle_rad);
-  return pivot + rotate(p - pivot, turn_rad);
-}
-
-double path_length(const CompiledModel& m, const Muscle& mu, double turn_rad, path::PathStatus* status = nullptr) {
-  // The child (insertion segment) turns about its proximal end, the joint.
-  const Segment& child = m.segment(mu.insertion.segment);
-  const Vec2 joint = world_point(child, Vec2::Zero());
-  const Vec2 o = world_point(m.segment(mu.origin.segment), mu.origin.point_m);
-  const Vec2 i = world_point(child, mu.insertion.point_m, turn_rad, joint);
-  path::PathGeometry g;
-  if (mu.wrap) {
-    const Vec2 c = world_point(m.segment(mu.wrap->segment), mu.wrap->centre_m, turn_rad, joint);
-    g = path::cylinder_wrap(o, i, c, mu.wrap->radius_m, mu.wrap->direction);
-  } else {
-    g = path::straight(o, i);
-  }
-  if (status) *status = g.status;
-  return g.length_m;
 }
 
 TEST(ModelChecks, EveryModelLoadsWithoutDiagnostics) {
@@ -113,8 +89,7 @@ TEST(ModelChecks, SupportLegMusclesAtRestLengthWithTargetMomentArms) {
       const bool wrapped_expected = mu.group.rfind("hip", 0) != 0;
       EXPECT_EQ(status, wrapped_expected ? path::PathStatus::kWrapped : path::PathStatus::kStraight)
           << name << " " << mu.name;
-      const double d = 1e-6;
-      const double dl_dq = (path_length(l.model, mu, d) - path_length(l.model, mu, -d)) / (2 * d);
+      const double dl_dq = moment_arm_m(l.model, mu);
       const std::string joint = mu.group.substr(0, mu.group.find('_'));
       const double target = l.input.value(joint + "_extensor_moment_arm_per_leg_length") * h;
       EXPECT_NEAR(std::abs(dl_dq), target, 0.02 * target) << name << " " << mu.name;

@@ -12,39 +12,23 @@
 #include "common/model/model_loader.hpp"
 #include "common/sim/evaluation.hpp"
 #include "common/sim/sim_world.hpp"
-#include "tests/builder/species_list.hpp"
+#include "tests/builder/committed_model.hpp"
+#include "tests/builder/held_model.hpp"
 
 namespace strider::builder {
 namespace {
 
-using testing::kSpecies;
-using testing::source_path;
-
-CompiledModel load(const std::string& name) {
-  auto m = load_model_file(source_path("models/" + name + ".xml"));
-  // gtest reports an exception as a failure of the test that threw it.
-  if (!m.ok()) throw std::runtime_error(name + "\n" + to_string(m.errors()));
-  return m.value();
-}
-
-double wrap(double a) { return std::remainder(a, 2 * std::numbers::pi); }
+using namespace testing;  // strider::builder::testing
 
 // "Held at the trunk": the trunk fixed to the world, at rest, lifted one leg
 // length so the feet hang clear of the ground, under gravity.
 TEST(ModelSim, HeldAtTheTrunkWithConstantActivationStaysFiniteAndWithinLimits) {
   for (const char* name : kSpecies) {
-    CompiledModel m = load(name);
-    for (Segment& s : m.segments) {
-      s.initial_com_m.y() += m.leg_length_m;
-      s.initial_velocity_m_s.setZero();
-      s.initial_angular_velocity_rad_s = 0;
-    }
-    sim::WorldOptions options;
-    options.hold_trunk = true;
-    sim::SimWorld world(m, options);
+    CompiledModel m = load_committed_model(name);
+    lift_clear_at_rest(m);
+    sim::SimWorld world(m, trunk_held());
     const std::vector<double> excitation(m.muscles.size(), 0.3);
-    std::vector<double> q(m.joints.size());
-    for (std::size_t j = 0; j < m.joints.size(); ++j) q[j] = m.joints[j].initial_angle_rad;
+    std::vector<double> q = start_angles(m);
     const auto steps = static_cast<std::size_t>(std::llround(1.0 / world.dt_s()));
     bool ok = true;
     for (std::size_t i = 0; i < steps && ok; ++i) {
@@ -54,8 +38,7 @@ TEST(ModelSim, HeldAtTheTrunkWithConstantActivationStaysFiniteAndWithinLimits) {
       EXPECT_TRUE(world.state_finite()) << name << " at step " << i;
       for (std::size_t j = 0; j < m.joints.size() && ok; ++j) {
         const Joint& jt = m.joints[j];
-        const double now = world.angle_rad(jt.child) - world.angle_rad(jt.parent);
-        q[j] += wrap(now - q[j]);  // unwrapped, continuous
+        q[j] = followed_angle(world, jt, q[j]);
         const bool inside = q[j] > jt.lo_rad - 0.05 && q[j] < jt.hi_rad + 0.05;
         EXPECT_TRUE(inside) << name << " " << jt.name << " = " << q[j] << " rad at t = " << world.time_s();
         ok = inside;
@@ -69,7 +52,7 @@ TEST(ModelSim, HeldAtTheTrunkWithConstantActivationStaysFiniteAndWithinLimits) {
 
 TEST(ModelSim, EachModelSimulatesWithANeutralGenome) {
   for (const char* name : kSpecies) {
-    const CompiledModel m = load(name);
+    const CompiledModel m = load_committed_model(name);
     const genome::GenomeLayout layout(m);
     ASSERT_EQ(layout.gene_count(), 61u) << name;
     genome::Genome g(layout.gene_count());

@@ -28,13 +28,13 @@
 #include "common/model/joint_spin.hpp"
 #include "common/model/model_loader.hpp"
 #include "common/sim/sim_world.hpp"
-#include "tests/builder/species_list.hpp"
+#include "tests/builder/committed_model.hpp"
+#include "tests/builder/held_model.hpp"
 
 namespace strider::builder {
 namespace {
 
-using testing::kSpecies;
-using testing::source_path;
+using namespace testing;  // strider::builder::testing
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kMaxKneeHyperextensionDeg = 5.0;  // knee angle 0 = straight, > 0 hyperextended
@@ -43,14 +43,6 @@ constexpr double kStopMarginDeg = 5.0;             // closest allowed approach t
 // passes it by a fraction of a degree for a few steps.
 constexpr double kStopOvershootDeg = 0.5;
 constexpr double kSwingTimeS = 1.0;
-
-CompiledModel load(const std::string& name) {
-  auto m = load_model_file(source_path("models/" + name + ".xml"));
-  if (!m.ok()) throw std::runtime_error(name + "\n" + to_string(m.errors()));
-  return m.value();
-}
-
-double wrap(double a) { return std::remainder(a, 2 * std::numbers::pi); }
 
 Vec2 toe_position_m(const CompiledModel& m, Side side) {
   for (const Contact& c : m.contacts) {
@@ -69,23 +61,16 @@ struct Range {
 // (+1 increasing joint angle). Widens `range` (per model joint).
 void swing(const CompiledModel& base, const std::string& joint, int sign, std::vector<Range>& range) {
   CompiledModel m = base;
-  for (Segment& s : m.segments) {
-    s.initial_com_m.y() += m.leg_length_m;  // feet clear of the ground
-    s.initial_velocity_m_s.setZero();
-    s.initial_angular_velocity_rad_s = 0;
-  }
+  lift_clear_at_rest(m);
   for (std::size_t j = 0; j < m.joints.size(); ++j) {
     if (m.joints[j].name.rfind(joint + "_", 0) != 0) continue;
     const Side side = m.segment(m.joints[j].child).side;
     const double d = (toe_position_m(m, side) - initial_joint_position_m(m, JointIndex{j})).norm();
     add_joint_spin(m, JointIndex{j}, sign * 2.0 * m.trunk_speed_m_s / d);
   }
-  sim::WorldOptions options;
-  options.hold_trunk = true;
-  sim::SimWorld world(m, options);
+  sim::SimWorld world(m, trunk_held());
   const std::vector<double> off(m.muscles.size(), 0.0);
-  std::vector<double> q(m.joints.size());
-  for (std::size_t j = 0; j < m.joints.size(); ++j) q[j] = m.joints[j].initial_angle_rad;
+  std::vector<double> q = start_angles(m);
   const auto steps = static_cast<std::size_t>(std::llround(kSwingTimeS / world.dt_s()));
   for (std::size_t i = 0; i < steps; ++i) {
     const sim::StepReport r = world.step(off);
@@ -93,7 +78,7 @@ void swing(const CompiledModel& base, const std::string& joint, int sign, std::v
     ASSERT_TRUE(world.state_finite()) << m.name << " at step " << i;
     for (std::size_t j = 0; j < m.joints.size(); ++j) {
       const Joint& jt = m.joints[j];
-      q[j] += wrap(world.angle_rad(jt.child) - world.angle_rad(jt.parent) - q[j]);  // unwrapped
+      q[j] = followed_angle(world, jt, q[j]);
       range[j].lo_rad = std::min(range[j].lo_rad, q[j]);
       range[j].hi_rad = std::max(range[j].hi_rad, q[j]);
     }
@@ -107,7 +92,7 @@ class PassiveRange : public ::testing::TestWithParam<const char*> {};
 // Swings every joint of `name` both ways, checks the stops and prints the
 // README row; returns the largest knee angle reached (rad).
 double swing_all_and_check_stops(const char* name) {
-  const CompiledModel m = load(name);
+  const CompiledModel m = load_committed_model(name);
   std::vector<Range> range(m.joints.size());
   for (const char* joint : {"hip", "knee", "ankle"}) {
     for (const int sign : {+1, -1}) swing(m, joint, sign, range);
@@ -149,7 +134,7 @@ double swing_all_and_check_stops(const char* name) {
 TEST_P(PassiveRange, HardSwingsWithMusclesOffStayClearOfTheStopsAndTheKneeBarelyHyperextends) {
   const char* name = GetParam();
   const double knee_max = swing_all_and_check_stops(name);
-  const CompiledModel m = load(name);
+  const CompiledModel m = load_committed_model(name);
   bool anatomical_stop = false;
   for (const Joint& j : m.joints)
     if (j.name.rfind("knee_", 0) == 0 && j.hi_rad <= kMaxKneeHyperextensionDeg * kDeg) anatomical_stop = true;

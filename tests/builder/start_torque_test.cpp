@@ -17,32 +17,23 @@
 namespace strider::builder {
 namespace {
 
+using testing::joint_muscles;
 using testing::joint_torque_n_m;
-using testing::find_muscle;
+using testing::kJoints;
 using testing::kSpecies;
-using testing::moment_arm_m;
+using testing::load_committed_model;
 using testing::source_path;
-using testing::tension_n;
-
-const char* const kJoints[3] = {"hip", "knee", "ankle"};
-
-CompiledModel load(const std::string& name) {
-  auto m = load_model_file(source_path("models/" + name + ".xml"));
-  if (!m.ok()) throw std::runtime_error(name + "\n" + to_string(m.errors()));
-  return m.value();
-}
 
 TEST(StartTorque, NoJointStartsUnderMorePassiveTorqueThanItsAntagonistHolds) {
   std::printf("species        leg     joint  passive N m  antagonist N m  ratio\n");
   for (const char* name : kSpecies) {
-    const CompiledModel m = load(name);
+    const CompiledModel m = load_committed_model(name);
     const auto input = load_species_file(source_path(std::string("models/species/") + name + ".xml"));
     ASSERT_TRUE(input.ok()) << to_string(input.errors());
     for (const Side side : {Side::kLeft, Side::kRight}) {
       const bool support = side == m.start.support_side;
       for (const char* joint : kJoints) {
-        const Muscle& ext = find_muscle(m, std::string(joint) + "_extensor", side);
-        const Muscle& flex = find_muscle(m, std::string(joint) + "_flexor", side);
+        const auto [ext, flex] = joint_muscles(m, joint, side);
         const double passive = joint_torque_n_m(m, ext, 0) + joint_torque_n_m(m, flex, 0);
         // The antagonist of a passive torque is the muscle pulling the other way.
         const bool ext_opposes = joint_torque_n_m(m, ext, 1) * passive < 0;

@@ -128,6 +128,16 @@ TEST(CampaignPlan, PhaseOneTriesAgainWithTheNextSeedOnTheSameModel) {
   EXPECT_EQ(plan.value().optimizer->generation(), 0);
 }
 
+// `plan` ends the campaign: a plan with no next round, whose outcome
+// contains `why`.
+::testing::AssertionResult ends_saying(const Result<Plan>& plan, const std::string& why) {
+  if (!plan.ok()) return ::testing::AssertionFailure() << to_string(plan.errors());
+  if (plan.value().advance.next) return ::testing::AssertionFailure() << "a next round is planned";
+  if (plan.value().advance.outcome.find(why) == std::string::npos)
+    return ::testing::AssertionFailure() << "the outcome is: " << plan.value().advance.outcome;
+  return ::testing::AssertionSuccess();
+}
+
 TEST(CampaignPlan, PhaseOneEndsAfterMaxTriesSayingSo) {
   Fakes f;
   f.best[102] = record(true, 9.5, 3.2);
@@ -274,12 +284,8 @@ TEST(CampaignPlan, MorphingEndsWhenNoCycleOfTheSourceGaitIsLeft) {
   c.min_rounds = 20;
   c.max_rounds = 50;
   const auto plan = plan_next(c, rounds, f.inputs());
-  ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
-  EXPECT_FALSE(plan.value().advance.next.has_value());
-  EXPECT_NE(plan.value().advance.outcome.find("gait morphing found no good-quality gait from the ends of the last 7 whole "
-                                              "cycles of round 0's best"),
-            std::string::npos)
-      << plan.value().advance.outcome;
+  EXPECT_TRUE(ends_saying(plan, "gait morphing found no good-quality gait from the ends of the last 7 whole cycles "
+                                "of round 0's best"));
 }
 
 TEST(CampaignPlan, StopsAtThePlateauOnceItHasMinRounds) {
@@ -291,11 +297,7 @@ TEST(CampaignPlan, StopsAtThePlateauOnceItHasMinRounds) {
                               {round(0, 1, 100, h, true, 5.00), round(1, 2, 101, h, true, 5.04), round(2, 2, 102, h, true, 5.02),
                                round(3, 2, 103, h, false, 6.0), round(4, 2, 104, h)},
                               f.inputs());
-  ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
-  EXPECT_FALSE(plan.value().advance.next.has_value());
-  EXPECT_NE(plan.value().advance.outcome.find("plateau: top speed 5.050 m/s gained 0.20 % over the last 3 rounds"),
-            std::string::npos)
-      << plan.value().advance.outcome;
+  EXPECT_TRUE(ends_saying(plan, "plateau: top speed 5.050 m/s gained 0.20 % over the last 3 rounds"));
 }
 
 TEST(CampaignPlan, StopsAtTheRoundLimit) {

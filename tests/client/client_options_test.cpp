@@ -8,15 +8,14 @@
 #include <vector>
 
 #include "client/build_fingerprint.hpp"
+#include "tests/support/result_value.hpp"
 
 namespace strider::client {
 namespace {
 
 Result<ClientOptions> parse(std::vector<std::string_view> args) { return parse_client_options(args); }
 
-std::string first_error(const Result<ClientOptions>& r) {
-  return r.ok() ? std::string("<ok>") : r.errors().front().str();
-}
+using strider::testing::first_error;
 
 std::string temp_file(const std::string& name, const std::string& content) {
   const std::string path = ::testing::TempDir() + "/" + name;
@@ -25,32 +24,30 @@ std::string temp_file(const std::string& name, const std::string& content) {
 }
 
 TEST(ClientOptions, ParsesAddressForms) {
-  auto v4 = parse_endpoint("127.0.0.1:7878");
-  ASSERT_TRUE(v4.ok());
-  EXPECT_EQ(v4->host, "127.0.0.1");
-  EXPECT_EQ(v4->port, "7878");
-  auto v6 = parse_endpoint("[::1]:7878");
-  ASSERT_TRUE(v6.ok());
-  EXPECT_EQ(v6->host, "::1");
-  EXPECT_EQ(v6->str(), "[::1]:7878");
-  auto bare6 = parse_endpoint("fe80::1:9000");
-  ASSERT_TRUE(bare6.ok());
-  EXPECT_EQ(bare6->host, "fe80::1");
-  EXPECT_EQ(bare6->port, "9000");
-  auto name = parse_endpoint("strider-head.example.org:7878");
-  ASSERT_TRUE(name.ok());
-  EXPECT_EQ(name->str(), "strider-head.example.org:7878");
+  struct Form {
+    std::string text, host, port, str;
+  };
+  for (const Form& f : {Form{"127.0.0.1:7878", "127.0.0.1", "7878", "127.0.0.1:7878"},
+                        Form{"[::1]:7878", "::1", "7878", "[::1]:7878"},
+                        Form{"fe80::1:9000", "fe80::1", "9000", "[fe80::1]:9000"},
+                        Form{"strider-head.example.org:7878", "strider-head.example.org", "7878",
+                             "strider-head.example.org:7878"}}) {
+    auto e = parse_endpoint(f.text);
+    ASSERT_TRUE(e.ok()) << f.text;
+    EXPECT_EQ(e->host, f.host) << f.text;
+    EXPECT_EQ(e->port, f.port) << f.text;
+    EXPECT_EQ(e->str(), f.str) << f.text;
+  }
 }
 
 TEST(ClientOptions, RejectsBadAddressesNamingTheOption) {
-  EXPECT_EQ(parse_endpoint("localhost").errors()[0].str(),
-            "strider-client: option '--connect': expects ADDR:PORT, got 'localhost' (no port)");
-  EXPECT_EQ(parse_endpoint("host:0").errors()[0].str(),
-            "strider-client: option '--connect': expects a port from 1 to 65535 after the last ':', got '0'");
-  EXPECT_EQ(parse_endpoint("[::1]7878").errors()[0].str(),
-            "strider-client: option '--connect': expects ADDR:PORT with an IPv6 address as [ADDR]:PORT, got '[::1]7878'");
-  EXPECT_EQ(parse_endpoint(":7878").errors()[0].str(),
-            "strider-client: option '--connect': expects ADDR:PORT, got ':7878' (no address)");
+  const std::string option = "strider-client: option '--connect': ";
+  EXPECT_EQ(first_error(parse_endpoint("localhost")), option + "expects ADDR:PORT, got 'localhost' (no port)");
+  EXPECT_EQ(first_error(parse_endpoint("host:0")),
+            option + "expects a port from 1 to 65535 after the last ':', got '0'");
+  EXPECT_EQ(first_error(parse_endpoint("[::1]7878")),
+            option + "expects ADDR:PORT with an IPv6 address as [ADDR]:PORT, got '[::1]7878'");
+  EXPECT_EQ(first_error(parse_endpoint(":7878")), option + "expects ADDR:PORT, got ':7878' (no address)");
 }
 
 TEST(ClientOptions, DefaultsAndValues) {

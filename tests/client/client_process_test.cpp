@@ -108,9 +108,8 @@ TEST(ClientProcess, SigtermSendsGoodbyeAndExits0) {
   FakeServer server;
   ClientProcess p({"--connect", "127.0.0.1:" + std::to_string(server.port()), "--threads", "1"});
   ASSERT_TRUE(p.started());
-  auto peer = server.accept();
-  ASSERT_TRUE(peer);
-  ASSERT_TRUE(peer->handshake());
+  std::unique_ptr<testing::FakePeer> peer;
+  ASSERT_TRUE(testing::accept_handshaken(server, peer));
   ASSERT_TRUE(peer->expect<protocol::WorkRequest>()) << peer->error();
   peer->send(protocol::NoWork{60000});
   p.signal(SIGTERM);
@@ -169,9 +168,8 @@ TEST(ClientProcess, SurvivesPhysicallyAbsurdModels) {
   FakeServer server;
   ClientProcess p({"--connect", "127.0.0.1:" + std::to_string(server.port()), "--threads", "1", "--batch", "1"});
   ASSERT_TRUE(p.started());
-  auto peer = server.accept();
-  ASSERT_TRUE(peer);
-  ASSERT_TRUE(peer->handshake());
+  std::unique_ptr<testing::FakePeer> peer;
+  ASSERT_TRUE(testing::accept_handshaken(server, peer));
   testing::Observed seen;
   testing::Answers answers;
   const auto bad = testing::bad_models();
@@ -215,9 +213,8 @@ TEST(ClientProcess, AnEvaluationThatCrashesIsAnErrorItemNotADeadClient) {
                    "--abort-evaluations"},
                   STRIDER_CLIENT_FAULTS_EXE);
   ASSERT_TRUE(p.started());
-  auto peer = server.accept();
-  ASSERT_TRUE(peer);
-  ASSERT_TRUE(peer->handshake());
+  std::unique_ptr<testing::FakePeer> peer;
+  ASSERT_TRUE(testing::accept_handshaken(server, peer));
   testing::Observed seen;
   testing::Answers answers;
   const std::string text = testing::short_biped_text();

@@ -49,11 +49,20 @@ bool process_gone(pid_t pid) {
   return close != std::string::npos && close + 2 < text.size() && text[close + 2] == 'Z';
 }
 
-TEST(IsolatedEvaluation, OneChildGivesTheInProcessResultsBitForBit) {
-  sim::prepare_ode_for_this_thread();
+// Every test evaluates the short biped from a cache of its own, on a
+// thread prepared for ODE.
+class IsolatedEvaluation : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    sim::prepare_ode_for_this_thread();
+    model = cached(cache, short_biped_text());
+    ASSERT_TRUE(model);
+  }
   ModelCache cache;
-  const auto model = cached(cache, short_biped_text());
-  ASSERT_TRUE(model);
+  std::shared_ptr<const CachedModel> model;
+};
+
+TEST_F(IsolatedEvaluation, OneChildGivesTheInProcessResultsBitForBit) {
   IsolatedEvaluator isolated;
   pid_t child = -1;
   for (std::uint64_t id = 1; id <= 4; ++id) {
@@ -66,16 +75,14 @@ TEST(IsolatedEvaluation, OneChildGivesTheInProcessResultsBitForBit) {
   EXPECT_EQ(isolated.children_started(), 1u);
 }
 
-TEST(IsolatedEvaluation, AChildTakesFurtherModelsByTheirTextAndKeepsThem) {
-  sim::prepare_ode_for_this_thread();
-  ModelCache cache;
-  const auto first = cached(cache, short_biped_text());
+TEST_F(IsolatedEvaluation, AChildTakesFurtherModelsByTheirTextAndKeepsThem) {
+  const auto& first = model;
   std::string other_text = short_biped_text();
   const std::string from = "time_limit_s=\"0.3\"";
   ASSERT_NE(other_text.find(from), std::string::npos);
   other_text.replace(other_text.find(from), from.size(), "time_limit_s=\"0.2\"");
   const auto second = cached(cache, other_text);
-  ASSERT_TRUE(first && second);
+  ASSERT_TRUE(second);
   IsolatedEvaluator isolated;
   for (std::uint64_t id = 1; id <= 4; ++id) {
     const CachedModel& m = id % 2 ? *first : *second;
@@ -85,11 +92,7 @@ TEST(IsolatedEvaluation, AChildTakesFurtherModelsByTheirTextAndKeepsThem) {
   EXPECT_EQ(isolated.children_started(), 1u);
 }
 
-TEST(IsolatedEvaluation, AnOdeAssertionIsADivergedResultAndTheChildIsReplaced) {
-  sim::prepare_ode_for_this_thread();
-  ModelCache cache;
-  const auto model = cached(cache, short_biped_text());
-  ASSERT_TRUE(model);
+TEST_F(IsolatedEvaluation, AnOdeAssertionIsADivergedResultAndTheChildIsReplaced) {
   // Past the loader's limits, as a server without them could send it: the
   // trunk of 1e-30 kg drives ODE into "assertion !bSafeNormalize4Fault".
   // Built in memory (no text), it reaches a child by a fork.
@@ -114,11 +117,7 @@ TEST(IsolatedEvaluation, AnOdeAssertionIsADivergedResultAndTheChildIsReplaced) {
   EXPECT_EQ(isolated.children_started(), 3u);  // first, broken (a fork for a text-less model), replacement
 }
 
-TEST(IsolatedEvaluation, ACrashOrAHangIsAnErrorItem) {
-  sim::prepare_ode_for_this_thread();
-  ModelCache cache;
-  const auto model = cached(cache, short_biped_text());
-  ASSERT_TRUE(model);
+TEST_F(IsolatedEvaluation, ACrashOrAHangIsAnErrorItem) {
   const protocol::LeaseItem item{9, random_biped_genome(9)};
   IsolationOptions aborting;
   aborting.abort_in_child = true;
@@ -149,11 +148,7 @@ TEST(IsolatedEvaluation, ACrashOrAHangIsAnErrorItem) {
   EXPECT_EQ(isolated.children_started(), 2u);
 }
 
-TEST(IsolatedEvaluation, NoZombieNoDescriptorLeftAndNoChildOutlivesItsParent) {
-  sim::prepare_ode_for_this_thread();
-  ModelCache cache;
-  const auto model = cached(cache, short_biped_text());
-  ASSERT_TRUE(model);
+TEST_F(IsolatedEvaluation, NoZombieNoDescriptorLeftAndNoChildOutlivesItsParent) {
   const protocol::LeaseItem item{3, random_biped_genome(3)};
   const std::size_t fds_before = open_descriptors();
   pid_t child = -1;

@@ -18,6 +18,11 @@ using testing::short_biped_text;
 
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
+// A text the cache must compile, under its own hash.
+std::shared_ptr<const CachedModel> compiled(ModelCache& cache, const std::string& text) {
+  return cache.add(sha256_hex(text), text).value();
+}
+
 TEST(ModelCache, CompilesEachTextOnceAndRemembersFailures) {
   ModelCache cache;
   const std::string text = short_biped_text();
@@ -59,8 +64,7 @@ TEST(ModelCache, ObjectiveTextsMapToSyntheticObjectives) {
 TEST(ItemEvaluator, SimulationMatchesEvaluateBitForBit) {
   sim::prepare_ode_for_this_thread();
   ModelCache cache;
-  const std::string text = short_biped_text();
-  const auto model = cache.add(sha256_hex(text), text).value();
+  const auto model = compiled(cache, short_biped_text());
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const std::vector<double> genome = random_biped_genome(seed);
     const auto expected = sim::evaluate(*model->model, genome).value();
@@ -81,8 +85,7 @@ TEST(ItemEvaluator, SimulationMatchesEvaluateBitForBit) {
 
 TEST(ItemEvaluator, SyntheticObjectiveIsTheObjectiveValueWithZeroMetrics) {
   ModelCache cache;
-  const std::string text = "objective:walker";
-  const auto model = cache.add(sha256_hex(text), text).value();
+  const auto model = compiled(cache, "objective:walker");
   const auto objective = opt::SyntheticObjective::by_name("walker").value();
   const std::vector<double> genome = random_synthetic_genome(5);
   const protocol::ResultItem r = evaluate_lease_item(*model, {9, genome});
@@ -96,8 +99,7 @@ TEST(ItemEvaluator, SyntheticObjectiveIsTheObjectiveValueWithZeroMetrics) {
 
 TEST(ItemEvaluator, WrongLengthGenomeIsAnErrorItem) {
   ModelCache cache;
-  const std::string text = short_biped_text();
-  const auto model = cache.add(sha256_hex(text), text).value();
+  const auto model = compiled(cache, short_biped_text());
   std::vector<double> genome = random_biped_genome(1);
   genome.pop_back();
   const protocol::ResultItem r = evaluate_lease_item(*model, {42, genome});
@@ -110,16 +112,14 @@ TEST(ItemEvaluator, WrongLengthGenomeIsAnErrorItem) {
 TEST(ItemEvaluator, OutOfBoundsGenesAreErrorItemsNamingTheGene) {
   sim::prepare_ode_for_this_thread();
   ModelCache cache;
-  const std::string text = short_biped_text();
-  const auto model = cache.add(sha256_hex(text), text).value();
+  const auto model = compiled(cache, short_biped_text());
   std::vector<double> genome = random_biped_genome(1);
   genome[12] = 1.3;
   const protocol::ResultItem r = evaluate_lease_item(*model, {7, genome});
   EXPECT_EQ(r.status, protocol::EvaluationStatus::kError);
   EXPECT_EQ(r.error_text, "individual 7: gene 12 (knee_extensor_left level 1) = 1.3 is above the bound 1");
 
-  const std::string obj = "objective:sphere";
-  const auto sphere = cache.add(sha256_hex(obj), obj).value();
+  const auto sphere = compiled(cache, "objective:sphere");
   std::vector<double> g = random_synthetic_genome(2);
   g[3] = 2.5;
   const protocol::ResultItem s = evaluate_lease_item(*sphere, {8, g});

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,15 @@ inline bool pump(FakePeer& peer, Observed& seen, const Answers& answers, const s
     }
   }
   return true;
+}
+
+// The client's next connection into `peer`, with the handshake done; the
+// failure says which step failed.
+inline ::testing::AssertionResult accept_handshaken(FakeServer& server, std::unique_ptr<FakePeer>& peer) {
+  peer = server.accept();
+  if (!peer) return ::testing::AssertionFailure() << "the client did not connect";
+  if (!peer->handshake()) return ::testing::AssertionFailure() << "handshake: " << peer->error();
+  return ::testing::AssertionSuccess();
 }
 
 inline protocol::WorkLease lease(std::uint64_t id, const std::string& hash, std::vector<protocol::LeaseItem> items,

@@ -10,6 +10,8 @@
 #include <chrono>
 #include <string>
 
+#include "tests/support/socket_io.hpp"
+
 namespace strider::server::http::testing {
 
 class RawConnection {
@@ -30,15 +32,7 @@ class RawConnection {
 
   bool connected() const { return connected_; }
   // False if the server has closed the connection (a reset counts too).
-  bool send(const std::string& bytes) {
-    std::size_t at = 0;
-    while (at < bytes.size()) {
-      const auto n = ::send(fd_, bytes.data() + at, bytes.size() - at, MSG_NOSIGNAL);
-      if (n <= 0) return false;
-      at += static_cast<std::size_t>(n);
-    }
-    return true;
-  }
+  bool send(const std::string& bytes) { return strider::testing::send_all(fd_, bytes.data(), bytes.size()); }
   // Reads until `until` appears in what was read (empty: until the server
   // closes), or `limit` passes.
   std::string read(std::chrono::milliseconds limit, const std::string& until = "") {

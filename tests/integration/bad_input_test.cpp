@@ -21,8 +21,7 @@ class BadInput : public IntegrationTest {
     token_file_ = path("token");
     std::ofstream(token_file_) << kToken << "\n";
     db_ = path("run.db");
-    run_ = create_run(db_, {"--objective", "sphere", "--population", "20", "--generations", "4", "--seed", "3",
-                            "--stall-generations", "0"});
+    run_ = create_sphere_run(db_, 20, 4, 3);
     // Short leases: a lease the bad peer holds goes back to the queue soon.
     server_ = start_server(db_, "127.0.0.1:0", {"--token-file", token_file_, "--lease-seconds", "2", "--verification-seconds", "1"});
   }
@@ -32,6 +31,25 @@ class BadInput : public IntegrationTest {
     const std::string line = "strider-server: 127.0.0.1:" + std::to_string(port) + ": " + text;
     EXPECT_TRUE(wait_until([&] { return server_.process->output().find(line) != std::string::npos; }, seconds(5)))
         << "not in the server log: " << line << "\n" << tail(server_.process->output(), 2000);
+  }
+
+  // `c` is answered Error(code, text) and closed, and the server logs the
+  // text for its port.
+  void expect_error_and_close(WireClient& c, protocol::ErrorCode code, const std::string& text) {
+    auto e = c.receive_as<protocol::Error>();
+    ASSERT_TRUE(e) << c.last;
+    EXPECT_EQ(e->code, code);
+    EXPECT_EQ(e->text, text);
+    EXPECT_TRUE(c.closed_by_server());
+    expect_logged(c.local_port(), text);
+  }
+
+  // `c` sends `b` and is answered ResultReject(`reason`), still connected.
+  void expect_rejected(WireClient& c, const protocol::ResultBatch& b, const std::string& reason) {
+    c.send(b);
+    auto rej = c.receive_as<protocol::ResultReject>();
+    ASSERT_TRUE(rej) << c.last;
+    EXPECT_EQ(rej->reason, reason);
   }
 
   // An authenticated peer.
@@ -51,6 +69,13 @@ class BadInput : public IntegrationTest {
     expect_same_run(stored_history(db_, run_), reference_for(db_, run_));
   }
 
+  // Closes `c` first: a connected peer that never asks for work would hold
+  // up verification.
+  void close_then_good_client_finishes(std::unique_ptr<WireClient>& c) {
+    c.reset();
+    expect_good_client_finishes();
+  }
+
   std::string token_file_, db_;
   std::int64_t run_ = 0;
   ServerProcess server_;
@@ -60,13 +85,8 @@ TEST_F(BadInput, GarbageBytesGetProtocolErrorAndClose) {
   WireClient c(server_.port);
   ASSERT_TRUE(c.connected());
   c.send_raw(std::string("GET / HTTP/1.1\r\nHost: x\r\n\r\n"));
-  auto e = c.receive_as<protocol::Error>();
-  ASSERT_TRUE(e) << c.last;
-  EXPECT_EQ(e->code, protocol::ErrorCode::kProtocolError);
-  const std::string text = "frame at byte 0 attribute 'magic': bad magic: expected 'STRD' got 'GET '";
-  EXPECT_EQ(e->text, text);
-  EXPECT_TRUE(c.closed_by_server());
-  expect_logged(c.local_port(), text);
+  ASSERT_NO_FATAL_FAILURE(expect_error_and_close(
+      c, protocol::ErrorCode::kProtocolError, "frame at byte 0 attribute 'magic': bad magic: expected 'STRD' got 'GET '"));
   // Binary garbage (a TLS ClientHello) is named by its bytes.
   WireClient t(server_.port);
   t.send_raw(std::vector<std::uint8_t>{0x16, 0x03, 0x01, 0x00, 0xa5, 0x01, 0x00, 0x00});
@@ -81,38 +101,24 @@ TEST_F(BadInput, OversizedLengthIsRefusedBeforeAnyBody) {
   WireClient c(server_.port);
   ASSERT_TRUE(c.connected());
   c.send_raw(raw_header(1, 1, 16777217));
-  auto e = c.receive_as<protocol::Error>();
-  ASSERT_TRUE(e) << c.last;
-  const std::string text =
-      "frame at byte 0 attribute 'length': body length 16777217 bytes exceeds the maximum of 16777216";
-  EXPECT_EQ(e->code, protocol::ErrorCode::kProtocolError);
-  EXPECT_EQ(e->text, text);
-  EXPECT_TRUE(c.closed_by_server());
-  expect_logged(c.local_port(), text);
+  ASSERT_NO_FATAL_FAILURE(expect_error_and_close(
+      c, protocol::ErrorCode::kProtocolError,
+      "frame at byte 0 attribute 'length': body length 16777217 bytes exceeds the maximum of 16777216"));
   expect_good_client_finishes();
 }
 
 TEST_F(BadInput, WrongVersionInHeaderAndInHello) {
   WireClient c(server_.port);
   c.send_raw(raw_header(7, 1, 0));
-  auto e = c.receive_as<protocol::Error>();
-  ASSERT_TRUE(e) << c.last;
-  const std::string text = "frame at byte 0 attribute 'version': unsupported protocol version 7 (supported: 1 to 2)";
-  EXPECT_EQ(e->code, protocol::ErrorCode::kProtocolError);
-  EXPECT_EQ(e->text, text);
-  EXPECT_TRUE(c.closed_by_server());
-  expect_logged(c.local_port(), text);
+  ASSERT_NO_FATAL_FAILURE(expect_error_and_close(
+      c, protocol::ErrorCode::kProtocolError,
+      "frame at byte 0 attribute 'version': unsupported protocol version 7 (supported: 1 to 2)"));
 
   // A well-framed Hello whose versions the server does not speak.
   WireClient h(server_.port);
   h.send(protocol::Hello{{3, 4}, "future-client", 1, "a future build"});
-  auto e2 = h.receive_as<protocol::Error>();
-  ASSERT_TRUE(e2) << h.last;
-  EXPECT_EQ(e2->code, protocol::ErrorCode::kUnsupportedVersion);
-  const std::string text2 = "no common protocol version: client supports 3, 4; server supports 2";
-  EXPECT_EQ(e2->text, text2);
-  EXPECT_TRUE(h.closed_by_server());
-  expect_logged(h.local_port(), text2);
+  ASSERT_NO_FATAL_FAILURE(expect_error_and_close(h, protocol::ErrorCode::kUnsupportedVersion,
+                                                 "no common protocol version: client supports 3, 4; server supports 2"));
   expect_good_client_finishes();
 }
 
@@ -159,14 +165,9 @@ TEST_F(BadInput, NanFitnessClosesTheConnection) {
   r.fitness = std::nan("");
   b.items.push_back(r);
   c->send(b);
-  auto e = c->receive_as<protocol::Error>();
-  ASSERT_TRUE(e) << c->last;
-  const std::string text = "ResultBatch attribute 'items[0].fitness': fitness of individual " +
-                           std::to_string(r.individual_id) + " is NaN";
-  EXPECT_EQ(e->code, protocol::ErrorCode::kProtocolError);
-  EXPECT_EQ(e->text, text);
-  EXPECT_TRUE(c->closed_by_server());
-  expect_logged(c->local_port(), text);
+  ASSERT_NO_FATAL_FAILURE(expect_error_and_close(*c, protocol::ErrorCode::kProtocolError,
+                                                 "ResultBatch attribute 'items[0].fitness': fitness of individual " +
+                                                     std::to_string(r.individual_id) + " is NaN"));
   expect_good_client_finishes();
 }
 
@@ -187,8 +188,7 @@ TEST_F(BadInput, UnknownLeaseIsRejectedAndTheConnectionKept) {
                                      std::to_string(bogus));
   // Still connected and served.
   EXPECT_TRUE(c->lease(1)) << c->last;
-  c.reset();  // a connected peer that never asks for work would hold up verification (DISABLED test below)
-  expect_good_client_finishes();
+  close_then_good_client_finishes(c);  // why it closes first: the DISABLED test below
 }
 
 TEST_F(BadInput, WrongModelHashIsRejected) {
@@ -201,13 +201,10 @@ TEST_F(BadInput, WrongModelHashIsRejected) {
   r.individual_id = lease->items[0].individual_id;
   r.fitness = -1.0;
   b.items.push_back(r);
-  c->send(b);
-  auto rej = c->receive_as<protocol::ResultReject>();
-  ASSERT_TRUE(rej) << c->last;
-  EXPECT_EQ(rej->reason, "model hash " + wrong + " does not match the model of lease " +
-                             std::to_string(lease->lease_id) + " (" + lease->model_hash + ")");
-  c.reset();
-  expect_good_client_finishes();
+  ASSERT_NO_FATAL_FAILURE(expect_rejected(*c, b,
+                                          "model hash " + wrong + " does not match the model of lease " +
+                                              std::to_string(lease->lease_id) + " (" + lease->model_hash + ")"));
+  close_then_good_client_finishes(c);
 }
 
 TEST_F(BadInput, ResultsOfTheWrongLengthAreRejected) {
@@ -223,30 +220,22 @@ TEST_F(BadInput, ResultsOfTheWrongLengthAreRejected) {
     r.individual_id = lease->items[0].individual_id + k;
     more.items.push_back(r);
   }
-  c->send(more);
-  auto rej = c->receive_as<protocol::ResultReject>();
-  ASSERT_TRUE(rej) << c->last;
-  EXPECT_EQ(rej->reason, "ResultBatch has " + std::to_string(more.items.size()) + " results but lease " + L +
-                             " holds " + std::to_string(lease->items.size()) + " genome(s)");
+  ASSERT_NO_FATAL_FAILURE(expect_rejected(*c, more,
+                                          "ResultBatch has " + std::to_string(more.items.size()) + " results but lease " +
+                                              L + " holds " + std::to_string(lease->items.size()) + " genome(s)"));
   // An individual the lease does not hold.
   protocol::ResultBatch foreign{lease->lease_id, lease->model_hash, {}};
   r.individual_id = lease->items.back().individual_id + 1000;
   foreign.items.push_back(r);
-  c->send(foreign);
-  rej = c->receive_as<protocol::ResultReject>();
-  ASSERT_TRUE(rej) << c->last;
-  EXPECT_EQ(rej->reason, "individual " + std::to_string(r.individual_id) + " is not part of lease " + L);
+  ASSERT_NO_FATAL_FAILURE(
+      expect_rejected(*c, foreign, "individual " + std::to_string(r.individual_id) + " is not part of lease " + L));
   // The same individual twice.
   protocol::ResultBatch twice{lease->lease_id, lease->model_hash, {}};
   r.individual_id = lease->items[0].individual_id;
   twice.items = {r, r};
-  c->send(twice);
-  rej = c->receive_as<protocol::ResultReject>();
-  ASSERT_TRUE(rej) << c->last;
-  EXPECT_EQ(rej->reason, "individual " + std::to_string(r.individual_id) + " appears twice in the ResultBatch for "
-                                                                            "lease " + L);
-  c.reset();
-  expect_good_client_finishes();
+  ASSERT_NO_FATAL_FAILURE(expect_rejected(
+      *c, twice, "individual " + std::to_string(r.individual_id) + " appears twice in the ResultBatch for lease " + L));
+  close_then_good_client_finishes(c);
 }
 
 TEST_F(BadInput, ErrorItemForAWrongLengthGenomeIsAcknowledgedButNotRecorded) {
@@ -267,8 +256,7 @@ TEST_F(BadInput, ErrorItemForAWrongLengthGenomeIsAcknowledgedButNotRecorded) {
   const auto s = status(db_, run_);
   ASSERT_TRUE(s);
   EXPECT_EQ(s->evaluations, 0);
-  c.reset();
-  expect_good_client_finishes();  // the genome went out again and the result is the reference's
+  close_then_good_client_finishes(c);  // the genome went out again and the result is the reference's
 }
 
 // A verification waiting for a silent connected peer goes on as soon as the

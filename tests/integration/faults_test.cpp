@@ -17,10 +17,6 @@ namespace {
 
 class Faults : public IntegrationTest {
  protected:
-  std::int64_t sphere_run(const std::string& db, int population, int generations, int seed) {
-    return create_run(db, {"--objective", "sphere", "--population", std::to_string(population), "--generations",
-                           std::to_string(generations), "--seed", std::to_string(seed), "--stall-generations", "0"});
-  }
   std::int64_t query_int(const std::string& db, const std::string& sql) {
     auto reader = open_reader(db);
     if (!reader) return -1;
@@ -37,13 +33,22 @@ class Faults : public IntegrationTest {
   void expect_reference(const std::string& db, std::int64_t run) {
     expect_same_run(stored_history(db, run), reference_for(db, run));
   }
+  // A sphere run (no stall stop) in run.db as `db` and `run`, and `server`
+  // serving it with leases of 2 s.
+  void serve_sphere_run(int population, int generations, int seed) {
+    db = path("run.db");
+    run = create_sphere_run(db, population, generations, seed);
+    server = start_server(db, "127.0.0.1:0", {"--lease-seconds", "2"});
+    ASSERT_TRUE(server.process);
+  }
+
+  std::string db;
+  std::int64_t run = 0;
+  ServerProcess server;
 };
 
 TEST_F(Faults, ClientKilledMidBatchLosesNothing) {
-  const std::string db = path("run.db");
-  const std::int64_t run = sphere_run(db, 30, 6, 21);
-  const ServerProcess server = start_server(db, "127.0.0.1:0", {"--lease-seconds", "2"});
-  ASSERT_TRUE(server.process);
+  ASSERT_NO_FATAL_FAILURE(serve_sphere_run(30, 6, 21));
   // The victim takes batches of 4 genomes at 100 ms each; the others are
   // slowed a little so the run is still going when the victim dies.
   ChildProcess* victim = start_client(server.address, "victim", {"--eval-delay-ms", "100", "--batch", "4"});
@@ -126,10 +131,7 @@ class AckRecorder {
 };
 
 TEST_F(Faults, ServerKilledMidGenerationAndRestartedLosesNothingAcknowledged) {
-  const std::string db = path("run.db");
-  const std::int64_t run = sphere_run(db, 30, 6, 33);
-  ServerProcess server = start_server(db, "127.0.0.1:0", {"--lease-seconds", "2"});
-  ASSERT_TRUE(server.process);
+  ASSERT_NO_FATAL_FAILURE(serve_sphere_run(30, 6, 33));
   start_client(server.address, "worker-1", {"--eval-delay-ms", "15"});
   start_client(server.address, "worker-2", {"--eval-delay-ms", "15"});
   std::map<std::uint64_t, double> acked;
@@ -188,10 +190,7 @@ TEST_F(Faults, ServerKilledMidGenerationAndRestartedLosesNothingAcknowledged) {
 }
 
 TEST_F(Faults, SlowClientDoesNotChangeOrStallTheRun) {
-  const std::string db = path("run.db");
-  const std::int64_t run = sphere_run(db, 20, 4, 44);
-  const ServerProcess server = start_server(db, "127.0.0.1:0", {"--lease-seconds", "2"});
-  ASSERT_TRUE(server.process);
+  ASSERT_NO_FATAL_FAILURE(serve_sphere_run(20, 4, 44));
   // 1.5 s per genome, one genome per request: it heartbeats its leases
   // (deadline 2 s) while the others overtake it.
   ChildProcess* slow = start_client(server.address, "slow", {"--eval-delay-ms", "1500", "--batch", "1"});
@@ -205,10 +204,7 @@ TEST_F(Faults, SlowClientDoesNotChangeOrStallTheRun) {
 }
 
 TEST_F(Faults, ClientWithWrongResultsIsFlaggedAndHonestOnesAreNot) {
-  const std::string db = path("run.db");
-  const std::int64_t run = sphere_run(db, 20, 4, 55);
-  const ServerProcess server = start_server(db, "127.0.0.1:0", {"--lease-seconds", "2"});
-  ASSERT_TRUE(server.process);
+  ASSERT_NO_FATAL_FAILURE(serve_sphere_run(20, 4, 55));
   // Honest clients first: a candidate best can always be re-evaluated.
   // Slowed a little so that the run is still going when the liar comes.
   start_client(server.address, "honest-1", {"--eval-delay-ms", "20"});
@@ -231,10 +227,7 @@ TEST_F(Faults, ClientWithWrongResultsIsFlaggedAndHonestOnesAreNot) {
 // honest clients come, catch it, and the run is rewound to the earliest
 // generation it touched.
 TEST_F(Faults, LiarAloneForAGenerationDoesNotChangeTheRun) {
-  const std::string db = path("run.db");
-  const std::int64_t run = sphere_run(db, 20, 4, 55);
-  const ServerProcess server = start_server(db, "127.0.0.1:0", {"--lease-seconds", "2"});
-  ASSERT_TRUE(server.process);
+  ASSERT_NO_FATAL_FAILURE(serve_sphere_run(20, 4, 55));
   ASSERT_TRUE(start_client(server.address, "liar", {"--corrupt-fitness"}));
   ASSERT_TRUE(wait_until(
       [&] {

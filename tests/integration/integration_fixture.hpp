@@ -364,6 +364,17 @@ class IntegrationTest : public ::testing::Test {
     return r.status == 0 ? std::stoll(r.out) : 0;
   }
 
+  // A GA run of the sphere objective with no stall stop, so that it runs
+  // all its generations.
+  std::int64_t create_sphere_run(const std::string& db, int population, int generations, int seed) {
+    return create_run(db, sphere_run_args(population, generations, seed));
+  }
+  static std::vector<std::string> sphere_run_args(int population, int generations, int seed) {
+    return {"--objective", "sphere", "--population", std::to_string(population),
+            "--generations", std::to_string(generations), "--seed", std::to_string(seed),
+            "--stall-generations", "0"};
+  }
+
   std::optional<store::RunStatus> status(const std::string& db, std::int64_t run) {
     auto reader = store::StoreReader::open(db);
     if (!reader.ok()) return std::nullopt;

@@ -58,9 +58,7 @@ class Loopback : public IntegrationTest {
 
 TEST_F(Loopback, SphereRunWithThreeClientsMatchesInProcessGa) {
   std::int64_t run = 0;
-  const std::string best = serve_and_check({"--objective", "sphere", "--population", "30", "--generations", "6",
-                                            "--seed", "11", "--stall-generations", "0"},
-                                           "sphere", &run);
+  const std::string best = serve_and_check(sphere_run_args(30, 6, 11), "sphere", &run);
   ASSERT_FALSE(best.empty());
   // Export writes the best genome as a genome file with every gene exact.
   const std::string file = path("sphere.genome");
@@ -77,8 +75,7 @@ TEST_F(Loopback, SphereRunWithThreeClientsMatchesInProcessGa) {
 // counts the re-evaluations.
 TEST_F(Loopback, SpotChecksAtTheDefaultRateCostAFewPerCent) {
   const std::string db = path("run.db");
-  const std::int64_t run = create_run(db, {"--objective", "sphere", "--population", "200", "--generations", "15",
-                                           "--seed", "12", "--stall-generations", "0"});
+  const std::int64_t run = create_sphere_run(db, 200, 15, 12);
   const ServerProcess server = start_server(db);
   ASSERT_TRUE(server.process);
   for (const char* id : {"alpha", "beta", "gamma"}) start_client(server.address, id);

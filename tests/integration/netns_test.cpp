@@ -111,8 +111,7 @@ class SeveralHosts : public IntegrationTest {
 
 TEST_F(SeveralHosts, ServerAndClientsInThreeNamespacesFinishTheRun) {
   const std::string db = path("run.db");
-  const std::int64_t run = create_run(db, {"--objective", "sphere", "--population", "30", "--generations", "5",
-                                           "--seed", "61", "--stall-generations", "0"});
+  const std::int64_t run = create_sphere_run(db, 30, 5, 61);
   const ServerProcess server = start_lab_server(db);
   ASSERT_TRUE(server.process);
   ASSERT_EQ(server.address.substr(0, kServerIp.size() + 1), kServerIp + ":");
@@ -134,8 +133,7 @@ TEST_F(SeveralHosts, ServerAndClientsInThreeNamespacesFinishTheRun) {
 
 TEST_F(SeveralHosts, LinkCutLongerThanTheLeaseLosesNothing) {
   const std::string db = path("run.db");
-  const std::int64_t run = create_run(db, {"--objective", "sphere", "--population", "30", "--generations", "6",
-                                           "--seed", "62", "--stall-generations", "0"});
+  const std::int64_t run = create_sphere_run(db, 30, 6, 62);
   // Leases of 1 s; the cut lasts 3 s.
   const ServerProcess server = start_lab_server(db, {"--lease-seconds", "1"});
   ASSERT_TRUE(server.process);

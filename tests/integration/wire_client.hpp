@@ -21,6 +21,7 @@
 #include "common/protocol/auth.hpp"
 #include "common/protocol/frame_decoder.hpp"
 #include "common/protocol/message_codec.hpp"
+#include "tests/support/socket_io.hpp"
 
 namespace strider::integration {
 
@@ -58,15 +59,7 @@ class WireClient {
   }
   std::uint16_t version = protocol::kHandshakeVersion;
 
-  bool send_raw(std::span<const std::uint8_t> bytes) {
-    std::size_t done = 0;
-    while (done < bytes.size()) {
-      const ssize_t n = ::send(fd_, bytes.data() + done, bytes.size() - done, MSG_NOSIGNAL);
-      if (n <= 0) return false;
-      done += static_cast<std::size_t>(n);
-    }
-    return true;
-  }
+  bool send_raw(std::span<const std::uint8_t> bytes) { return strider::testing::send_all(fd_, bytes.data(), bytes.size()); }
   bool send_raw(const std::string& bytes) {
     return send_raw(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
   }

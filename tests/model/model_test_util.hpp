@@ -14,6 +14,8 @@
 #include <string>
 #include <string_view>
 
+#include "common/model/model_loader.hpp"
+
 namespace strider::test {
 
 inline std::string muscle_xml(const std::string& joint, const std::string& kind, const std::string& side,
@@ -63,6 +65,13 @@ inline std::string valid_model() {
 </strider_model>
 )";
   return xml;
+}
+
+// valid_model() as the loader compiles it.
+inline CompiledModel valid_compiled_model() {
+  auto m = load_model_text(valid_model(), "m.xml");
+  EXPECT_TRUE(m.ok()) << to_string(m.errors());
+  return m.value();
 }
 
 // `text` with the single occurrence of `from` replaced by `to` (fails the

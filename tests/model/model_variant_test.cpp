@@ -8,12 +8,6 @@
 namespace strider {
 namespace {
 
-CompiledModel base() {
-  auto m = load_model_text(test::valid_model(), "m.xml");
-  EXPECT_TRUE(m.ok()) << to_string(m.errors());
-  return m.value();
-}
-
 bool has_item(const CompiledModel& m, const std::string& what, const std::string& note_part) {
   for (const auto& p : m.provenance)
     if (p.what == what && p.status == "DERIVED" && p.note.find(note_part) != std::string::npos) return true;
@@ -21,7 +15,7 @@ bool has_item(const CompiledModel& m, const std::string& what, const std::string
 }
 
 TEST(ModelVariant, ReplacesSettingsAndRecordsThem) {
-  const CompiledModel b = base();
+  const CompiledModel b = test::valid_compiled_model();
   ModelVariant v;
   v.reason = "strider run create --dt 0.001 --robust 0.01";
   v.dt_s = 0.001;
@@ -51,7 +45,7 @@ TEST(ModelVariant, AppliedTwiceKeepsOneItemPerSetting) {
   ModelVariant v;
   v.reason = "a";
   v.dt_s = 0.002;
-  const auto once = make_model_variant(base(), v);
+  const auto once = make_model_variant(test::valid_compiled_model(), v);
   ASSERT_TRUE(once.ok());
   v.dt_s = 0.0005;
   const auto twice = make_model_variant(once.value(), v);
@@ -66,7 +60,7 @@ TEST(ModelVariant, InvalidSettingIsADiagnostic) {
   ModelVariant v;
   v.reason = "test";
   v.start_speed_factors = std::vector<double>{3.0};
-  const auto r = make_model_variant(base(), v);
+  const auto r = make_model_variant(test::valid_compiled_model(), v);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(to_string(r.errors()).find("factor 3 is outside [0.5, 2]"), std::string::npos) << to_string(r.errors());
 }

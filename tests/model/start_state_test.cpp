@@ -12,12 +12,6 @@
 namespace strider {
 namespace {
 
-CompiledModel base() {
-  auto m = load_model_text(test::valid_model(), "m.xml");
-  EXPECT_TRUE(m.ok()) << to_string(m.errors());
-  return m.value();
-}
-
 // The model's own rule-made start state, as an explicit one.
 StartState own_state(const CompiledModel& m, double phase) {
   StartState s;
@@ -32,7 +26,7 @@ std::string with_state(const StartState& s) {
   v.reason = "test";
   v.start_state = s;
   v.start_state_note = "the test's state";
-  const auto text = model_variant_text(base(), v);
+  const auto text = model_variant_text(test::valid_compiled_model(), v);
   EXPECT_TRUE(text.ok()) << to_string(text.errors());
   return text.ok() ? text.value() : "";
 }
@@ -43,8 +37,15 @@ std::string first_error(const std::string& text) {
   return r.ok() ? "" : r.errors().front().str();
 }
 
+// Every diagnostic of a text that must not load, one a line.
+std::string all_errors(const std::string& text) {
+  const auto r = load_model_text(text, "m.xml");
+  EXPECT_FALSE(r.ok());
+  return r.ok() ? "" : to_string(r.errors());
+}
+
 TEST(StartState, ExplicitStateReplacesTheRulesExactly) {
-  const CompiledModel b = base();
+  const CompiledModel b = test::valid_compiled_model();
   StartState s = own_state(b, 0.25);
   s.bodies[0].velocity_m_s.x() += 0.5;  // something the rules would not give
   const auto m = load_model_text(with_state(s), "m.xml");
@@ -66,11 +67,11 @@ TEST(StartState, ExplicitStateReplacesTheRulesExactly) {
   for (const auto& p : m.value().provenance)
     recorded = recorded || (p.what == "start_state" && p.status == "DERIVED" && p.note.find("the test's state") != std::string::npos);
   EXPECT_TRUE(recorded);
-  EXPECT_FALSE(base().start_state.has_value());
+  EXPECT_FALSE(test::valid_compiled_model().start_state.has_value());
 }
 
 TEST(StartState, MuscleStatesAreAllOrNone) {
-  const CompiledModel b = base();
+  const CompiledModel b = test::valid_compiled_model();
   StartState s = own_state(b, 0);
   for (std::size_t i = 0; i < b.muscles.size(); ++i) s.muscles.push_back({0.1 + 0.001 * i, -0.5, 0});
   const std::string text = with_state(s);
@@ -91,11 +92,9 @@ TEST(StartState, MuscleStatesAreAllOrNone) {
 }
 
 TEST(StartState, NamesWhatIsMissingUnknownOrRepeated) {
-  const std::string text = with_state(own_state(base(), 0));
+  const std::string text = with_state(own_state(test::valid_compiled_model(), 0));
   const std::string unknown = test::replace_once(text, "<body segment=\"foot_right\"", "<body segment=\"paw\"");
-  const auto r = load_model_text(unknown, "m.xml");
-  ASSERT_FALSE(r.ok());
-  const std::string all = to_string(r.errors());
+  const std::string all = all_errors(unknown);
   EXPECT_NE(all.find("names no segment: 'paw'"), std::string::npos) << all;
   EXPECT_NE(all.find("has no body for segment 'foot_right'"), std::string::npos) << all;
   EXPECT_NE(all.find("m.xml:" + std::to_string(test::line_of(unknown, "segment=\"paw\"")) + ": body in start_state"),
@@ -106,34 +105,30 @@ TEST(StartState, NamesWhatIsMissingUnknownOrRepeated) {
 }
 
 TEST(StartState, RejectsAPhaseOutsideACycle) {
-  const std::string text = with_state(own_state(base(), 0.5));
+  const std::string text = with_state(own_state(test::valid_compiled_model(), 0.5));
   const std::string e = first_error(test::replace_once(text, "phase=\"0.5\"", "phase=\"1\""));
   EXPECT_NE(e.find("phase"), std::string::npos) << e;
   EXPECT_NE(e.find("[0, 1)"), std::string::npos) << e;
 }
 
 TEST(StartState, RejectsBodiesThatDoNotFitTogether) {
-  StartState s = own_state(base(), 0);
+  StartState s = own_state(test::valid_compiled_model(), 0);
   s.bodies[0].com_m.x() += 0.05;  // the trunk moved away from both hips
-  const auto r = load_model_text(with_state(s), "m.xml");
-  ASSERT_FALSE(r.ok());
-  const std::string all = to_string(r.errors());
+  const std::string all = all_errors(with_state(s));
   EXPECT_NE(all.find("joint 'hip_left' is pulled apart by 0.05"), std::string::npos) << all;
   EXPECT_NE(all.find("joint 'hip_right' is pulled apart"), std::string::npos) << all;
 }
 
 TEST(StartState, RejectsAStateDeepInTheGround) {
-  StartState s = own_state(base(), 0);
+  StartState s = own_state(test::valid_compiled_model(), 0);
   for (BodyStart& b : s.bodies) b.com_m.y() -= 0.2;
-  const auto r = load_model_text(with_state(s), "m.xml");
-  ASSERT_FALSE(r.ok());
-  const std::string all = to_string(r.errors());
+  const std::string all = all_errors(with_state(s));
   EXPECT_NE(all.find("contact 'toe_left'"), std::string::npos) << all;
   EXPECT_NE(all.find("deeper in the ground than"), std::string::npos) << all;
 }
 
 TEST(StartState, RejectsUnknownChildrenAndNonNumbers) {
-  const std::string text = with_state(own_state(base(), 0));
+  const std::string text = with_state(own_state(test::valid_compiled_model(), 0));
   const std::string child = test::replace_once(text, "<body segment=\"foot_right\"", "<wheel/><body segment=\"foot_right\"");
   EXPECT_NE(first_error(child).find("unknown element 'wheel'"), std::string::npos) << first_error(child);
   const auto at = text.find("omega_rad_s=\"");

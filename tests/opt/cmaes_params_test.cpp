@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/result_value.hpp"
+
 namespace strider::opt {
 namespace {
 
@@ -59,8 +61,7 @@ TEST(CmaesParams, ParseErrorsNameLineAndKey) {
   auto p = CmaesParams::from_text(
       "max_restarts = 2\nelite_count = 1\nmax_restarts = 3\nboundary = wrap\nnot a pair\nsigma0_fraction = 0.3x\n",
       "run 3");
-  ASSERT_FALSE(p.ok());
-  EXPECT_EQ(to_string(p.errors()),
+  EXPECT_EQ(strider::testing::all_errors(p),
             "run 3:2: attribute 'elite_count': unknown key\n"
             "run 3:3: attribute 'max_restarts': given twice\n"
             "run 3:4: attribute 'boundary': invalid value 'wrap'\n"
@@ -101,12 +102,10 @@ TEST(CmaesParams, TheLastRestartsPopulationMustFitTheWireIndex) {
 }
 
 TEST(CmaesParams, NonFiniteNumbersAreRejected) {
-  auto p = CmaesParams::from_text("tol_fun = nan\n");
-  ASSERT_FALSE(p.ok());
-  EXPECT_EQ(p.errors()[0].str(), "cmaes params:1: attribute 'tol_fun': invalid value 'nan'");
-  p = CmaesParams::from_text("sigma0_fraction = inf\n");
-  ASSERT_FALSE(p.ok());
-  EXPECT_EQ(p.errors()[0].str(), "cmaes params:1: attribute 'sigma0_fraction': invalid value 'inf'");
+  EXPECT_EQ(strider::testing::first_error(CmaesParams::from_text("tol_fun = nan\n")),
+            "cmaes params:1: attribute 'tol_fun': invalid value 'nan'");
+  EXPECT_EQ(strider::testing::first_error(CmaesParams::from_text("sigma0_fraction = inf\n")),
+            "cmaes params:1: attribute 'sigma0_fraction': invalid value 'inf'");
 }
 
 }  // namespace

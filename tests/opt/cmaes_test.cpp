@@ -9,9 +9,12 @@
 #include <numeric>
 
 #include "common/objective/synthetic_objective.hpp"
+#include "tests/opt/optimizer_checks.hpp"
 
 namespace strider::opt {
 namespace {
+
+using namespace testing;  // strider::opt::testing
 
 Cmaes make(const CmaesParams& p, std::uint64_t seed, std::vector<GeneBound> bounds = synthetic_genome_bounds()) {
   auto es = Cmaes::create(p, std::move(bounds), seed);
@@ -40,31 +43,6 @@ double shifted_rastrigin(const std::vector<double>& x) {
   return -f;
 }
 
-using Fitness = double (*)(const std::vector<double>&);
-
-// Tells every pending individual, in the given order of positions.
-void evaluate(Optimizer& opt, Fitness f, const std::vector<int>& order = {}) {
-  std::vector<int> todo = opt.pending();
-  if (!order.empty()) {
-    std::vector<int> shuffled;
-    for (int k : order)
-      if (static_cast<std::size_t>(k) < todo.size()) shuffled.push_back(todo[static_cast<std::size_t>(k)]);
-    todo = shuffled;
-  }
-  for (int i : todo) {
-    auto r = opt.tell(i, f(opt.ask()[static_cast<std::size_t>(i)].genes));
-    ASSERT_TRUE(r.ok()) << to_string(r.errors());
-  }
-}
-
-void run_generations(Optimizer& opt, int n, Fitness f) {
-  for (int g = 0; g < n; ++g) {
-    evaluate(opt, f);
-    if (opt.done()) return;
-    ASSERT_TRUE(opt.advance().ok());
-  }
-}
-
 // Runs until done() or until the best reaches `target`; returns the number
 // of evaluations at which it did (-1: never within the budget).
 long long evaluations_to_reach(Optimizer& opt, Fitness f, double target, long long budget) {
@@ -85,6 +63,15 @@ CmaesParams single_run(int max_generations = 100000) {
   return p;
 }
 
+// Two genes in [-1, 3]: population 6, where a flat fitness soon restarts the
+// search.
+Cmaes make_two_genes(int max_generations, int max_restarts, std::uint64_t seed) {
+  CmaesParams p;
+  p.max_generations = max_generations;
+  p.max_restarts = max_restarts;
+  return make(p, seed, std::vector<GeneBound>(2, GeneBound{-1.0, 3.0}));
+}
+
 TEST(Cmaes, FirstGenerationHasTheDefaultPopulationInsideTheBounds) {
   auto es = make(CmaesParams{}, 1);
   EXPECT_EQ(es.kind(), "cmaes");
@@ -93,15 +80,7 @@ TEST(Cmaes, FirstGenerationHasTheDefaultPopulationInsideTheBounds) {
   EXPECT_EQ(es.pending().size(), 16u);
   EXPECT_EQ(es.sigma(), 0.3);
   EXPECT_EQ(es.covariance(), Eigen::MatrixXd::Identity(61, 61));
-  const auto bounds = synthetic_genome_bounds();
-  for (const auto& c : es.ask()) {
-    ASSERT_EQ(c.genes.size(), 61u);
-    EXPECT_FALSE(c.fitness);
-    for (std::size_t i = 0; i < 61; ++i) {
-      EXPECT_GE(c.genes[i], bounds[i].lo);
-      EXPECT_LE(c.genes[i], bounds[i].hi);
-    }
-  }
+  expect_unevaluated_within(es, synthetic_genome_bounds());
   for (int i = 0; i < 61; ++i) {
     EXPECT_GE(es.mean()[i], 0.0);
     EXPECT_LE(es.mean()[i], 1.0);
@@ -117,17 +96,11 @@ TEST(Cmaes, EveryGenerationStaysInBoundsAndTheMeanInTheBox) {
   for (BoundaryMode mode : {BoundaryMode::reflect, BoundaryMode::clamp}) {
     p.boundary = mode;
     auto es = make(p, 2);
-    const auto bounds = synthetic_genome_bounds();
     int on_bound = 0;
     for (int g = 0; g < 10; ++g) {
       evaluate(es, sphere);
       ASSERT_TRUE(es.advance().ok());
-      for (const auto& c : es.ask())
-        for (std::size_t i = 0; i < 61; ++i) {
-          ASSERT_GE(c.genes[i], bounds[i].lo);
-          ASSERT_LE(c.genes[i], bounds[i].hi);
-          on_bound += c.genes[i] == bounds[i].lo || c.genes[i] == bounds[i].hi;
-        }
+      ASSERT_NO_FATAL_FAILURE(assert_within(es, synthetic_genome_bounds(), &on_bound));
       ASSERT_GE(es.mean().minCoeff(), 0.0);
       ASSERT_LE(es.mean().maxCoeff(), 1.0);
     }
@@ -205,15 +178,10 @@ TEST(Cmaes, SameSeedSameRunDifferentSeedDifferentRun) {
 TEST(Cmaes, TellOrderDoesNotMatter) {
   auto forward = make(single_run(), 7), backward = make(single_run(), 7), shuffled = make(single_run(), 7);
   for (int g = 0; g < 8; ++g) {
-    const auto n = static_cast<int>(forward.pending().size());
-    std::vector<int> rev(static_cast<std::size_t>(n)), mix(static_cast<std::size_t>(n));
-    std::iota(rev.rbegin(), rev.rend(), 0);
-    std::iota(mix.begin(), mix.end(), 0);
-    Rng order_rng(static_cast<std::uint64_t>(100 + g));
-    for (std::size_t i = mix.size(); i > 1; --i) std::swap(mix[i - 1], mix[order_rng.below(i)]);
+    const auto orders = tell_orders(forward.pending().size(), static_cast<std::uint64_t>(100 + g));
     evaluate(forward, sphere);
-    evaluate(backward, sphere, rev);
-    evaluate(shuffled, sphere, mix);
+    evaluate(backward, sphere, orders.reversed);
+    evaluate(shuffled, sphere, orders.shuffled);
     ASSERT_EQ(forward.save_state(), backward.save_state()) << "generation " << g << " before advance";
     ASSERT_TRUE(forward.advance().ok());
     ASSERT_TRUE(backward.advance().ok());
@@ -226,11 +194,7 @@ TEST(Cmaes, TellOrderDoesNotMatter) {
 
 TEST(Cmaes, TiedFitnessGivesTheSameBestWhateverTheOrder) {
   auto a = make(single_run(), 8), b = make(single_run(), 8);
-  for (int i = 0; i < 16; ++i) ASSERT_TRUE(a.tell(i, 1.0).ok());
-  for (int i = 15; i >= 0; --i) ASSERT_TRUE(b.tell(i, 1.0).ok());
-  EXPECT_EQ(a.best()->index, 0);
-  EXPECT_EQ(b.best()->index, 0);
-  EXPECT_EQ(a.save_state(), b.save_state());
+  expect_a_tie_keeps_the_first(a, b, 16);
   // A later generation's equal fitness does not replace the earlier best.
   ASSERT_TRUE(a.advance().ok());
   for (int i : a.pending()) ASSERT_TRUE(a.tell(i, 1.0).ok());
@@ -272,11 +236,7 @@ TEST(Cmaes, SaveRestoreAtEveryPointOfAGenerationContinuesBitIdentically) {
 TEST(Cmaes, SaveRestoreAcrossARestartContinuesBitIdentically) {
   // Two genes, flat fitness: tol_fun restarts the search; save in the middle
   // of the first generation after the restart and at the last one before it.
-  CmaesParams p;
-  p.max_generations = 200;
-  p.max_restarts = 3;
-  const std::vector<GeneBound> box(2, GeneBound{-1.0, 3.0});
-  auto reference = make(p, 10, box);
+  auto reference = make_two_genes(200, 3, 10);
   std::vector<std::vector<std::uint8_t>> saves;
   for (int g = 0; g < 25; ++g) {
     const auto todo = reference.pending();
@@ -302,11 +262,7 @@ TEST(Cmaes, ARestartDoublesThePopulationAndStartsAFreshDistribution) {
   // Two genes: population 6, tol_fun window 10 + ceil(60 / lambda). A flat
   // fitness spans 0, so the criterion holds as soon as the window is full:
   // after generation 19 (population 6), 34 (12) and 47 (24).
-  CmaesParams p;
-  p.max_generations = 1000;
-  p.max_restarts = 2;
-  const std::vector<GeneBound> box(2, GeneBound{-1.0, 3.0});
-  auto es = make(p, 11, box);
+  auto es = make_two_genes(1000, 2, 11);
   std::vector<std::size_t> sizes;
   Eigen::VectorXd mean_before;
   while (!es.done()) {
@@ -334,10 +290,7 @@ TEST(Cmaes, ARestartDoublesThePopulationAndStartsAFreshDistribution) {
 }
 
 TEST(Cmaes, MaxGenerationsCountsOverAllRestarts) {
-  CmaesParams p;
-  p.max_generations = 30;
-  const std::vector<GeneBound> box(2, GeneBound{-1.0, 3.0});
-  auto es = make(p, 12, box);
+  auto es = make_two_genes(30, CmaesParams{}.max_restarts, 12);
   run_generations(es, 100, flat);
   EXPECT_TRUE(es.done());
   EXPECT_EQ(es.generation(), 29);
@@ -357,21 +310,16 @@ TEST(Cmaes, AnInitialGenomeIsTheFirstMeanAndIndividualZero) {
   EXPECT_EQ(es->best()->index, 0);
   EXPECT_EQ(es->best()->fitness, sphere(start));
   EXPECT_GT(es->best()->fitness, -1e-30);
-  std::vector<double> bad(61, 2.0);
-  auto wrong = Cmaes::create(single_run(), synthetic_genome_bounds(), 14, {bad, {1.0}});
-  ASSERT_FALSE(wrong.ok());
-  EXPECT_EQ(to_string(wrong.errors()),
-            "cmaes: initial genome 0: has a gene outside its bounds\n"
-            "cmaes: initial genome 1: has 1 genes, expected 61\n");
+  expect_bad_initial_genomes_refused("cmaes", [](const auto& initial) {
+    return Cmaes::create(single_run(), synthetic_genome_bounds(), 14, initial);
+  });
 }
 
 TEST(Cmaes, BadParamsAndBoundsAreRejected) {
-  auto es = Cmaes::create(single_run(), {{0.0, 1.0}, {1.0, 1.0}}, 1);
-  ASSERT_FALSE(es.ok());
-  EXPECT_EQ(es.errors()[0].str(), "cmaes: gene 1: bounds must be finite with lo < hi, got [1, 1]");
+  expect_bad_bounds_refused("cmaes", [](const auto& bounds) { return Cmaes::create(single_run(), bounds, 1); });
   CmaesParams p;
   p.max_restarts = 17;  // 16 x 2^17 individuals in the last restart
-  es = Cmaes::create(p, synthetic_genome_bounds(), 1);
+  auto es = Cmaes::create(p, synthetic_genome_bounds(), 1);
   ASSERT_FALSE(es.ok());
   EXPECT_EQ(es.errors()[0].str(),
             "cmaes params: attribute 'max_restarts': the last restart's population 16 x 2^17 exceeds 1048576");
@@ -384,18 +332,8 @@ TEST(Cmaes, NonFiniteFitnessDuplicatesAndBadIndicesAreHandled) {
   EXPECT_EQ(r.errors()[0].str(),
             "cmaes: generation 0 individual 3: fitness nan is not finite; score a failed evaluation with a finite "
             "penalty");
-  EXPECT_EQ(es.tell(5, 1.5).value(), TellOutcome::recorded);
-  EXPECT_EQ(es.tell(5, 1.5).value(), TellOutcome::duplicate);
-  r = es.tell(5, 2.0);
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.errors()[0].str(), "cmaes: generation 0 individual 5: already has fitness 1.5; refusing a different value 2");
-  r = es.tell(16, 1.0);
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.errors()[0].str(), "cmaes: generation 0 individual 16: index out of range (population 16)");
-  EXPECT_EQ(es.evaluations(), 1);
-  auto adv = es.advance();
-  ASSERT_FALSE(adv.ok());
-  EXPECT_EQ(adv.errors()[0].str(), "cmaes: generation 0: 15 individuals still have no fitness");
+  ASSERT_EQ(es.ask().size(), 16u);
+  expect_duplicates_and_bad_indices_handled(es, "cmaes");
 }
 
 // Byte offsets in the saved layout (cmaes.cpp), for n genes.

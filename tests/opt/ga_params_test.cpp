@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/result_value.hpp"
+
 namespace strider::opt {
 namespace {
 
@@ -32,10 +34,9 @@ TEST(GaParams, MissingKeysTakeDefaultsAndCommentsAreIgnored) {
 }
 
 TEST(GaParams, ParseErrorsNameLineAndKey) {
-  auto p = GaParams::from_text("population_size = 10\nbogus = 1\npopulation_size = 11\ncrossover = sbx\nnot a pair\n",
-                               "run 3");
-  ASSERT_FALSE(p.ok());
-  EXPECT_EQ(to_string(p.errors()),
+  const auto p = GaParams::from_text(
+      "population_size = 10\nbogus = 1\npopulation_size = 11\ncrossover = sbx\nnot a pair\n", "run 3");
+  EXPECT_EQ(strider::testing::all_errors(p),
             "run 3:2: attribute 'bogus': unknown key\n"
             "run 3:3: attribute 'population_size': given twice\n"
             "run 3:4: attribute 'crossover': invalid value 'sbx'\n"
@@ -58,9 +59,8 @@ TEST(GaParams, ValidationNamesEveryBadKey) {
 }
 
 TEST(GaParams, NonFiniteNumbersAreRejected) {
-  auto p = GaParams::from_text("stall_fraction = nan\n");
-  ASSERT_FALSE(p.ok());
-  EXPECT_EQ(p.errors()[0].str(), "ga params:1: attribute 'stall_fraction': invalid value 'nan'");
+  EXPECT_EQ(strider::testing::first_error(GaParams::from_text("stall_fraction = nan\n")),
+            "ga params:1: attribute 'stall_fraction': invalid value 'nan'");
 }
 
 }  // namespace

@@ -9,13 +9,16 @@
 #include <tuple>
 
 #include "common/objective/synthetic_objective.hpp"
+#include "tests/opt/optimizer_checks.hpp"
 
 namespace strider::opt {
 namespace {
 
-GaParams small_params() {
+using namespace testing;  // strider::opt::testing
+
+GaParams small_params(int population_size = 60) {
   GaParams p;
-  p.population_size = 60;
+  p.population_size = population_size;
   p.max_generations = 40;
   p.elite_count = 2;
   p.stall_generations = 0;
@@ -33,41 +36,10 @@ const SyntheticObjective& sphere() {
   return s;
 }
 
-// Tells every pending individual, in the given order of positions.
-void evaluate(Optimizer& opt, const SyntheticObjective& f, std::vector<int> order = {}) {
-  std::vector<int> todo = opt.pending();
-  if (!order.empty()) {
-    std::vector<int> shuffled;
-    for (int k : order)
-      if (static_cast<std::size_t>(k) < todo.size()) shuffled.push_back(todo[static_cast<std::size_t>(k)]);
-    todo = shuffled;
-  }
-  for (int i : todo) {
-    auto r = opt.tell(i, f.fitness(opt.ask()[static_cast<std::size_t>(i)].genes));
-    ASSERT_TRUE(r.ok()) << to_string(r.errors());
-  }
-}
-
-void run_generations(Optimizer& opt, int n, const SyntheticObjective& f) {
-  for (int g = 0; g < n; ++g) {
-    evaluate(opt, f);
-    if (opt.done()) return;
-    ASSERT_TRUE(opt.advance().ok());
-  }
-}
-
 TEST(GeneticAlgorithm, InitialPopulationInsideBounds) {
   auto ga = make(small_params(), 1);
-  const auto bounds = synthetic_genome_bounds();
   ASSERT_EQ(ga.ask().size(), 60u);
-  for (const auto& c : ga.ask()) {
-    ASSERT_EQ(c.genes.size(), 61u);
-    EXPECT_FALSE(c.fitness);
-    for (std::size_t i = 0; i < 61; ++i) {
-      EXPECT_GE(c.genes[i], bounds[i].lo);
-      EXPECT_LE(c.genes[i], bounds[i].hi);
-    }
-  }
+  expect_unevaluated_within(ga, synthetic_genome_bounds());
   EXPECT_EQ(ga.pending().size(), 60u);
 }
 
@@ -80,15 +52,10 @@ TEST(GeneticAlgorithm, EveryGenerationStaysInBounds) {
       p.boundary = mode;
       p.crossover = cx;
       auto ga = make(p, 2);
-      const auto bounds = synthetic_genome_bounds();
       for (int g = 0; g < 5; ++g) {
         evaluate(ga, sphere());
         ASSERT_TRUE(ga.advance().ok());
-        for (const auto& c : ga.ask())
-          for (std::size_t i = 0; i < 61; ++i) {
-            ASSERT_GE(c.genes[i], bounds[i].lo);
-            ASSERT_LE(c.genes[i], bounds[i].hi);
-          }
+        ASSERT_NO_FATAL_FAILURE(assert_within(ga, synthetic_genome_bounds()));
       }
     }
   }
@@ -127,8 +94,7 @@ TEST(GeneticAlgorithm, BestNeverGetsWorse) {
 }
 
 TEST(GeneticAlgorithm, SphereConverges) {
-  GaParams p = small_params();
-  p.population_size = 100;
+  GaParams p = small_params(100);
   p.max_generations = 150;
   auto ga = make(p, 5);
   evaluate(ga, sphere());
@@ -155,15 +121,10 @@ TEST(GeneticAlgorithm, TellOrderDoesNotMatter) {
   GaParams p = small_params();
   auto forward = make(p, 7), backward = make(p, 7), shuffled = make(p, 7);
   for (int g = 0; g < 6; ++g) {
-    const auto n = static_cast<int>(forward.pending().size());
-    std::vector<int> rev(static_cast<std::size_t>(n)), mix(static_cast<std::size_t>(n));
-    std::iota(rev.rbegin(), rev.rend(), 0);
-    std::iota(mix.begin(), mix.end(), 0);
-    Rng order_rng(static_cast<std::uint64_t>(100 + g));
-    for (std::size_t i = mix.size(); i > 1; --i) std::swap(mix[i - 1], mix[order_rng.below(i)]);
+    const auto orders = tell_orders(forward.pending().size(), static_cast<std::uint64_t>(100 + g));
     evaluate(forward, sphere());
-    evaluate(backward, sphere(), rev);
-    evaluate(shuffled, sphere(), mix);
+    evaluate(backward, sphere(), orders.reversed);
+    evaluate(shuffled, sphere(), orders.shuffled);
     ASSERT_TRUE(forward.advance().ok());
     ASSERT_TRUE(backward.advance().ok());
     ASSERT_TRUE(shuffled.advance().ok());
@@ -175,11 +136,7 @@ TEST(GeneticAlgorithm, TellOrderDoesNotMatter) {
 TEST(GeneticAlgorithm, TiedFitnessGivesTheSameBestWhateverTheOrder) {
   GaParams p = small_params();
   auto a = make(p, 8), b = make(p, 8);
-  for (int i = 0; i < 60; ++i) ASSERT_TRUE(a.tell(i, 1.0).ok());
-  for (int i = 59; i >= 0; --i) ASSERT_TRUE(b.tell(i, 1.0).ok());
-  EXPECT_EQ(a.best()->index, 0);
-  EXPECT_EQ(b.best()->index, 0);
-  EXPECT_EQ(a.save_state(), b.save_state());
+  expect_a_tie_keeps_the_first(a, b, 60);
 }
 
 TEST(GeneticAlgorithm, SaveRestoreMidGenerationContinuesBitIdentically) {
@@ -249,18 +206,8 @@ TEST(GeneticAlgorithm, NonFiniteFitnessIsRejected) {
 
 TEST(GeneticAlgorithm, DuplicatesAndBadIndicesAreHandled) {
   auto ga = make(small_params(), 12);
-  EXPECT_EQ(ga.tell(5, 1.5).value(), TellOutcome::recorded);
-  EXPECT_EQ(ga.tell(5, 1.5).value(), TellOutcome::duplicate);
-  auto r = ga.tell(5, 2.0);
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.errors()[0].str(), "ga: generation 0 individual 5: already has fitness 1.5; refusing a different value 2");
-  r = ga.tell(60, 1.0);
-  ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.errors()[0].str(), "ga: generation 0 individual 60: index out of range (population 60)");
-  EXPECT_EQ(ga.evaluations(), 1);
-  auto adv = ga.advance();
-  ASSERT_FALSE(adv.ok());
-  EXPECT_EQ(adv.errors()[0].str(), "ga: generation 0: 59 individuals still have no fitness");
+  ASSERT_EQ(ga.ask().size(), 60u);
+  expect_duplicates_and_bad_indices_handled(ga, "ga");
 }
 
 TEST(GeneticAlgorithm, StopsEarlyWhenStalled) {
@@ -288,23 +235,17 @@ TEST(GeneticAlgorithm, InitialGenomesSeedThePopulation) {
   auto ga = GeneticAlgorithm::create(small_params(), synthetic_genome_bounds(), 14, {target});
   ASSERT_TRUE(ga.ok());
   EXPECT_EQ(ga->ask()[0].genes, target);
-  std::vector<double> bad(61, 2.0);
-  auto wrong = GeneticAlgorithm::create(small_params(), synthetic_genome_bounds(), 14, {bad, {1.0}});
-  ASSERT_FALSE(wrong.ok());
-  EXPECT_EQ(to_string(wrong.errors()),
-            "ga: initial genome 0: has a gene outside its bounds\n"
-            "ga: initial genome 1: has 1 genes, expected 61\n");
+  expect_bad_initial_genomes_refused("ga", [](const auto& initial) {
+    return GeneticAlgorithm::create(small_params(), synthetic_genome_bounds(), 14, initial);
+  });
 }
 
 TEST(GeneticAlgorithm, BadBoundsAreRejected) {
-  auto ga = GeneticAlgorithm::create(small_params(), {{0.0, 1.0}, {1.0, 1.0}}, 1);
-  ASSERT_FALSE(ga.ok());
-  EXPECT_EQ(ga.errors()[0].str(), "ga: gene 1: bounds must be finite with lo < hi, got [1, 1]");
+  expect_bad_bounds_refused("ga", [](const auto& bounds) { return GeneticAlgorithm::create(small_params(), bounds, 1); });
 }
 
 TEST(GeneticAlgorithm, CorruptStateIsDiagnosedNotTrusted) {
-  GaParams p = small_params();
-  p.population_size = 4;
+  GaParams p = small_params(4);
   p.elite_count = 1;
   auto ga = make(p, 15);
   evaluate(ga, sphere());

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/result_value.hpp"
+
 namespace strider::opt {
 namespace {
 
@@ -49,9 +51,8 @@ TEST(SyntheticObjective, WalkerHasADeceptiveFallingOptimum) {
 }
 
 TEST(SyntheticObjective, UnknownNameListsTheKnownOnes) {
-  auto f = SyntheticObjective::by_name("ackley");
-  ASSERT_FALSE(f.ok());
-  EXPECT_EQ(f.errors()[0].str(), "objective: unknown synthetic objective 'ackley' (known: sphere, rastrigin, walker)");
+  EXPECT_EQ(strider::testing::first_error(SyntheticObjective::by_name("ackley")),
+            "objective: unknown synthetic objective 'ackley' (known: sphere, rastrigin, walker)");
 }
 
 }  // namespace

@@ -24,8 +24,9 @@ const auto kPastTheDeadline = seconds(6);  // RunDriver's leases last 5 s
 
 // A run of one generation of 4 genomes, two connected clients, spot checks
 // off, on a clock the test moves.
-struct Fixture {
-  Fixture() : d(small_params(4, 2), 91, 0.0) {
+class LeaseExpiry : public ::testing::Test {
+ protected:
+  LeaseExpiry() : d(small_params(4, 2), 91, 0.0) {
     d.clock = [this] { return t; };
     a = d.client("a");
     b = d.client("b");
@@ -46,37 +47,50 @@ struct Fixture {
   BatchOutcome answer(std::int64_t client, const protocol::WorkLease& lease) {
     return d.rc->accept(client, FakeClient::evaluate(lease), t);
   }
+  // `winner` answers `won` and the write commits; `loser`'s answer of
+  // `lost` then records nothing but is acknowledged in full, so the winner's
+  // results are the ones that stand.
+  void first_answer_wins(std::int64_t winner, const protocol::WorkLease& won, std::int64_t loser,
+                         const protocol::WorkLease& lost) {
+    commit(answer(winner, won));
+    const auto later = answer(loser, lost);
+    EXPECT_FALSE(later.reject);
+    EXPECT_TRUE(later.record.empty());
+    EXPECT_EQ(later.ack_ids.size(), kPopulation);  // acknowledged, so it is not sent again
+    commit(later);
+    EXPECT_EQ(recorded_by(winner), 4);
+    EXPECT_EQ(recorded_by(loser), 0);
+  }
   std::int64_t recorded_by(std::int64_t client) {
     return d.sql_int("SELECT count(*) FROM individuals WHERE generation = 0 AND evaluated_by = " +
                      std::to_string(client));
   }
-  // a's lease of the whole generation, expired, then issued again to b.
-  struct Reissued {
-    protocol::WorkLease first, again;
-  };
-  std::optional<Reissued> reissued() {
-    const auto first = d.rc->issue(a, 8, t);
-    if (!first) return std::nullopt;
-    t += kPastTheDeadline;
-    d.rc->expire(t);
-    const auto again = d.rc->issue(b, 8, t);
-    if (!again) return std::nullopt;
-    EXPECT_EQ(ids(*again), ids(*first));
-    return Reissued{*first, *again};
+  // a's lease of the whole generation (`held`), expired, then issued again
+  // to b (`again`); false if either was not issued.
+  bool reissue() {
+    return held_then(kPastTheDeadline, again, [&] {
+      d.rc->expire(t);
+      return d.rc->issue(b, 8, t);
+    });
   }
-  // a's lease, then after 2 s (older than min_straggler_age, 1 s) b's
-  // duplicate of it.
-  struct Duplicated {
-    protocol::WorkLease lease, side;
-  };
-  std::optional<Duplicated> duplicated() {
+  // a's lease (`held`), then after 2 s (older than min_straggler_age, 1 s)
+  // b's duplicate of it (`side`); false if either was not issued.
+  bool duplicate() {
+    return held_then(seconds(2), side, [&] { return d.rc->issue_duplicates(b, 8, t); });
+  }
+  // a's lease of the whole generation into `held`; `after` later, b's lease
+  // of the same genomes from `issue_b` into `to`.
+  template <class IssueB>
+  bool held_then(seconds after, protocol::WorkLease& to, IssueB issue_b) {
     const auto lease = d.rc->issue(a, 8, t);
-    if (!lease) return std::nullopt;
-    t += seconds(2);
-    const auto side = d.rc->issue_duplicates(b, 8, t);
-    if (!side) return std::nullopt;
-    EXPECT_EQ(ids(*side), ids(*lease));
-    return Duplicated{*lease, *side};
+    if (!lease) return false;
+    t += after;
+    const auto other = issue_b();
+    if (!other) return false;
+    EXPECT_EQ(ids(*other), ids(*lease));
+    held = *lease;
+    to = *other;
+    return true;
   }
   static std::vector<std::uint64_t> ids(const protocol::WorkLease& l) {
     std::vector<std::uint64_t> v;
@@ -87,134 +101,97 @@ struct Fixture {
   Clock::time_point t = Clock::now();
   RunDriver d;
   std::int64_t a = 0, b = 0;
+  protocol::WorkLease held, again, side;
 };
 
-TEST(LeaseExpiry, AnExpiredLeasesLateResultsAreRecordedWhenNoOtherCame) {
-  Fixture f;
-  const auto lease = f.d.rc->issue(f.a, 8, f.t);
+TEST_F(LeaseExpiry, AnExpiredLeasesLateResultsAreRecordedWhenNoOtherCame) {
+  const auto lease = d.rc->issue(a, 8, t);
   ASSERT_TRUE(lease);
   ASSERT_EQ(lease->items.size(), kPopulation);
-  f.t += kPastTheDeadline;
-  f.d.rc->expire(f.t);
-  EXPECT_TRUE(f.d.log.contains("1 lease(s) expired; their genomes are queued again")) << f.d.log.all();
-  const auto late = f.answer(f.a, *lease);
+  t += kPastTheDeadline;
+  d.rc->expire(t);
+  EXPECT_TRUE(d.log.contains("1 lease(s) expired; their genomes are queued again")) << d.log.all();
+  const auto late = answer(a, *lease);
   EXPECT_EQ(late.record.size(), kPopulation);
   EXPECT_EQ(late.ack_ids.size(), kPopulation);
-  f.commit(late);
-  EXPECT_EQ(f.recorded_by(f.a), 4);
+  commit(late);
+  EXPECT_EQ(recorded_by(a), 4);
   // Nothing is left to issue: the queued genomes are done.
-  EXPECT_FALSE(f.d.rc->issue(f.b, 8, f.t));
+  EXPECT_FALSE(d.rc->issue(b, 8, t));
 }
 
-TEST(LeaseExpiry, TheNewHolderFirstThenTheLateOneRecordsTheNewHoldersResults) {
-  Fixture f;
-  const auto r = f.reissued();
-  ASSERT_TRUE(r);
-  f.commit(f.answer(f.b, r->again));
-  const auto late = f.answer(f.a, r->first);
-  EXPECT_FALSE(late.reject);
-  EXPECT_TRUE(late.record.empty());
-  EXPECT_EQ(late.ack_ids.size(), kPopulation);  // acknowledged, so it is not sent again
-  f.commit(late);
-  EXPECT_EQ(f.recorded_by(f.b), 4);
-  EXPECT_EQ(f.recorded_by(f.a), 0);
+TEST_F(LeaseExpiry, TheNewHolderFirstThenTheLateOneRecordsTheNewHoldersResults) {
+  ASSERT_TRUE(reissue());
+  first_answer_wins(b, again, a, held);
 }
 
-TEST(LeaseExpiry, TheLateOneFirstThenTheNewHolderRecordsTheLateResults) {
-  Fixture f;
-  const auto r = f.reissued();
-  ASSERT_TRUE(r);
-  f.commit(f.answer(f.a, r->first));
-  const auto second = f.answer(f.b, r->again);
-  EXPECT_TRUE(second.record.empty());
-  EXPECT_EQ(second.ack_ids.size(), kPopulation);
-  f.commit(second);
-  EXPECT_EQ(f.recorded_by(f.a), 4);
-  EXPECT_EQ(f.recorded_by(f.b), 0);
+TEST_F(LeaseExpiry, TheLateOneFirstThenTheNewHolderRecordsTheLateResults) {
+  ASSERT_TRUE(reissue());
+  first_answer_wins(a, held, b, again);
 }
 
-TEST(LeaseExpiry, BothAnswersInFlightAtOnceRecordOnlyTheFirstAccepted) {
-  Fixture f;
-  const auto r = f.reissued();
-  ASSERT_TRUE(r);
+TEST_F(LeaseExpiry, BothAnswersInFlightAtOnceRecordOnlyTheFirstAccepted) {
+  ASSERT_TRUE(reissue());
   // The new holder's batch is accepted, its write not yet committed, when
   // the late batch arrives.
-  const auto pending = f.answer(f.b, r->again);
+  const auto pending = answer(b, again);
   ASSERT_EQ(pending.record.size(), kPopulation);
-  const auto late = f.answer(f.a, r->first);
+  const auto late = answer(a, held);
   EXPECT_TRUE(late.record.empty());
   EXPECT_EQ(late.ack_ids.size(), kPopulation);
-  f.commit(pending);
-  f.commit(late);
-  EXPECT_EQ(f.recorded_by(f.b), 4);
-  EXPECT_EQ(f.recorded_by(f.a), 0);
+  commit(pending);
+  commit(late);
+  EXPECT_EQ(recorded_by(b), 4);
+  EXPECT_EQ(recorded_by(a), 0);
 }
 
-TEST(LeaseExpiry, AHeartbeatBeforeTheDeadlineKeepsTheLeaseOneAfterItDoesNot) {
-  Fixture f;
-  const auto lease = f.d.rc->issue(f.a, 8, f.t);
+TEST_F(LeaseExpiry, AHeartbeatBeforeTheDeadlineKeepsTheLeaseOneAfterItDoesNot) {
+  const auto lease = d.rc->issue(a, 8, t);
   ASSERT_TRUE(lease);
-  f.t += seconds(4);
-  EXPECT_TRUE(f.d.rc->heartbeat(lease->lease_id, f.a, f.t));  // now due at 9 s
-  EXPECT_FALSE(f.d.rc->heartbeat(lease->lease_id, f.b, f.t));  // not b's lease
-  f.t += seconds(4);                                            // 8 s: past the first deadline only
-  f.d.rc->expire(f.t);
-  EXPECT_FALSE(f.d.rc->issue(f.b, 8, f.t)) << "a heartbeat lease expired early";
-  f.t += seconds(2);  // 10 s
-  f.d.rc->expire(f.t);
-  EXPECT_FALSE(f.d.rc->heartbeat(lease->lease_id, f.a, f.t));  // too late: the genomes are queued again
-  const auto again = f.d.rc->issue(f.b, 8, f.t);
-  ASSERT_TRUE(again);
-  EXPECT_EQ(Fixture::ids(*again), Fixture::ids(*lease));
+  t += seconds(4);
+  EXPECT_TRUE(d.rc->heartbeat(lease->lease_id, a, t));  // now due at 9 s
+  EXPECT_FALSE(d.rc->heartbeat(lease->lease_id, b, t));  // not b's lease
+  t += seconds(4);                                        // 8 s: past the first deadline only
+  d.rc->expire(t);
+  EXPECT_FALSE(d.rc->issue(b, 8, t)) << "a heartbeat lease expired early";
+  t += seconds(2);  // 10 s
+  d.rc->expire(t);
+  EXPECT_FALSE(d.rc->heartbeat(lease->lease_id, a, t));  // too late: the genomes are queued again
+  const auto next = d.rc->issue(b, 8, t);
+  ASSERT_TRUE(next);
+  EXPECT_EQ(ids(*next), ids(*lease));
 }
 
-TEST(LeaseExpiry, AStragglersDuplicateAnsweringFirstIsRecordedAndTheHolderDropped) {
-  Fixture f;
-  const auto r = f.duplicated();
-  ASSERT_TRUE(r);
-  EXPECT_FALSE(f.d.rc->issue(f.b, 8, f.t));  // nothing queued: only the duplicate went out
-  f.commit(f.answer(f.b, r->side));
-  const auto holder = f.answer(f.a, r->lease);
-  EXPECT_TRUE(holder.record.empty());
-  EXPECT_EQ(holder.ack_ids.size(), kPopulation);
-  f.commit(holder);
-  EXPECT_EQ(f.recorded_by(f.b), 4);
-  EXPECT_EQ(f.recorded_by(f.a), 0);
+TEST_F(LeaseExpiry, AStragglersDuplicateAnsweringFirstIsRecordedAndTheHolderDropped) {
+  ASSERT_TRUE(duplicate());
+  EXPECT_FALSE(d.rc->issue(b, 8, t));  // nothing queued: only the duplicate went out
+  first_answer_wins(b, side, a, held);
 }
 
-TEST(LeaseExpiry, TheHolderAnsweringBeforeItsStragglersDuplicateIsRecorded) {
-  Fixture f;
-  const auto r = f.duplicated();
-  ASSERT_TRUE(r);
-  f.commit(f.answer(f.a, r->lease));
-  const auto duplicate = f.answer(f.b, r->side);
-  EXPECT_TRUE(duplicate.record.empty());
-  EXPECT_EQ(duplicate.ack_ids.size(), kPopulation);
-  f.commit(duplicate);
-  EXPECT_EQ(f.recorded_by(f.a), 4);
-  EXPECT_EQ(f.recorded_by(f.b), 0);
+TEST_F(LeaseExpiry, TheHolderAnsweringBeforeItsStragglersDuplicateIsRecorded) {
+  ASSERT_TRUE(duplicate());
+  first_answer_wins(a, held, b, side);
 }
 
-TEST(LeaseExpiry, AnExpiredDuplicateMayGoOutAgainButOnlyTheHoldersExpiryQueuesTheGenomes) {
-  Fixture f;
-  const auto lease = f.d.rc->issue(f.a, 8, f.t);  // due at 5 s
+TEST_F(LeaseExpiry, AnExpiredDuplicateMayGoOutAgainButOnlyTheHoldersExpiryQueuesTheGenomes) {
+  const auto lease = d.rc->issue(a, 8, t);  // due at 5 s
   ASSERT_TRUE(lease);
-  f.t += seconds(2);
-  ASSERT_TRUE(f.d.rc->issue_duplicates(f.b, 8, f.t));  // due at 7 s
-  EXPECT_FALSE(f.d.rc->issue_duplicates(f.b, 8, f.t)) << "a second duplicate while the first is out";
-  f.t += seconds(2);
-  EXPECT_TRUE(f.d.rc->heartbeat(lease->lease_id, f.a, f.t));  // the holder's lease: due at 9 s
-  f.t += seconds(4);                                           // 8 s
-  f.d.rc->expire(f.t);
-  EXPECT_FALSE(f.d.rc->issue(f.b, 8, f.t)) << "the holder's lease is still running";
-  const auto side = f.d.rc->issue_duplicates(f.b, 8, f.t);
-  ASSERT_TRUE(side) << "the expired duplicate's genomes are stragglers still";
-  EXPECT_EQ(Fixture::ids(*side), Fixture::ids(*lease));
-  f.t += seconds(2);  // 10 s
-  f.d.rc->expire(f.t);
-  const auto again = f.d.rc->issue(f.b, 8, f.t);
-  ASSERT_TRUE(again);
-  EXPECT_EQ(Fixture::ids(*again), Fixture::ids(*lease));
+  t += seconds(2);
+  ASSERT_TRUE(d.rc->issue_duplicates(b, 8, t));  // due at 7 s
+  EXPECT_FALSE(d.rc->issue_duplicates(b, 8, t)) << "a second duplicate while the first is out";
+  t += seconds(2);
+  EXPECT_TRUE(d.rc->heartbeat(lease->lease_id, a, t));  // the holder's lease: due at 9 s
+  t += seconds(4);                                       // 8 s
+  d.rc->expire(t);
+  EXPECT_FALSE(d.rc->issue(b, 8, t)) << "the holder's lease is still running";
+  const auto dup = d.rc->issue_duplicates(b, 8, t);
+  ASSERT_TRUE(dup) << "the expired duplicate's genomes are stragglers still";
+  EXPECT_EQ(ids(*dup), ids(*lease));
+  t += seconds(2);  // 10 s
+  d.rc->expire(t);
+  const auto next = d.rc->issue(b, 8, t);
+  ASSERT_TRUE(next);
+  EXPECT_EQ(ids(*next), ids(*lease));
 }
 
 }  // namespace

@@ -21,14 +21,21 @@ namespace {
 using namespace testing;
 using store::testing::TempDir;
 
+// Loads the run; then only the liar is connected, adding 1 to every
+// fitness, until generation 2 begins (at most 200 leases).
+::testing::AssertionResult liar_alone_into_generation_2(RunDriver& d, std::int64_t liar) {
+  if (!d.load()) return ::testing::AssertionFailure() << "the run did not load";
+  d.connected = {liar};
+  for (int k = 0; k < 200 && d.rc->generation() < 2; ++k) d.serve(liar, 1.0);
+  if (d.rc->generation() == 2) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "in generation " << d.rc->generation() << "\n" << d.log.all();
+}
+
 TEST(RunRewind, LiarAloneForGenerationsIsCaughtAndTheRunRewoundToItsSeed) {
   const auto params = small_params(10, 5);
   RunDriver d(params, 61, store::kDefaultSpotCheckFraction);
   const auto liar = d.client("liar"), a = d.client("a"), b = d.client("b");
-  ASSERT_TRUE(d.load());
-  d.connected = {liar};
-  for (int k = 0; k < 200 && d.rc->generation() < 2; ++k) d.serve(liar, 1.0);
-  ASSERT_EQ(d.rc->generation(), 2) << d.log.all();
+  ASSERT_TRUE(liar_alone_into_generation_2(d, liar));
   EXPECT_TRUE(d.log.contains("left unverified: no other client connected")) << d.log.all();
   d.connected = {liar, a, b};
   d.serve_until_done(liar);
@@ -44,10 +51,7 @@ TEST(RunRewind, AFlaggedClientsResultsAreRewoundWhenTheRunIsLoaded) {
   const auto params = small_params(10, 5);
   RunDriver d(params, 65, store::kDefaultSpotCheckFraction);
   const auto liar = d.client("liar"), a = d.client("a"), b = d.client("b");
-  ASSERT_TRUE(d.load());
-  d.connected = {liar};
-  for (int k = 0; k < 200 && d.rc->generation() < 2; ++k) d.serve(liar, 1.0);
-  ASSERT_EQ(d.rc->generation(), 2);
+  ASSERT_TRUE(liar_alone_into_generation_2(d, liar));
   ASSERT_TRUE(d.store->flag_client(liar, "caught elsewhere").get().ok());
   d.rc.reset();
   d.flagged = {liar};

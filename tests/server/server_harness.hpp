@@ -21,17 +21,13 @@
 #include "server/net/server.hpp"
 #include "server/opt/genetic_algorithm.hpp"
 #include "server/store/store.hpp"
+#include "tests/store/run_setup.hpp"
 #include "tests/support/message_socket.hpp"
 
 namespace strider::server::testing {
 
 inline opt::GaParams small_params(int population = 20, int generations = 5) {
-  opt::GaParams p;
-  p.population_size = population;
-  p.max_generations = generations;
-  p.elite_count = 2;
-  p.stall_generations = 0;
-  return p;
+  return store::testing::small_ga_params(population, generations, /*elite_count=*/2);
 }
 
 // Creates a synthetic-objective run; returns its id.
@@ -40,11 +36,7 @@ inline std::int64_t create_run(const std::string& path, const opt::GaParams& par
                                double spot_check_fraction = store::kDefaultSpotCheckFraction) {
   auto store = std::move(store::Store::open(path)).value();
   auto ga = opt::GeneticAlgorithm::create(params, opt::synthetic_genome_bounds(), seed).value();
-  store::RunInfo info;
-  info.name = "test";
-  info.objective = objective;
-  info.seed = seed;
-  info.ga_params = params.to_text();
+  store::RunInfo info = store::testing::objective_run("test", seed, params, objective);
   info.spot_check_fraction = spot_check_fraction;
   return store->create_run(info, ga).get().value();
 }

@@ -108,25 +108,22 @@ struct BadInputCase {
   std::string text;
 };
 
+// A script that sends `bytes` as they are, framed or not.
+std::function<void(FakeClient&)> sends_raw(std::vector<std::uint8_t> bytes) {
+  return [bytes](FakeClient& c) { c.send_raw(bytes); };
+}
+
 TEST(ServerBadInput, EachIsAnsweredLoggedAndClosed) {
   Fixture f;
   InProcessServer server(f.path);
   ASSERT_TRUE(server.error.empty()) << server.error;
   const std::vector<BadInputCase> cases = {
-      {"garbage", [](FakeClient& c) { c.send_raw({'G', 'E', 'T', ' ', '/', ' ', 'H', 'T', 'T', 'P'}); },
+      {"garbage", sends_raw({'G', 'E', 'T', ' ', '/', ' ', 'H', 'T', 'T', 'P'}),
        protocol::ErrorCode::kProtocolError, "frame at byte 0 attribute 'magic': bad magic: expected 'STRD' got 'GET '"},
-      {"oversized",
-       [](FakeClient& c) {
-         std::vector<std::uint8_t> h = {'S', 'T', 'R', 'D', 1, 0, 5, 0, 0x01, 0x00, 0x00, 0x01, 0, 0, 0, 0};
-         c.send_raw(h);
-       },
+      {"oversized", sends_raw({'S', 'T', 'R', 'D', 1, 0, 5, 0, 0x01, 0x00, 0x00, 0x01, 0, 0, 0, 0}),
        protocol::ErrorCode::kProtocolError,
        "frame at byte 0 attribute 'length': body length 16777217 bytes exceeds the maximum of 16777216"},
-      {"frame version",
-       [](FakeClient& c) {
-         std::vector<std::uint8_t> h = {'S', 'T', 'R', 'D', 7, 0, 5, 0, 4, 0, 0, 0, 0, 0, 0, 0};
-         c.send_raw(h);
-       },
+      {"frame version", sends_raw({'S', 'T', 'R', 'D', 7, 0, 5, 0, 4, 0, 0, 0, 0, 0, 0, 0}),
        protocol::ErrorCode::kProtocolError,
        "frame at byte 0 attribute 'version': unsupported protocol version 7 (supported: 1 to 2)"},
       {"hello version", [](FakeClient& c) { c.send(protocol::Hello{{3, 4}, "future", 1, "b"}); },

@@ -56,20 +56,51 @@ void sql_exec(const std::string& path, const std::string& sql) {
   ASSERT_TRUE(db.exec(sql).ok());
 }
 
-TEST(ServerRun, OneClientMatchesTheDirectRun) {
+// Each test's database (`path`) in a directory of its own.
+class ServerRun : public ::testing::Test {
+ protected:
+  // A GA run of `params` from `seed` in a new database `file`.
+  std::int64_t start(const std::string& file, const opt::GaParams& params, std::uint64_t seed) {
+    path = dir.file(file);
+    return create_run(path, params, seed);
+  }
   TempDir dir;
-  const std::string path = dir.file("run.db");
-  const auto params = small_params(20, 5);
-  const auto run = create_run(path, params, 21);
-  InProcessServer server(path);
-  ASSERT_TRUE(server.error.empty()) << server.error;
+  std::string path;
+};
+
+// Whether the handshake as `name` was accepted.
+bool joined(FakeClient& c, const std::string& name) {
+  const auto r = c.handshake("", name);
+  return r && r->ok;
+}
+
+// A handshaken client and how it serves: the fitness it adds to every
+// result (a lie) and the most genomes it asks for.
+struct Serving {
+  FakeClient& client;
+  double lie = 0.0;
+  std::uint32_t max = 4;
+};
+
+// Every client serves on a thread of its own until the run is done.
+void serve_until_done(const std::string& path, std::int64_t run, std::initializer_list<Serving> clients) {
   std::atomic<bool> stop{false};
-  FakeClient c(server.port);
-  ASSERT_TRUE(c.handshake("", "solo")->ok);
-  std::thread worker([&] { c.work([&] { return stop.load(); }); });
+  std::vector<std::thread> threads;
+  for (const Serving& s : clients)
+    threads.emplace_back([&stop, s] { s.client.work([&] { return stop.load(); }, s.lie, s.max); });
   EXPECT_TRUE(eventually([&] { return run_state(path, run) == store::RunState::done; }));
   stop = true;
-  worker.join();
+  for (auto& t : threads) t.join();
+}
+
+TEST_F(ServerRun, OneClientMatchesTheDirectRun) {
+  const auto params = small_params(20, 5);
+  const auto run = start("run.db", params, 21);
+  InProcessServer server(path);
+  ASSERT_TRUE(server.error.empty()) << server.error;
+  FakeClient c(server.port);
+  ASSERT_TRUE(c.handshake("", "solo")->ok);
+  serve_until_done(path, run, {{c}});
   expect_same_as_reference(path, run, params, 21);
   // Alone, nobody could verify the best: it stays unverified.
   EXPECT_EQ(sql_int(path, "SELECT count(*) FROM individuals WHERE status = 'verified'"), 0);
@@ -81,22 +112,13 @@ TEST(ServerRun, OneClientMatchesTheDirectRun) {
   EXPECT_EQ(sql_int(path, "SELECT count(*) FROM leases WHERE state = 'outstanding'"), 0);
 }
 
-TEST(ServerRun, TwoClientsVerifyTheBestAndMatchTheDirectRun) {
-  TempDir dir;
-  const std::string path = dir.file("run2.db");
+TEST_F(ServerRun, TwoClientsVerifyTheBestAndMatchTheDirectRun) {
   const auto params = small_params(20, 5);
-  const auto run = create_run(path, params, 22);
+  const auto run = start("run2.db", params, 22);
   InProcessServer server(path);
-  std::atomic<bool> stop{false};
   FakeClient a(server.port), b(server.port);
-  ASSERT_TRUE(a.handshake("", "a")->ok);
-  ASSERT_TRUE(b.handshake("", "b")->ok);
-  std::thread ta([&] { a.work([&] { return stop.load(); }, 0.0, 3); });
-  std::thread tb([&] { b.work([&] { return stop.load(); }, 0.0, 2); });
-  EXPECT_TRUE(eventually([&] { return run_state(path, run) == store::RunState::done; }));
-  stop = true;
-  ta.join();
-  tb.join();
+  ASSERT_TRUE(joined(a, "a") && joined(b, "b"));
+  serve_until_done(path, run, {{a, 0.0, 3}, {b, 0.0, 2}});
   expect_same_as_reference(path, run, params, 22);
   auto reader = std::move(store::StoreReader::open(path)).value();
   auto best = reader->best_genome(run).value();
@@ -108,15 +130,14 @@ TEST(ServerRun, TwoClientsVerifyTheBestAndMatchTheDirectRun) {
   EXPECT_EQ(species[0].best.fitness, best->fitness);
 }
 
-TEST(ServerRun, CmaesRestartsChangeThePopulationAndMatchTheDirectRun) {
+TEST_F(ServerRun, CmaesRestartsChangeThePopulationAndMatchTheDirectRun) {
   // tol_x so large that it holds after every update: each generation ends
   // its restart, so the server sees generations of 16, 32 and 64 genomes.
   opt::CmaesParams params;
   params.max_generations = 10;
   params.max_restarts = 2;
   params.tol_x = 1e10;
-  TempDir dir;
-  const std::string path = dir.file("cmaes.db");
+  path = dir.file("cmaes.db");
   std::int64_t run = 0;
   {
     auto store = std::move(store::Store::open(path)).value();
@@ -142,16 +163,9 @@ TEST(ServerRun, CmaesRestartsChangeThePopulationAndMatchTheDirectRun) {
 
   InProcessServer server(path);
   ASSERT_TRUE(server.error.empty()) << server.error;
-  std::atomic<bool> stop{false};
   FakeClient a(server.port), b(server.port);
-  ASSERT_TRUE(a.handshake("", "a")->ok);
-  ASSERT_TRUE(b.handshake("", "b")->ok);
-  std::thread ta([&] { a.work([&] { return stop.load(); }, 0.0, 5); });
-  std::thread tb([&] { b.work([&] { return stop.load(); }, 0.0, 3); });
-  EXPECT_TRUE(eventually([&] { return run_state(path, run) == store::RunState::done; }));
-  stop = true;
-  ta.join();
-  tb.join();
+  ASSERT_TRUE(joined(a, "a") && joined(b, "b"));
+  serve_until_done(path, run, {{a, 0.0, 5}, {b, 0.0, 3}});
   for (int g = 0; g < 3; ++g)
     EXPECT_EQ(sql_int(path, "SELECT count(*) FROM individuals WHERE run = " + std::to_string(run) +
                                 " AND generation = " + std::to_string(g) + " AND fitness IS NOT NULL"),
@@ -170,17 +184,14 @@ TEST(ServerRun, CmaesRestartsChangeThePopulationAndMatchTheDirectRun) {
   EXPECT_EQ(best->genes, reference.best()->genes);
 }
 
-TEST(ServerRun, ExpiredLeaseIsReissuedToAnotherClientAndTheLateResultStillAcknowledged) {
-  TempDir dir;
-  const std::string path = dir.file("expiry.db");
-  const auto run = create_run(path, small_params(4, 3), 5);
+TEST_F(ServerRun, ExpiredLeaseIsReissuedToAnotherClientAndTheLateResultStillAcknowledged) {
+  const auto run = start("expiry.db", small_params(4, 3), 5);
   auto o = test_options();
   o.coordinator.run.lease_duration = std::chrono::milliseconds(300);
   o.coordinator.run.duplicate_stragglers = false;
   InProcessServer server(path, o);
   FakeClient slow(server.port), other(server.port);
-  ASSERT_TRUE(slow.handshake("", "slow")->ok);
-  ASSERT_TRUE(other.handshake("", "other")->ok);
+  ASSERT_TRUE(joined(slow, "slow") && joined(other, "other"));
   auto first = slow.lease(4);
   ASSERT_TRUE(first.has_value());
   ASSERT_EQ(first->items.size(), 4u);  // generation 0: all four
@@ -210,10 +221,8 @@ TEST(ServerRun, ExpiredLeaseIsReissuedToAnotherClientAndTheLateResultStillAcknow
 
 // The coordinator's clock (CoordinatorOptions::now) decides deadlines: a
 // lease of an hour expires when that clock says so, not on real time.
-TEST(ServerRun, ALeaseExpiresOnTheCoordinatorsClock) {
-  TempDir dir;
-  const std::string path = dir.file("clock.db");
-  create_run(path, small_params(4, 3), 5);
+TEST_F(ServerRun, ALeaseExpiresOnTheCoordinatorsClock) {
+  start("clock.db", small_params(4, 3), 5);
   auto o = test_options();
   o.coordinator.run.lease_duration = std::chrono::hours(1);
   o.coordinator.run.duplicate_stragglers = false;
@@ -221,8 +230,7 @@ TEST(ServerRun, ALeaseExpiresOnTheCoordinatorsClock) {
   o.coordinator.now = [&ahead_s] { return Clock::now() + std::chrono::seconds(ahead_s.load()); };
   InProcessServer server(path, o);
   FakeClient slow(server.port), other(server.port);
-  ASSERT_TRUE(slow.handshake("", "slow")->ok);
-  ASSERT_TRUE(other.handshake("", "other")->ok);
+  ASSERT_TRUE(joined(slow, "slow") && joined(other, "other"));
   const auto first = slow.lease(4);
   ASSERT_TRUE(first.has_value());
   EXPECT_EQ(first->deadline_ms, 3600000u);
@@ -234,16 +242,13 @@ TEST(ServerRun, ALeaseExpiresOnTheCoordinatorsClock) {
   for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(second->items[i].individual_id, first->items[i].individual_id);
 }
 
-TEST(ServerRun, StragglerGenomesAreDuplicatedToAnIdleClient) {
-  TempDir dir;
-  const std::string path = dir.file("straggler.db");
-  create_run(path, small_params(4, 3), 6);
+TEST_F(ServerRun, StragglerGenomesAreDuplicatedToAnIdleClient) {
+  start("straggler.db", small_params(4, 3), 6);
   auto o = test_options();
   o.coordinator.run.min_straggler_age = std::chrono::milliseconds(100);
   InProcessServer server(path, o);
   FakeClient slow(server.port), idle(server.port);
-  ASSERT_TRUE(slow.handshake("", "slow")->ok);
-  ASSERT_TRUE(idle.handshake("", "idle")->ok);
+  ASSERT_TRUE(joined(slow, "slow") && joined(idle, "idle"));
   auto first = slow.lease(4);
   ASSERT_TRUE(first.has_value());
   auto dup = idle.lease(4);  // long before the 5 s deadline
@@ -258,11 +263,9 @@ TEST(ServerRun, StragglerGenomesAreDuplicatedToAnIdleClient) {
   EXPECT_EQ(sql_int(path, "SELECT evaluations FROM runs"), 4);
 }
 
-TEST(ServerRun, RestartReissuesOutstandingLeasesAndAcceptsTheirLateResults) {
-  TempDir dir;
-  const std::string path = dir.file("restart.db");
+TEST_F(ServerRun, RestartReissuesOutstandingLeasesAndAcceptsTheirLateResults) {
   const auto params = small_params(20, 4);
-  const auto run = create_run(path, params, 31);
+  const auto run = start("restart.db", params, 31);
   protocol::WorkLease held;
   {
     InProcessServer server(path);
@@ -286,33 +289,17 @@ TEST(ServerRun, RestartReissuesOutstandingLeasesAndAcceptsTheirLateResults) {
   auto ack = c.receive_as<protocol::ResultAck>();
   ASSERT_TRUE(ack.has_value()) << c.last_unexpected << "\n" << server.log.all();
   EXPECT_EQ(ack->individual_ids.size(), 4u);
-  std::atomic<bool> stop{false};
-  std::thread worker([&] { c.work([&] { return stop.load(); }); });
-  EXPECT_TRUE(eventually([&] { return run_state(path, run) == store::RunState::done; }));
-  stop = true;
-  worker.join();
+  serve_until_done(path, run, {{c}});
   expect_same_as_reference(path, run, params, 31);
 }
 
-TEST(ServerRun, LyingClientIsFlaggedAndItsResultsDiscarded) {
-  TempDir dir;
-  const std::string path = dir.file("liar.db");
+TEST_F(ServerRun, LyingClientIsFlaggedAndItsResultsDiscarded) {
   const auto params = small_params(20, 5);
-  const auto run = create_run(path, params, 41);
+  const auto run = start("liar.db", params, 41);
   InProcessServer server(path);
-  std::atomic<bool> stop{false};
   FakeClient liar(server.port), h1(server.port), h2(server.port);
-  ASSERT_TRUE(liar.handshake("", "liar")->ok);
-  ASSERT_TRUE(h1.handshake("", "honest-1")->ok);
-  ASSERT_TRUE(h2.handshake("", "honest-2")->ok);
-  std::thread tl([&] { liar.work([&] { return stop.load(); }, 100.0, 4); });
-  std::thread t1([&] { h1.work([&] { return stop.load(); }, 0.0, 2); });
-  std::thread t2([&] { h2.work([&] { return stop.load(); }, 0.0, 3); });
-  EXPECT_TRUE(eventually([&] { return run_state(path, run) == store::RunState::done; }));
-  stop = true;
-  tl.join();
-  t1.join();
-  t2.join();
+  ASSERT_TRUE(joined(liar, "liar") && joined(h1, "honest-1") && joined(h2, "honest-2"));
+  serve_until_done(path, run, {{liar, 100.0, 4}, {h1, 0.0, 2}, {h2, 0.0, 3}});
   auto reader = std::move(store::StoreReader::open(path)).value();
   auto flagged = reader->flagged_clients().value();
   ASSERT_EQ(flagged.size(), 1u) << server.log.all();
@@ -332,10 +319,8 @@ TEST(ServerRun, LyingClientIsFlaggedAndItsResultsDiscarded) {
   EXPECT_EQ(refused->reason, "client 'liar' is flagged: " + flagged[0].reason);
 }
 
-TEST(ServerRun, PauseResumeAndCancelArePickedUpFromTheDatabase) {
-  TempDir dir;
-  const std::string path = dir.file("pause.db");
-  const auto run = create_run(path, small_params(20, 50), 51);
+TEST_F(ServerRun, PauseResumeAndCancelArePickedUpFromTheDatabase) {
+  const auto run = start("pause.db", small_params(20, 50), 51);
   const std::string R = std::to_string(run);
   InProcessServer server(path);
   FakeClient c(server.port);
@@ -380,11 +365,11 @@ struct ChildServer {
   }
 };
 
-TEST(ServerProcess, KilledMidGenerationResumesWithNothingAcknowledgedLost) {
-  TempDir dir;
-  const std::string path = dir.file("kill.db");
+using ServerProcess = ServerRun;
+
+TEST_F(ServerProcess, KilledMidGenerationResumesWithNothingAcknowledgedLost) {
   const auto params = small_params(20, 8);
-  const auto run = create_run(path, params, 61);
+  const auto run = start("kill.db", params, 61);
   std::set<std::uint64_t> acked;
   {
     ChildServer child(path, dir.file("server.out"), dir.file("server.log"));
@@ -425,11 +410,7 @@ TEST(ServerProcess, KilledMidGenerationResumesWithNothingAcknowledgedLost) {
   ASSERT_NE(child.port, 0);
   FakeClient c(child.port);
   ASSERT_TRUE(c.handshake("", "survivor")->ok);
-  std::atomic<bool> stop{false};
-  std::thread worker([&] { c.work([&] { return stop.load(); }); });
-  EXPECT_TRUE(eventually([&] { return run_state(path, run) == store::RunState::done; }));
-  stop = true;
-  worker.join();
+  serve_until_done(path, run, {{c}});
   EXPECT_TRUE(child.process->stop(std::chrono::seconds(10)));
   EXPECT_EQ(child.process->exit_code(), 0) << child.process->describe_exit();
   expect_same_as_reference(path, run, params, 61);

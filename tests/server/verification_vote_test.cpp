@@ -12,44 +12,34 @@ namespace {
 
 constexpr std::int64_t kEvaluator = 1, kFirst = 2, kThird = 3;
 
+// The verdict on `votes` about kEvaluator's claim of 12.5.
+void expect_verdict(const std::vector<std::pair<std::int64_t, double>>& votes, VoteOutcome outcome, bool verified,
+                    bool settled, std::int64_t liar) {
+  const auto v = decide_vote(12.5, kEvaluator, votes);
+  EXPECT_EQ(v.outcome, outcome);
+  EXPECT_EQ(v.verified(), verified);
+  EXPECT_EQ(v.settled(), settled);
+  EXPECT_EQ(v.liar, liar);
+}
+
 TEST(VerificationVote, AFirstVerifierReproducingTheClaimVerifiesIt) {
-  const auto v = decide_vote(12.5, kEvaluator, {{kFirst, 12.5}});
-  EXPECT_EQ(v.outcome, VoteOutcome::kVerified);
-  EXPECT_TRUE(v.verified());
-  EXPECT_TRUE(v.settled());
-  EXPECT_EQ(v.liar, 0);
+  expect_verdict({{kFirst, 12.5}}, VoteOutcome::kVerified, /*verified=*/true, /*settled=*/true, 0);
 }
 
 TEST(VerificationVote, ADisagreementAsksAThirdClient) {
-  const auto v = decide_vote(12.5, kEvaluator, {{kFirst, 11.0}});
-  EXPECT_EQ(v.outcome, VoteOutcome::kDisputed);
-  EXPECT_FALSE(v.verified());
-  EXPECT_FALSE(v.settled());
-  EXPECT_EQ(v.liar, 0);
+  expect_verdict({{kFirst, 11.0}}, VoteOutcome::kDisputed, /*verified=*/false, /*settled=*/false, 0);
 }
 
 TEST(VerificationVote, TheThirdSidingWithTheEvaluatorFlagsTheFirstVerifier) {
-  const auto v = decide_vote(12.5, kEvaluator, {{kFirst, 11.0}, {kThird, 12.5}});
-  EXPECT_EQ(v.outcome, VoteOutcome::kFirstVerifierLied);
-  EXPECT_TRUE(v.verified());
-  EXPECT_TRUE(v.settled());
-  EXPECT_EQ(v.liar, kFirst);
+  expect_verdict({{kFirst, 11.0}, {kThird, 12.5}}, VoteOutcome::kFirstVerifierLied, /*verified=*/true, /*settled=*/true, kFirst);
 }
 
 TEST(VerificationVote, TheThirdSidingWithTheFirstVerifierFlagsTheEvaluator) {
-  const auto v = decide_vote(12.5, kEvaluator, {{kFirst, 11.0}, {kThird, 11.0}});
-  EXPECT_EQ(v.outcome, VoteOutcome::kEvaluatorLied);
-  EXPECT_FALSE(v.verified());
-  EXPECT_TRUE(v.settled());
-  EXPECT_EQ(v.liar, kEvaluator);
+  expect_verdict({{kFirst, 11.0}, {kThird, 11.0}}, VoteOutcome::kEvaluatorLied, /*verified=*/false, /*settled=*/true, kEvaluator);
 }
 
 TEST(VerificationVote, ThreeDifferentValuesLeaveItUnverifiedWithNoLiar) {
-  const auto v = decide_vote(12.5, kEvaluator, {{kFirst, 11.0}, {kThird, 10.0}});
-  EXPECT_EQ(v.outcome, VoteOutcome::kUndecided);
-  EXPECT_FALSE(v.verified());
-  EXPECT_TRUE(v.settled());
-  EXPECT_EQ(v.liar, 0);
+  expect_verdict({{kFirst, 11.0}, {kThird, 10.0}}, VoteOutcome::kUndecided, /*verified=*/false, /*settled=*/true, 0);
 }
 
 TEST(VerificationVote, ValuesAreComparedBitForBit) {

@@ -253,10 +253,9 @@ TEST_F(ServiceCli, CreateCmaesStoresItsKindAndParams) {
 
   CmdRun r = strider("run list " + db());
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("    1  sphere                sphere            running            1/50            16  "),
-            std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("  cmaes\n    2  sphere"), std::string::npos) << r.out;
+  for (const char* row : {"    1  sphere                sphere            running            1/50            16  ",
+                          "  cmaes\n    2  sphere"})
+    EXPECT_NE(r.out.find(row), std::string::npos) << r.out;
   r = strider("run list " + db() + " --json");
   EXPECT_NE(r.out.find("\"optimiser\":\"cmaes\",\"max_generations\":50,\"population\":16,"), std::string::npos)
       << r.out;

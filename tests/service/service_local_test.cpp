@@ -51,18 +51,46 @@ std::string line_after(const std::string& text, const std::string& key) {
   return text.substr(start, text.find('\n', start) - start);
 }
 
-TEST(ServiceLocal, ObjectiveRunEndsWithBitIdenticalBestAndNoProcessesLeft) {
-  const std::string db = ::testing::TempDir() + "/svc-local-" + std::to_string(::getpid()) + ".db";
-  const std::string genome = ::testing::TempDir() + "/svc-local-" + std::to_string(::getpid()) + ".genome";
-  for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
-  const CmdRun r = strider("local --objective sphere --budget population=16,generations=3 --threads 1 --db " + db +
-                           " -o " + genome);
-  ASSERT_EQ(r.status, 0) << r.out;
+// This process's files `stem`.db (with its -wal and -shm) and `stem`.genome
+// in the test temp dir: the database's are removed before the test, all of
+// them after it.
+struct LocalFiles {
+  explicit LocalFiles(const std::string& stem)
+      : db(::testing::TempDir() + "/" + stem + "-" + std::to_string(::getpid()) + ".db"),
+        genome(::testing::TempDir() + "/" + stem + "-" + std::to_string(::getpid()) + ".genome") {
+    remove_db();
+  }
+  ~LocalFiles() {
+    remove_db();
+    std::remove(genome.c_str());
+  }
+  void remove_db() const {
+    for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
+  }
+  const std::string db, genome;
+};
+
+// `strider local ARGS` on one thread into `files`.
+CmdRun local_into(const LocalFiles& files, const std::string& args) {
+  return strider("local " + args + " --threads 1 --db " + files.db + " -o " + files.genome);
+}
+
+// `strider local` ran its run to the end, re-simulated the best bit for bit
+// and left no server or client behind.
+void expect_done_cleanly(const CmdRun& r, const std::string& db) {
   EXPECT_NE(r.out.find("stopping       run done"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(bit-identical)"), std::string::npos) << r.out;
-  EXPECT_EQ(line_after(r.out, "genome file    "), genome);
-  EXPECT_TRUE(std::ifstream(genome).good());
   EXPECT_EQ(count_processes(db), 0) << "a server or client is still running";
+}
+
+TEST(ServiceLocal, ObjectiveRunEndsWithBitIdenticalBestAndNoProcessesLeft) {
+  const LocalFiles files("svc-local");
+  const std::string& db = files.db;
+  const CmdRun r = local_into(files, "--objective sphere --budget population=16,generations=3");
+  ASSERT_EQ(r.status, 0) << r.out;
+  expect_done_cleanly(r, db);
+  EXPECT_EQ(line_after(r.out, "genome file    "), files.genome);
+  EXPECT_TRUE(std::ifstream(files.genome).good());
   // The database is kept and says the run is done after 3 generations.
   const CmdRun list = strider("run list --db " + db + " --json");
   EXPECT_NE(list.out.find("\"state\":\"done\""), std::string::npos) << list.out;
@@ -70,23 +98,17 @@ TEST(ServiceLocal, ObjectiveRunEndsWithBitIdenticalBestAndNoProcessesLeft) {
   const CmdRun resume = strider("local --objective sphere --db " + db + " --resume");
   EXPECT_EQ(resume.status, 1);
   EXPECT_NE(resume.out.find("no unfinished run of 'sphere' to resume"), std::string::npos) << resume.out;
-  for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
-  std::remove(genome.c_str());
 }
 
 TEST(ServiceLocal, CmaesObjectiveRunEndsWithABest) {
-  const std::string db = ::testing::TempDir() + "/svc-local-cmaes-" + std::to_string(::getpid()) + ".db";
-  const std::string genome = ::testing::TempDir() + "/svc-local-cmaes-" + std::to_string(::getpid()) + ".genome";
-  for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
-  const CmdRun r = strider("local --objective sphere --optimiser cmaes --budget generations=6 --threads 1 --db " + db +
-                           " -o " + genome);
+  const LocalFiles files("svc-local-cmaes");
+  const std::string& db = files.db;
+  const CmdRun r = local_into(files, "--objective sphere --optimiser cmaes --budget generations=6");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("run 1: cmaes, population 16 (doubled at each restart), up to 6 generations, seed 1"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("stopping       run done"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("(bit-identical)"), std::string::npos) << r.out;
-  EXPECT_EQ(count_processes(db), 0) << "a server or client is still running";
+  expect_done_cleanly(r, db);
   const CmdRun list = strider("run list --db " + db + " --json");
   EXPECT_NE(list.out.find("\"state\":\"done\""), std::string::npos) << list.out;
   EXPECT_NE(list.out.find("\"optimiser\":\"cmaes\""), std::string::npos) << list.out;
@@ -94,8 +116,6 @@ TEST(ServiceLocal, CmaesObjectiveRunEndsWithABest) {
   const CmdRun bad = strider("local --objective sphere --optimiser nope");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.out.find("strider local: --optimiser 'nope' is not ga or cmaes"), std::string::npos) << bad.out;
-  for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
-  std::remove(genome.c_str());
 }
 
 TEST(ServiceLocal, ModelRunPrintsGait) {
@@ -113,8 +133,8 @@ TEST(ServiceLocal, ModelRunPrintsGait) {
 }
 
 TEST(ServiceLocal, SigtermStopsEverythingAndLeavesRunPaused) {
-  const std::string db = ::testing::TempDir() + "/svc-local-term-" + std::to_string(::getpid()) + ".db";
-  for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
+  const LocalFiles files("svc-local-term");
+  const std::string& db = files.db;
   // A population large enough that the stall stop cannot end the run
   // before the SIGTERM (population 50 stalled within a second).
   const auto local = strider::testing::ChildProcess::spawn(
@@ -135,7 +155,6 @@ TEST(ServiceLocal, SigtermStopsEverythingAndLeavesRunPaused) {
   EXPECT_EQ(count_processes(db), 0) << "a server or client is still running";
   const CmdRun list = strider("run list --db " + db + " --json");
   EXPECT_NE(list.out.find("\"state\":\"paused\""), std::string::npos) << list.out;
-  for (const char* s : {"", "-wal", "-shm"}) std::remove((db + s).c_str());
 }
 
 }  // namespace

@@ -8,16 +8,14 @@
 #include "common/core/rng.hpp"
 #include "common/genome/genome_file.hpp"
 #include "common/model/model_loader.hpp"
+#include "tests/support/result_value.hpp"
 
 namespace strider::sim {
 namespace {
 
 const CompiledModel& biped() {
-  static const CompiledModel m = [] {
-    auto r = load_model_file(STRIDER_MODELS_DIR "/test-biped.xml");
-    if (!r.ok()) ADD_FAILURE() << to_string(r.errors());
-    return r.value();
-  }();
+  static const CompiledModel m =
+      strider::testing::value_or_failure(load_model_file(STRIDER_MODELS_DIR "/test-biped.xml"));
   return m;
 }
 

@@ -11,31 +11,28 @@
 #include "common/model/model_loader.hpp"
 #include "common/model/model_variant.hpp"
 #include "common/sim/evaluation.hpp"
+#include "tests/support/result_value.hpp"
 
 namespace strider::sim {
 namespace {
 
+using strider::testing::value_or_failure;
+
 // models/homo.xml at the step the fixture gait was found at.
 const CompiledModel& homo() {
   static const CompiledModel m = [] {
-    auto base = load_model_file(STRIDER_MODELS_DIR "/homo.xml");
-    if (!base.ok()) ADD_FAILURE() << to_string(base.errors());
     ModelVariant v;
     v.reason = "test";
     v.dt_s = 1e-3;
-    auto r = make_model_variant(base.value(), v);
-    if (!r.ok()) ADD_FAILURE() << to_string(r.errors());
-    return r.value();
+    const CompiledModel base = value_or_failure(load_model_file(STRIDER_MODELS_DIR "/homo.xml"));
+    return value_or_failure(make_model_variant(base, v));
   }();
   return m;
 }
 
 const genome::Genome& gait() {
-  static const genome::Genome g = [] {
-    auto r = genome::load_genome_file(STRIDER_TESTS_DIR "/sim/data/homo-gait.genome");
-    if (!r.ok()) ADD_FAILURE() << to_string(r.errors());
-    return r.value();
-  }();
+  static const genome::Genome g =
+      value_or_failure(genome::load_genome_file(STRIDER_TESTS_DIR "/sim/data/homo-gait.genome"));
   return g;
 }
 

@@ -8,37 +8,23 @@
 #include "server/opt/genetic_algorithm.hpp"
 #include "server/store/sqlite_db.hpp"
 #include "server/store/store.hpp"
+#include "tests/store/run_setup.hpp"
 #include "tests/store/temp_dir.hpp"
 
 namespace strider::store {
 namespace {
 
-opt::GaParams params() {
-  opt::GaParams p;
-  p.population_size = 6;
-  p.max_generations = 10;
-  p.elite_count = 1;
-  p.stall_generations = 0;
-  return p;
-}
+opt::GaParams params() { return testing::small_ga_params(6, 10); }
 
 // A run advanced to generation 2: in generations 0 and 1, even indices were
 // evaluated by `honest`, odd ones by `liar` (who lies by +1).
-struct Fixture {
-  testing::TempDir dir;
-  std::string path = dir.file("r.db");
-  std::unique_ptr<Store> store;
+struct Fixture : testing::StoreInTempDir {
   std::int64_t run = 0, honest = 0, liar = 0;
   std::vector<std::vector<std::uint8_t>> start_states;  // per generation
   opt::GeneticAlgorithm ga = opt::GeneticAlgorithm::create(params(), opt::synthetic_genome_bounds(), 9).value();
 
-  Fixture() {
-    store = std::move(Store::open(path)).value();
-    RunInfo info;
-    info.name = "r";
-    info.objective = "sphere";
-    info.seed = 9;
-    info.ga_params = params().to_text();
+  Fixture() : StoreInTempDir("r.db") {
+    RunInfo info = testing::objective_run("r", 9, params());
     info.spot_check_fraction = 0.25;
     run = store->create_run(info, ga).get().value();
     honest = store->register_client("honest", "fp").get().value();

@@ -8,34 +8,19 @@
 #include "common/objective/synthetic_objective.hpp"
 #include "server/opt/genetic_algorithm.hpp"
 #include "server/store/store.hpp"
+#include "tests/store/run_setup.hpp"
 #include "tests/store/temp_dir.hpp"
 
 namespace strider::store {
 namespace {
 
-opt::GaParams params() {
-  opt::GaParams p;
-  p.population_size = 8;
-  p.max_generations = 10;
-  p.elite_count = 1;
-  p.stall_generations = 0;
-  return p;
-}
+opt::GaParams params() { return testing::small_ga_params(8, 10); }
 
-struct Fixture {
-  testing::TempDir dir;
-  std::string path = dir.file("w.db");
-  std::unique_ptr<Store> store;
+struct Fixture : testing::StoreInTempDir {
   std::int64_t run = 0;
-  Fixture() {
-    store = std::move(Store::open(path)).value();
+  Fixture() : StoreInTempDir("w.db") {
     auto ga = opt::GeneticAlgorithm::create(params(), opt::synthetic_genome_bounds(), 4).value();
-    RunInfo info;
-    info.name = "w";
-    info.objective = "sphere";
-    info.seed = 4;
-    info.ga_params = params().to_text();
-    run = store->create_run(info, ga).get().value();
+    run = store->create_run(testing::objective_run("w", 4, params()), ga).get().value();
   }
 };
 

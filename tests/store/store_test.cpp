@@ -10,6 +10,7 @@
 
 #include "server/opt/genetic_algorithm.hpp"
 #include "common/objective/synthetic_objective.hpp"
+#include "tests/store/run_setup.hpp"
 #include "tests/store/temp_dir.hpp"
 
 namespace strider::store {
@@ -17,14 +18,7 @@ namespace {
 
 using opt::GeneticAlgorithm;
 
-opt::GaParams tiny_params() {
-  opt::GaParams p;
-  p.population_size = 10;
-  p.max_generations = 50;
-  p.elite_count = 1;
-  p.stall_generations = 0;
-  return p;
-}
+opt::GaParams tiny_params() { return testing::small_ga_params(10, 50); }
 
 std::unique_ptr<Store> open_store(const std::string& path) {
   auto s = Store::open(path);
@@ -37,12 +31,7 @@ GeneticAlgorithm new_ga(std::uint64_t seed) {
 }
 
 std::int64_t make_run(Store& store, const opt::Optimizer& ga, const std::string& objective = "sphere") {
-  RunInfo info;
-  info.name = "test run";
-  info.objective = objective;
-  info.seed = 1;
-  info.ga_params = tiny_params().to_text();
-  auto id = store.create_run(info, ga).get();
+  auto id = store.create_run(testing::objective_run("test run", 1, tiny_params(), objective), ga).get();
   EXPECT_TRUE(id.ok()) << to_string(id.errors());
   return id.value();
 }
