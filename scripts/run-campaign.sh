@@ -10,6 +10,10 @@
 #       # the method's sensitivity set (extensor mass 2.5 and 7.5 % per joint,
 #       # Vmax 4 and 12 fibre lengths/s), one campaign per variant, each
 #       # continued from results/tyrannosaurus-VARIANT/ when that exists
+#   SWEEP_VARIANTS='extensor-mass-percent=2.5 extensor-mass-percent=7.5' \
+#     bash scripts/run-campaign.sh --sweep tyrannosaurus 90
+#       # only those variants of the set, so each gets a larger share of the
+#       # clients
 #
 # New campaigns use the settings in docs/campaigns.md (GA population 100,
 # 150 generations a round, 1 ms step, fall penalty 1, seed 1); CAMPAIGN_ARGS,
@@ -54,7 +58,7 @@ create_args=(${CAMPAIGN_ARGS:---population 100 --generations 150 --dt 0.001 --fa
 ids=()   # campaign ids in $db
 outs=()  # the record folder of each
 if [ "$sweep" = 1 ]; then
-  for variant in extensor-mass-percent=2.5 extensor-mass-percent=7.5 vmax=4 vmax=12; do
+  for variant in ${SWEEP_VARIANTS:-extensor-mass-percent=2.5 extensor-mass-percent=7.5 vmax=4 vmax=12}; do
     name=$species-${variant/=/-}
     if [ -d "results/$name" ]; then
       ids+=("$($strider campaign import "results/$name" --db "$db")")
