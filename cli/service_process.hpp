@@ -1,9 +1,8 @@
 #pragma once
 // Header-only: cli/CMakeLists.txt compiles only cmd_*.cpp files.
-// Child processes for `strider local`: started with output to a log file,
-// in their own process group (a terminal's Ctrl-C reaches only us, and we
-// stop them in order), with PR_SET_PDEATHSIG so that they get SIGTERM even
-// if we are killed with SIGKILL: never a process left behind.
+// Child processes for `strider local`: started (common/core/spawn.hpp) with
+// output to a log file, in their own process group (a terminal's Ctrl-C
+// reaches only us, and we stop them in order), and stopped in order.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -18,6 +17,7 @@
 #include <vector>
 
 #include "common/core/result.hpp"
+#include "common/core/spawn.hpp"
 
 namespace strider::cli::service {
 
@@ -48,60 +48,17 @@ struct ChildProcess {
   }
 };
 
-// Starts argv[0] (a path) with stdin from /dev/null and stdout+stderr to
-// log_path. An exec failure is reported here, not as a silent exit 127.
+// Starts argv[0] (a path) with stdout+stderr to log_path
+// (common/core/spawn.hpp: own process group, SIGTERM if we die).
 inline Result<ChildProcess> spawn(const std::vector<std::string>& argv, std::string name, std::string log_path) {
   ChildProcess c;
   c.name = std::move(name);
   c.log_path = std::move(log_path);
-  const int log = ::open(c.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (log < 0)
-    return Result<ChildProcess>::failure(
-        Diagnostic{c.log_path, 0, "", "", std::string("cannot create log file: ") + std::strerror(errno)});
-  int report[2];
-  if (::pipe2(report, O_CLOEXEC) != 0) {
-    ::close(log);
-    return Result<ChildProcess>::failure(Diagnostic{c.name, 0, "", "", "pipe failed"});
-  }
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    // Child: only async-signal-safe calls until exec.
-    ::setpgid(0, 0);
-    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (::getppid() != parent) ::_exit(125);  // the parent died before prctl
-    sigset_t none;
-    sigemptyset(&none);
-    ::sigprocmask(SIG_SETMASK, &none, nullptr);
-    const int in = ::open("/dev/null", O_RDONLY);
-    if (in >= 0) ::dup2(in, 0);
-    ::dup2(log, 1);
-    ::dup2(log, 2);
-    ::execv(args[0], args.data());
-    const int e = errno;
-    (void)!::write(report[1], &e, sizeof e);
-    ::_exit(127);
-  }
-  ::close(log);
-  ::close(report[1]);
-  if (pid < 0) {
-    ::close(report[0]);
-    return Result<ChildProcess>::failure(Diagnostic{c.name, 0, "", "", std::string("fork failed: ") + std::strerror(errno)});
-  }
-  c.pid = pid;
-  int e = 0;
-  ssize_t n;
-  do n = ::read(report[0], &e, sizeof e); while (n < 0 && errno == EINTR);
-  ::close(report[0]);
-  if (n == static_cast<ssize_t>(sizeof e)) {
-    int st = 0;
-    ::waitpid(pid, &st, 0);
-    return Result<ChildProcess>::failure(
-        Diagnostic{argv[0], 0, "", "", std::string("cannot execute: ") + std::strerror(e)});
-  }
+  SpawnOptions options;
+  options.stdout_path = c.log_path;
+  auto pid = spawn_process(argv, options);
+  if (!pid.ok()) return pid.errors();
+  c.pid = pid.value();
   return c;
 }
 

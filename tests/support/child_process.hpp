@@ -1,17 +1,14 @@
 #pragma once
-// Child processes for the tests and benchmarks (the one fork/exec helper):
-// strider-server, strider-client and strider commands, each in its own
-// process group, optionally inside a network namespace, with stdout and
-// stderr in log files.
+// Child processes for the tests and benchmarks: strider-server,
+// strider-client and strider commands, started by the one fork/exec
+// (common/core/spawn.hpp), each in its own process group, optionally inside
+// a network namespace, with stdout and stderr in log files.
 //
 // Never a process left behind: the ChildProcess destructor kills the whole
 // group with SIGKILL and reaps it (so a failed ASSERT that returns early
 // still cleans up), and PR_SET_PDEATHSIG makes the kernel send SIGKILL to a
 // child if the test binary itself dies (a ctest TIMEOUT, a crash).
-#include <fcntl.h>
-#include <sched.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -26,7 +23,11 @@
 #include <thread>
 #include <vector>
 
+#include "common/core/spawn.hpp"
+
 namespace strider::testing {
+
+using strider::SpawnOptions;
 
 inline std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -35,91 +36,20 @@ inline std::string read_file(const std::string& path) {
   return s.str();
 }
 
-struct SpawnOptions {
-  std::string stdout_path;  // required
-  std::string stderr_path;  // empty: same file as stdout
-  std::string netns;        // empty: this network namespace; else a name under /var/run/netns
-};
-
 class ChildProcess {
  public:
   // Starts argv[0] (a path). Returns nullptr (and sets *error) when fork,
   // the log file or exec fails; an exec failure is reported here, not as a
   // silent exit status.
-  static std::unique_ptr<ChildProcess> spawn(const std::vector<std::string>& argv, const SpawnOptions& options,
+  static std::unique_ptr<ChildProcess> spawn(const std::vector<std::string>& argv, SpawnOptions options,
                                              std::string* error = nullptr) {
-    auto fail = [&](const std::string& what) -> std::unique_ptr<ChildProcess> {
-      if (error) *error = what;
+    options.death_signal = SIGKILL;  // a dead test binary leaves nothing running
+    auto pid = spawn_process(argv, options);
+    if (!pid.ok()) {
+      if (error) *error = to_string(pid.errors());
       return nullptr;
-    };
-    const int out = ::open(options.stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (out < 0) return fail("cannot create " + options.stdout_path + ": " + std::strerror(errno));
-    int err = out;
-    if (!options.stderr_path.empty()) {
-      err = ::open(options.stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-      if (err < 0) {
-        ::close(out);
-        return fail("cannot create " + options.stderr_path + ": " + std::strerror(errno));
-      }
     }
-    int ns = -1;
-    if (!options.netns.empty()) {
-      const std::string path = "/var/run/netns/" + options.netns;
-      ns = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-      if (ns < 0) {
-        ::close(out);
-        if (err != out) ::close(err);
-        return fail("cannot open " + path + ": " + std::strerror(errno));
-      }
-    }
-    int report[2];
-    if (::pipe2(report, O_CLOEXEC) != 0) return fail("pipe2 failed");
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    const pid_t parent = ::getpid();
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      // Only async-signal-safe calls until exec.
-      ::setpgid(0, 0);
-      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-      if (::getppid() != parent) ::_exit(125);
-      sigset_t none;
-      sigemptyset(&none);
-      ::sigprocmask(SIG_SETMASK, &none, nullptr);
-      int code = 0;
-      if (ns >= 0 && ::setns(ns, CLONE_NEWNET) != 0) code = errno;
-      if (code == 0) {
-        const int in = ::open("/dev/null", O_RDONLY);
-        if (in >= 0) ::dup2(in, 0);
-        ::dup2(out, 1);
-        ::dup2(err, 2);
-        ::execv(args[0], args.data());
-        code = errno;
-      }
-      const ssize_t ignored = ::write(report[1], &code, sizeof code);
-      (void)ignored;
-      ::_exit(127);
-    }
-    ::close(report[1]);
-    ::close(out);
-    if (err != out) ::close(err);
-    if (ns >= 0) ::close(ns);
-    if (pid < 0) {
-      ::close(report[0]);
-      return fail("fork failed");
-    }
-    ::setpgid(pid, pid);  // also here: no race with an early kill of the group
-    int code = 0;
-    const ssize_t got = ::read(report[0], &code, sizeof code);
-    ::close(report[0]);
-    std::unique_ptr<ChildProcess> child(new ChildProcess(pid, argv, options));
-    if (got == static_cast<ssize_t>(sizeof code)) {
-      child->wait_for(std::chrono::seconds(5));
-      return fail("cannot start " + argv[0] + (options.netns.empty() ? "" : " in netns " + options.netns) + ": " +
-                  std::strerror(code));
-    }
-    return child;
+    return std::unique_ptr<ChildProcess>(new ChildProcess(pid.value(), argv, std::move(options)));
   }
 
   ~ChildProcess() { kill_now(); }
