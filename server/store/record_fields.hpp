@@ -30,11 +30,12 @@ struct RecordField {
   bool required = true;
 };
 
-// "a, b, c, " : the columns in the list's order, each followed by ", ".
+// "a, b, c, " : the columns in the list's order, each followed by ", "
+// (each prefixed "PREFIX." when a query names the table).
 template <class Fields>
-std::string column_list(const Fields& fields) {
+std::string column_list(const Fields& fields, const std::string& prefix = "") {
   std::string s;
-  for (const auto& f : fields) s += std::string(f.column) + ", ";
+  for (const auto& f : fields) s += (prefix.empty() ? "" : prefix + ".") + std::string(f.column) + ", ";
   return s;
 }
 

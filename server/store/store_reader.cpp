@@ -88,12 +88,12 @@ namespace {
 // The limits a listing shows, read from a run's parameters by kind.
 void read_limits(RunRow& r) {
   if (r.optimiser_kind == "cmaes") {
-    const auto parsed = opt::CmaesParams::from_text(r.params_text);
+    const auto parsed = opt::CmaesParams::from_text(r.ga_params);
     const opt::CmaesParams p = parsed.ok() ? parsed.value() : opt::CmaesParams{};
     r.max_generations = p.max_generations;
     r.population_size = p.population_size;
   } else {
-    const auto parsed = opt::GaParams::from_text(r.params_text);
+    const auto parsed = opt::GaParams::from_text(r.ga_params);
     const opt::GaParams p = parsed.ok() ? parsed.value() : opt::GaParams{};
     r.max_generations = p.max_generations;
     r.population_size = p.population_size;
@@ -104,10 +104,9 @@ void read_limits(RunRow& r) {
 
 Result<std::vector<RunRow>> StoreReader::run_rows(std::optional<std::int64_t> only) {
   ReadTransaction tx(db_);
-  std::string sql =
-      "SELECT r.id, r.name, r.model_hash, r.objective, r.state, r.seed, r.ga_params, r.parent_run, "
-      "coalesce(m.name, r.objective, ''), r.optimiser_kind, r.generation, r.evaluations, r.best_fitness, r.created_ms, "
-      "r.updated_ms FROM runs r LEFT JOIN models m ON m.hash = r.model_hash";
+  std::string sql = "SELECT r.id, " + column_list(run_fields(), "r") +
+                    "r.state, coalesce(m.name, r.objective, ''), r.optimiser_kind, r.generation, r.evaluations, "
+                    "r.best_fitness, r.created_ms, r.updated_ms FROM runs r LEFT JOIN models m ON m.hash = r.model_hash";
   if (only) sql += " WHERE r.id = ?";
   sql += " ORDER BY r.id";
   auto st = db_.prepare(sql);
@@ -121,20 +120,15 @@ Result<std::vector<RunRow>> StoreReader::run_rows(std::optional<std::int64_t> on
     const SqliteStatement& s = st.value();
     RunRow r;
     r.id = s.column_int64(0);
-    r.name = s.column_text(1);
-    if (!s.is_null(2)) r.model_hash = s.column_text(2);
-    if (!s.is_null(3)) r.objective = s.column_text(3);
-    r.state = parse_run_state(s.column_text(4)).value_or(RunState::pending);
-    r.seed = static_cast<std::uint64_t>(s.column_int64(5));
-    r.params_text = s.column_text(6);
-    if (!s.is_null(7)) r.parent_run = s.column_int64(7);
-    r.species = s.column_text(8);
-    r.optimiser_kind = s.column_text(9);
-    r.generation = static_cast<int>(s.column_int64(10));
-    r.evaluations = s.column_int64(11);
-    r.best_fitness = s.column_optional_double(12);
-    r.created_ms = s.column_int64(13);
-    r.updated_ms = s.column_int64(14);
+    const int c = read_fields(s, 1, static_cast<RunInfo&>(r), run_fields());
+    r.state = parse_run_state(s.column_text(c)).value_or(RunState::pending);
+    r.species = s.column_text(c + 1);
+    r.optimiser_kind = s.column_text(c + 2);
+    r.generation = static_cast<int>(s.column_int64(c + 3));
+    r.evaluations = s.column_int64(c + 4);
+    r.best_fitness = s.column_optional_double(c + 5);
+    r.created_ms = s.column_int64(c + 6);
+    r.updated_ms = s.column_int64(c + 7);
     read_limits(r);
     r.species_key = r.model_hash ? *r.model_hash : "objective:" + r.objective.value_or("");
     rows.push_back(std::move(r));

@@ -60,22 +60,15 @@ struct EvaluationResult {
 };
 
 // One run as the listings show it (strider run list, status, best, the
-// dashboard): its settings and where it stands, from the runs row.
-struct RunRow {
+// dashboard), from the runs row: its settings (the RunInfo it derives from,
+// read by the one list in run_fields.hpp) and where it stands.
+struct RunRow : RunInfo {
   std::int64_t id = 0;
-  std::string name;
-  std::optional<std::string> model_hash;
-  std::optional<std::string> objective;
   std::string species;      // the model's name, or the objective's
   std::string species_key;  // the model hash, or "objective:<name>" (as SpeciesBest::species)
-  RunState state = RunState::pending;
-  std::uint64_t seed = 0;
-  std::string optimiser_kind;  // "ga" or "cmaes"
-  std::string params_text;     // runs.ga_params: the optimiser's parameters
   // From the parameters (their defaults if the stored text does not parse).
   int max_generations = 0;
   int population_size = 0;  // GA: every generation; CMA-ES: the first (0 = default)
-  std::optional<std::int64_t> parent_run;
   int generation = 0;
   std::int64_t evaluations = 0;
   std::optional<double> best_fitness;
