@@ -291,13 +291,7 @@ std::optional<std::string> parse_args(int argc, char** argv, Options& o) {
     std::printf("%s", kUsage);
     std::exit(0);
   }
-  if (const auto p = a.first_problem()) {
-    using Kind = flags::FlagProblem::Kind;
-    return p->kind == Kind::needs_value    ? "missing value after " + p->flag
-           : p->kind == Kind::given_twice  ? p->flag + " given twice"
-           : p->kind == Kind::unknown_flag ? "unknown option " + p->flag
-                                           : "unexpected argument " + p->flag;
-  }
+  if (const auto p = a.first_problem()) return flags::describe_problem(*p);
   o.keep_db = a.has("--keep-db");
   std::optional<std::string> bad;
   const auto number = [&](const std::string& flag, auto& out) {

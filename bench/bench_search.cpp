@@ -126,13 +126,7 @@ Options parse(int argc, char** argv) {
     std::printf("%s", kUsage);
     std::exit(0);
   }
-  if (const auto p = a.first_problem()) {
-    using Kind = flags::FlagProblem::Kind;
-    usage(p->kind == Kind::needs_value    ? p->flag + " needs a value"
-          : p->kind == Kind::given_twice  ? p->flag + " given twice"
-          : p->kind == Kind::unknown_flag ? "unknown flag " + p->flag
-                                          : "unexpected argument " + p->flag);
-  }
+  if (const auto p = a.first_problem()) usage(flags::describe_problem(*p));
   Options o;
   for (const auto& [f, v] : a.values) {
     if (f == "--optimiser") o.optimiser = v;
@@ -199,6 +193,13 @@ void evaluate_all(const CompiledModel& model, const std::vector<const std::vecto
   for (auto& t : pool) t.join();
 }
 
+// --params / --then-params text ("a = 1;b = 2") as params lines.
+std::string param_lines(const std::string& semicolon_separated) {
+  std::string lines;
+  for (char c : semicolon_separated) lines += c == ';' ? '\n' : c;
+  return lines + "\n";
+}
+
 constexpr long long kProgressEvals = 5000;     // a best-so-far line this often
 constexpr std::uint64_t kTrySeedStride = 7919;  // try t of seed s runs with seed s + t x this
 
@@ -238,10 +239,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", to_string(model.errors()).c_str());
     return 1;
   }
-  const genome::GenomeLayout layout(model.value());
-  std::vector<opt::GeneBound> bounds;
+  const std::vector<opt::GeneBound> bounds = genome::GenomeLayout(model.value()).all_bounds();
   std::vector<std::vector<double>> initial;  // --centre: one genome at the middle of every gene's range
-  for (const auto& b : layout.all_bounds()) bounds.push_back({b.lo, b.hi});
   if (o.centre) {
     initial.emplace_back();
     for (const auto& b : bounds) initial.back().push_back(0.5 * (b.lo + b.hi));
@@ -275,8 +274,7 @@ int main(int argc, char** argv) {
     params += "max_generations = 100000000\n";
     if (o.optimiser == "ga") params += "stall_generations = " + std::to_string(o.stall) + "\n";
     if (o.sigma0 > 0) params += "sigma0_fraction = " + std::to_string(o.sigma0) + "\n";
-    for (char c : o.extra_params) params += c == ';' ? '\n' : c;
-    params += "\n";
+    params += param_lines(o.extra_params);
     CompiledModel seed_model = model.value();  // widened bounds apply to this seed only
     auto created = opt::create_optimizer(o.optimiser, params, bounds, static_cast<std::uint64_t>(seed), initial);
     if (!created.ok()) {
@@ -333,11 +331,8 @@ int main(int argc, char** argv) {
                     sim::describe_binding(seed_model, *side).c_str(),
                     *side == sim::BoundSide::kLower ? g.cycle_time_min_s : g.cycle_time_max_s, out.evaluations);
         seed_model = std::move(widened).value();
-        const genome::GenomeLayout widened_layout(seed_model);
-        std::vector<opt::GeneBound> wb;
-        for (const auto& b : widened_layout.all_bounds()) wb.push_back({b.lo, b.hi});
-        auto again = opt::create_optimizer(kind, params, wb, static_cast<std::uint64_t>(seed) + 1000003ull * ++widenings,
-                                           {best_genes});
+        auto again = opt::create_optimizer(kind, params, genome::GenomeLayout(seed_model).all_bounds(),
+                                           static_cast<std::uint64_t>(seed) + 1000003ull * ++widenings, {best_genes});
         if (!again.ok()) return 1;
         optimiser = std::move(again).value();
         continue;
@@ -354,13 +349,9 @@ int main(int argc, char** argv) {
       }
       if (!handed_over && out.evaluations >= o.then_at) {
         handed_over = true;
-        std::string then_params;
-        for (char c : o.then_params) then_params += c == ';' ? '\n' : c;
-        then_params += "\nmax_generations = 100000000\n";
-        const genome::GenomeLayout now_layout(seed_model);
-        std::vector<opt::GeneBound> nb;
-        for (const auto& b : now_layout.all_bounds()) nb.push_back({b.lo, b.hi});
-        auto next = opt::create_optimizer(o.then, then_params, nb, static_cast<std::uint64_t>(seed), {best_genes});
+        const std::string then_params = param_lines(o.then_params) + "max_generations = 100000000\n";
+        auto next = opt::create_optimizer(o.then, then_params, genome::GenomeLayout(seed_model).all_bounds(),
+                                          static_cast<std::uint64_t>(seed), {best_genes});
         if (!next.ok()) {
           std::fprintf(stderr, "%s\n", to_string(next.errors()).c_str());
           return 1;

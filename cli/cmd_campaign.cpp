@@ -170,8 +170,7 @@ int campaign_create(const std::vector<std::string>& args) {
   if (!settings.value().empty()) model = make_model_variant(model.value(), settings.value());
   if (!model.ok()) return fail_diagnostics(model.errors());
   const genome::GenomeLayout layout(model.value());
-  std::vector<opt::GeneBound> bounds;
-  for (const auto& b : layout.all_bounds()) bounds.push_back({b.lo, b.hi});
+  const std::vector<opt::GeneBound>& bounds = layout.all_bounds();
   c.model_hash = model->content_hash;
   c.name = a.value("--name").value_or(model->name + " campaign");
 

@@ -377,7 +377,7 @@ int run(const std::vector<std::string>& args) {
     target.model_hash = target.model->content_hash;
     target.model_text = target.model->text;
     const genome::GenomeLayout layout(*target.model);
-    for (const auto& b : layout.all_bounds()) target.bounds.push_back({b.lo, b.hi});
+    target.bounds = layout.all_bounds();
     std::printf("model          %s (%s, %zu genes)\n", path.c_str(), target.model_hash.substr(0, 12).c_str(),
                 layout.gene_count());
   }

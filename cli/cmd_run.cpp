@@ -106,8 +106,7 @@ int run_create(const std::vector<std::string>& args) {
     if (!model.ok()) return fail_diagnostics(model.errors());
     if (!settings.value().empty()) model = make_model_variant(model.value(), settings.value());
     if (!model.ok()) return fail_diagnostics(model.errors());
-    const genome::GenomeLayout layout(model.value());
-    for (const auto& b : layout.all_bounds()) bounds.push_back({b.lo, b.hi});
+    bounds = genome::GenomeLayout(model.value()).all_bounds();
     model_hash = model->content_hash;
     model_name = model->name;
     model_text = model->text;

@@ -55,6 +55,16 @@ ParsedFlags parse_flags(std::span<const std::string> args, const FlagSpec& spec)
   return out;
 }
 
+std::string describe_problem(const FlagProblem& problem) {
+  switch (problem.kind) {
+    case FlagProblem::Kind::needs_value: return problem.flag + " needs a value";
+    case FlagProblem::Kind::given_twice: return problem.flag + " given twice";
+    case FlagProblem::Kind::unknown_flag: return "unknown flag " + problem.flag;
+    case FlagProblem::Kind::unexpected_argument: return "unexpected argument " + problem.flag;
+  }
+  return {};
+}
+
 std::variant<std::vector<std::string>, int> positional_arguments(int argc, char** argv, const char* program,
                                                                  const char* usage, std::size_t max) {
   const std::vector<std::string> args(argv + 1, argv + argc);
@@ -68,8 +78,8 @@ std::variant<std::vector<std::string>, int> positional_arguments(int argc, char*
     return 2;
   };
   for (const std::string& arg : a.extras)
-    if (arg.size() > 1 && arg[0] == '-') return usage_error("unknown option " + arg);
-  if (a.extras.size() > max) return usage_error("unexpected argument " + a.extras[max]);
+    if (arg.size() > 1 && arg[0] == '-') return usage_error(describe_problem({FlagProblem::Kind::unknown_flag, arg}));
+  if (a.extras.size() > max) return usage_error(describe_problem({FlagProblem::Kind::unexpected_argument, a.extras[max]}));
   return a.extras;
 }
 

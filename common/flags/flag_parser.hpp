@@ -47,6 +47,11 @@ struct ParsedFlags {
 
 ParsedFlags parse_flags(std::span<const std::string> args, const FlagSpec& spec);
 
+// The plain wording of a problem, naming the flag ("--budget needs a value",
+// "unknown flag --bogus"): the benchmarks'. strider, strider-server and
+// strider-client word theirs in their documented styles.
+std::string describe_problem(const FlagProblem& problem);
+
 // A command line of positional arguments only (the benchmarks'): --help or
 // -h prints `usage` on stdout (status 0); an argument that looks like a flag,
 // or more than `max` arguments, is a usage error: "PROGRAM: why" and the

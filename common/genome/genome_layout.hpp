@@ -9,6 +9,7 @@
 
 #include "common/core/result.hpp"
 #include "common/model/model.hpp"
+#include "common/objective/gene_bound.hpp"
 
 namespace strider::genome {
 
@@ -16,11 +17,6 @@ inline constexpr std::size_t kLevelsPerHalfCycle = 5;
 inline constexpr std::size_t kPeriodsPerCycle = 2 * kLevelsPerHalfCycle;
 
 using Genome = std::vector<double>;
-
-struct GeneBounds {
-  double lo = 0;
-  double hi = 0;
-};
 
 class GenomeLayout {
  public:
@@ -32,8 +28,9 @@ class GenomeLayout {
   static constexpr std::size_t level_gene(std::size_t muscle, std::size_t level) {
     return 1 + kLevelsPerHalfCycle * muscle + level;
   }
-  const GeneBounds& bounds(std::size_t gene) const { return bounds_[gene]; }
-  const std::vector<GeneBounds>& all_bounds() const { return bounds_; }
+  const opt::GeneBound& bounds(std::size_t gene) const { return bounds_[gene]; }
+  // The optimiser's bounds as they are: an optimiser searches within these.
+  const std::vector<opt::GeneBound>& all_bounds() const { return bounds_; }
 
   // What gene i controls: "cycle time" or "knee_extensor_left level 1".
   // Precondition: gene < gene_count().
@@ -47,7 +44,7 @@ class GenomeLayout {
 
  private:
   std::vector<std::string> muscle_names_;
-  std::vector<GeneBounds> bounds_;
+  std::vector<opt::GeneBound> bounds_;
 };
 
 }  // namespace strider::genome

@@ -176,7 +176,6 @@ Result<EvaluationResult> evaluate_once(const CompiledModel& model, const genome:
         r.diverged_reason = "implausible state at t = " + fmt(t) + " s: the bodies gained " + fmt(gained) +
                             " J, more than the bound of " + fmt(bound) + " J the muscles could supply";
       }
-
     } else {
       r.diverged_reason = "non-finite body state at t = " + fmt(t) + " s";
     }

@@ -239,9 +239,7 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   const auto model = load_model_text(a.next->model_xml, "model " + model_hash);
   if (!model.ok()) return model.errors();
   a.next->model_name = model.value().name;
-  const genome::GenomeLayout layout(model.value());
-  std::vector<opt::GeneBound> bounds;
-  for (const auto& b : layout.all_bounds()) bounds.push_back({b.lo, b.hi});
+  const std::vector<opt::GeneBound> bounds = genome::GenomeLayout(model.value()).all_bounds();
   const std::uint64_t seed = c.seed + kRoundSeedStride * static_cast<std::uint64_t>(round);
   const store::CampaignInfo::OptimiserSpec spec = round_optimiser(c, a.phase);
   auto optimizer = opt::create_optimizer(spec.kind, spec.params, bounds, seed, initial);

@@ -30,7 +30,7 @@ inline const CompiledModel& short_biped() {
   return m;
 }
 
-inline std::vector<double> random_genome(const std::vector<genome::GeneBounds>& bounds, std::uint64_t seed) {
+inline std::vector<double> random_genome(const std::vector<opt::GeneBound>& bounds, std::uint64_t seed) {
   Rng rng(seed);
   std::vector<double> g;
   for (const auto& b : bounds) g.push_back(rng.uniform(b.lo, b.hi));
@@ -42,9 +42,7 @@ inline std::vector<double> random_biped_genome(std::uint64_t seed) {
 }
 
 inline std::vector<double> random_synthetic_genome(std::uint64_t seed) {
-  std::vector<genome::GeneBounds> bounds;
-  for (const auto& b : opt::synthetic_genome_bounds()) bounds.push_back({b.lo, b.hi});
-  return random_genome(bounds, seed);
+  return random_genome(opt::synthetic_genome_bounds(), seed);
 }
 
 }  // namespace strider::client::testing

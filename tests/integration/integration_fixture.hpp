@@ -221,11 +221,8 @@ inline RunHistory reference_for(const std::string& db, std::int64_t run) {
     return {};
   }
   auto compiled = std::make_shared<CompiledModel>(std::move(model).value());
-  std::vector<opt::GeneBound> bounds;
-  const genome::GenomeLayout layout(*compiled);
-  for (const auto& b : layout.all_bounds()) bounds.push_back({b.lo, b.hi});
   sim::prepare_ode_for_this_thread();  // as every client's simulation thread does
-  return reference_history(kind, params, std::move(bounds), info.value().seed,
+  return reference_history(kind, params, genome::GenomeLayout(*compiled).all_bounds(), info.value().seed,
                            [compiled](const std::vector<double>& g) {
                              auto r = sim::evaluate(*compiled, g);
                              if (!r.ok()) {
