@@ -30,7 +30,7 @@
 // size as a fraction of every gene's range (a local search around --from).
 //
 // --out DIR: writes DIR/seed-N.genome and DIR/seed-N.xml (the model the best
-// ran on, widened bounds included) for every seed.
+// ran on, widened bounds included) for every seed; DIR is made if missing.
 //
 // --stall G --tries K: the method's repeat rule. A GA run stops once its
 // best improved by no more than 0.1 % over G generations (GaParams stall);
@@ -49,6 +49,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -168,6 +169,11 @@ Options parse(int argc, char** argv) {
   if (!o.then.empty() && o.then_at < 1) usage("--then needs --then-at EVALS >= 1");
   if (!o.then.empty() && o.tries > 1) usage("--then and --tries cannot be combined");
   if (o.threads <= 0) o.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Made now, so a folder that cannot be made fails before the search, not after it.
+  std::error_code made;
+  if (!o.out_dir.empty() && !std::filesystem::is_directory(o.out_dir) &&
+      !std::filesystem::create_directories(o.out_dir, made))
+    usage("--out: cannot make the folder " + o.out_dir + (made ? ": " + made.message() : ""));
   return o;
 }
 
@@ -379,7 +385,7 @@ int main(int argc, char** argv) {
       g << genome::format_genome(genome::GenomeLayout(seed_model), best_genes);
       std::ofstream m(stem + ".xml", std::ios::binary | std::ios::trunc);
       m << seed_model.text;
-      if (!g || !m) usage("cannot write " + stem + ".genome/.xml");
+      if (!g || !m) usage("cannot write " + stem + ".genome or " + stem + ".xml");
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("seed_%d_evaluations: %lld\nseed_%d_evals_to_good_quality: %s\n", seed, out.evaluations, seed,

@@ -75,6 +75,31 @@ int run_python(const std::string& script, const std::string& out_dir) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
 
+// Figure 4's bars as a table: how far each variant's campaign got, so a bar
+// cut by budget reads as such, with the search it was given.
+std::string figure4_table_md(const std::vector<ReportRecord>& records) {
+  const auto bars = sensitivity_bars(records);
+  if (bars.empty()) return "";
+  std::string s =
+      "| species | variant | top speed m/s | of the baseline | campaign | rounds (good quality) | evaluations | "
+      "wall h |\n|---|---|---|---|---|---|---|---|\n";
+  for (const SensitivityBar& b : bars) {
+    const ReportRecord& v = *b.variant;
+    std::string campaign;
+    if (v.state == "done" || v.state == "cancelled")
+      campaign = v.top ? "ended: " + v.outcome.value_or(v.state) : b.status;
+    else
+      campaign = "cut by budget (" + v.state + "): provisional";
+    if (b.base && !provisional_reason(*b.base).empty()) campaign += "; the baseline is provisional";
+    s += "| " + md_genus(v.species) + " | " + b.parameter + " " + b.value + " | " +
+         (b.speed_m_s ? md_number(*b.speed_m_s, "%.2f") : std::string("-")) + " | " +
+         (b.relative_speed ? md_number(*b.relative_speed, "%.2f") : std::string("-")) + " | " + campaign + " | " +
+         std::to_string(v.rounds) + " (" + std::to_string(v.good_rounds) + ") | " + md_count(v.evaluations) + " | " +
+         md_number(v.wall_s / 3600, "%.2f") + " |\n";
+  }
+  return s + "\n";
+}
+
 std::string index_md(const std::vector<SpeciesRow>& rows, const std::vector<ReportRecord>& records,
                      const std::string& table1) {
   std::string s =
@@ -98,8 +123,8 @@ std::string index_md(const std::vector<SpeciesRow>& rows, const std::vector<Repo
       "## Figure 4: sensitivity\n\n"
       "![Figure 4](figure4.png)\n\n"
       "Top speed of each sensitivity variant (results/SPECIES-OVERRIDE-VALUE/, its override recorded as PLACEHOLDER "
-      "provenance) relative to its species' own record. [SVG](figure4.svg); data: [figure4.csv](figure4.csv).\n\n"
-      "## Animations\n\n";
+      "provenance) relative to its species' own record. [SVG](figure4.svg); data: [figure4.csv](figure4.csv).\n\n" +
+      figure4_table_md(records) + "## Animations\n\n";
   bool any = false;
   for (const SpeciesRow& r : rows) {
     if (!r.record || !r.record->top) continue;

@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "cli/report_csv.hpp"
@@ -123,28 +124,51 @@ inline std::pair<std::string, std::string> variant_override(const std::string& v
   return {variant, ""};
 }
 
-// figure4.csv: each variant record's top speed relative to its species'
-// record (the baseline).
-inline std::string figure4_csv(const std::vector<ReportRecord>& records) {
-  std::string out = csv_row({"species", "record", "parameter", "value", "baseline_speed_m_s", "speed_m_s",
-                             "relative_speed", "status", "provisional"});
+// One bar of Figure 4: a variant record against its species' record (the
+// baseline).
+struct SensitivityBar {
+  const ReportRecord* variant = nullptr;
+  const ReportRecord* base = nullptr;  // nothing: no record of the species itself
+  std::string parameter, value;        // the builder override and its value
+  std::optional<double> base_speed_m_s, speed_m_s, relative_speed;
+  std::string status;                  // "ok" or why there is no bar
+  bool provisional = false;            // either campaign not at its plateau
+};
+
+inline std::vector<SensitivityBar> sensitivity_bars(const std::vector<ReportRecord>& records) {
+  std::vector<SensitivityBar> bars;
   for (const ReportRecord& v : records) {
     if (v.variant.empty()) continue;
-    const ReportRecord* base = nullptr;
-    for (const ReportRecord& b : records)
-      if (b.variant.empty() && b.species == v.species) base = &b;
-    const auto [parameter, value] = variant_override(v.variant);
-    std::optional<double> base_speed, speed, relative;
-    if (base && base->top) base_speed = base->top->speed_m_s;
-    if (v.top) speed = v.top->speed_m_s;
-    std::string status = "ok";
-    if (!v.top) status = no_gait_text(v);
-    else if (!base) status = "no baseline record";
-    else if (!base->top) status = "baseline: " + no_gait_text(*base);
-    if (speed && base_speed) relative = *speed / *base_speed;
-    const bool provisional = !provisional_reason(v).empty() || (base && !provisional_reason(*base).empty());
-    out += csv_row({v.species, v.folder, csv_text(parameter), csv_text(value), csv_number(base_speed), csv_number(speed),
-                    csv_number(relative), csv_text(status), provisional ? "1" : "0"});
+    SensitivityBar b;
+    b.variant = &v;
+    for (const ReportRecord& r : records)
+      if (r.variant.empty() && r.species == v.species) b.base = &r;
+    std::tie(b.parameter, b.value) = variant_override(v.variant);
+    if (b.base && b.base->top) b.base_speed_m_s = b.base->top->speed_m_s;
+    if (v.top) b.speed_m_s = v.top->speed_m_s;
+    b.status = "ok";
+    if (!v.top) b.status = no_gait_text(v);
+    else if (!b.base) b.status = "no baseline record";
+    else if (!b.base->top) b.status = "baseline: " + no_gait_text(*b.base);
+    if (b.speed_m_s && b.base_speed_m_s) b.relative_speed = *b.speed_m_s / *b.base_speed_m_s;
+    b.provisional = !provisional_reason(v).empty() || (b.base && !provisional_reason(*b.base).empty());
+    bars.push_back(std::move(b));
+  }
+  return bars;
+}
+
+// figure4.csv: each variant's bar, with the search it took (rounds,
+// evaluations, wall time) and the state its campaign was exported in.
+inline std::string figure4_csv(const std::vector<ReportRecord>& records) {
+  std::string out = csv_row({"species", "record", "parameter", "value", "baseline_speed_m_s", "speed_m_s",
+                             "relative_speed", "status", "provisional", "rounds", "good_quality_rounds",
+                             "evaluations", "wall_s", "state"});
+  for (const SensitivityBar& b : sensitivity_bars(records)) {
+    const ReportRecord& v = *b.variant;
+    out += csv_row({v.species, v.folder, csv_text(b.parameter), csv_text(b.value), csv_number(b.base_speed_m_s),
+                    csv_number(b.speed_m_s), csv_number(b.relative_speed), csv_text(b.status),
+                    b.provisional ? "1" : "0", std::to_string(v.rounds), std::to_string(v.good_rounds),
+                    std::to_string(v.evaluations), csv_number(v.wall_s), csv_text(state_text(v))});
   }
   return out;
 }

@@ -235,6 +235,20 @@ TEST_F(Report, FigureDataAreTheRecordsPoints) {
   EXPECT_EQ(r0->at("status"), "ok");
   EXPECT_EQ(none->at("speed_m_s"), "");
   EXPECT_EQ(none->at("status"), "no good-quality gait yet in 1 try");
+  // Each bar carries the search its record spent, as the record states it.
+  for (const char* name : {"homo-fixture-round0", "homo-fixture-nogait"}) {
+    const nlohmann::json c = record(name);
+    const Row& row = *find_row(f4, "record", name);
+    EXPECT_EQ(row.at("evaluations"), std::to_string(c["evaluations"].get<long long>())) << name;
+    EXPECT_EQ(row.at("rounds"), std::to_string(c["rounds"].size())) << name;
+    EXPECT_EQ(number(row, "wall_s"), c["wall_s"].get<double>()) << name;
+    EXPECT_EQ(row.at("state").substr(0, c["state"].get<std::string>().size()), c["state"].get<std::string>()) << name;
+  }
+  // index.md lists the same bars, a campaign that has not ended as cut by budget.
+  const std::string index = read(*out_ + "/index.md");
+  const auto at = index.find("| *Homo* | ");
+  ASSERT_NE(at, std::string::npos) << "no sensitivity table in index.md";
+  EXPECT_NE(index.find("cut by budget (running): provisional", at), std::string::npos);
 }
 
 // The animation's frames are rows of the record's own trajectory
