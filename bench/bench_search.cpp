@@ -8,14 +8,11 @@
 // at half the search step, and its cycle time checked against the bounds.
 // Prints "name: value" lines: one block per seed, then the summary.
 //
-// usage: strider-bench-search [--optimiser ga|cmaes|map-elites] [--species homo] [--seeds 1-5]
+// usage: strider-bench-search [--optimiser ga|cmaes] [--species homo] [--seeds 1-5]
 //          [--budget 50000] [--population 0] [--robust 0] [--step-robust 0|1] [--dt 0.001]
 //          [--widen 0] [--fall-penalty 0] [--stall 0] [--tries 1] [--centre 0] [--threads N]
 //          [--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR]
 //          [--then ga|cmaes --then-at EVALS --then-params TEXT]
-//
-// --optimiser map-elites: the bench's MAP-Elites probe (map_elites_probe.hpp;
-// --population is its batch), not an optimiser the server can run.
 //
 // --params TEXT: more of the optimiser's parameters in its text form, lines
 // separated by ';', e.g. --params 'crossover = blend;mutation_probability = 0.1'.
@@ -57,7 +54,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -68,14 +64,11 @@
 #include "common/model/model_variant.hpp"
 #include "common/sim/evaluation.hpp"
 #include "common/sim/gait_quality.hpp"
-#include "bench/map_elites_probe.hpp"
 #include "server/opt/optimizer_factory.hpp"
 
 namespace {
 
 using namespace strider;
-
-constexpr std::string_view kMapElites = "map-elites";  // the bench's own probe (map_elites_probe.hpp)
 
 struct Options {
   std::string optimiser = "ga";  // the better one on Homo (docs/optimiser.md)
@@ -105,7 +98,7 @@ struct Options {
 };
 
 constexpr const char* kUsage =
-    "usage: strider-bench-search [--optimiser ga|cmaes|map-elites] [--species NAME] "
+    "usage: strider-bench-search [--optimiser ga|cmaes] [--species NAME] "
     "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--widen-upright 0|1] [--fall-penalty F] [--stall G] [--tries K] [--centre 0|1] [--dt S] [--threads N] "
     "[--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR] [--then KIND --then-at EVALS --then-params TEXT]\n";
 
@@ -175,8 +168,6 @@ Options parse(int argc, char** argv) {
   if (o.sigma0 < 0 || (o.sigma0 > 0 && o.optimiser != "cmaes")) usage("--sigma0 is CMA-ES's and must be > 0");
   if (!o.then.empty() && o.then_at < 1) usage("--then needs --then-at EVALS >= 1");
   if (!o.then.empty() && o.tries > 1) usage("--then and --tries cannot be combined");
-  if (o.optimiser == kMapElites && (!o.then.empty() || o.tries > 1 || o.widen > 0 || o.centre || !o.from_genome.empty()))
-    usage("--optimiser map-elites takes none of --then, --tries, --widen, --centre, --from");
   if (o.threads <= 0) o.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // Made now, so a folder that cannot be made fails before the search, not after it.
   std::error_code made;
@@ -291,44 +282,22 @@ int main(int argc, char** argv) {
     if (o.sigma0 > 0) params += "sigma0_fraction = " + std::to_string(o.sigma0) + "\n";
     params += param_lines(o.extra_params);
     CompiledModel seed_model = model.value();  // widened bounds apply to this seed only
-    int tries = 1;
-    long long next_progress = kProgressEvals;
-    SeedOutcome out;
-    const auto t0 = std::chrono::steady_clock::now();
-    std::optional<sim::EvaluationResult> best;
-    std::vector<double> best_genes;
-    auto progress = [&](long long evaluations, const sim::EvaluationResult& b) {
-      if (evaluations != next_progress) return;
-      next_progress += kProgressEvals;
-      std::printf("seed_%d_best_at_%lld: %.4f m (%.3f m/s), %s\n", seed, evaluations, b.distance_m, b.speed_m_s,
-                  b.fell ? "falls" : "stays up");
-      std::fflush(stdout);
-    };
-    if (o.optimiser == kMapElites) {
-      auto a = bench::run_map_elites(
-          seed_model, bounds, static_cast<std::uint64_t>(seed), o.budget, o.population > 0 ? o.population : 100,
-          o.threads, [](const sim::EvaluationResult& r) { return sim::good_quality(r); }, progress,
-          [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); });
-      out.evaluations = a.evaluations;
-      out.evals_to_good_quality = a.evals_to_good_quality;
-      out.wall_to_good_quality_s = a.wall_to_good_quality_s;
-      best = a.best;
-      best_genes = a.best_genes;
-      std::printf("seed_%d_cells_filled: %zu of %d\n", seed, a.cells_filled, bench::kCycleBins * bench::kLateSpeedBins);
-    }
-    auto created = o.optimiser == kMapElites
-                       ? Result<std::unique_ptr<opt::Optimizer>>(std::unique_ptr<opt::Optimizer>())
-                       : opt::create_optimizer(o.optimiser, params, bounds, static_cast<std::uint64_t>(seed), initial);
+    auto created = opt::create_optimizer(o.optimiser, params, bounds, static_cast<std::uint64_t>(seed), initial);
     if (!created.ok()) {
       std::fprintf(stderr, "%s\n", to_string(created.errors()).c_str());
       return 1;
     }
     std::unique_ptr<opt::Optimizer> optimiser = std::move(created).value();
-    int widenings = 0;
+    int widenings = 0, tries = 1;
     bool handed_over = o.then.empty();
     std::string kind = o.optimiser;  // --then: o.then once handed over
+    long long next_progress = kProgressEvals;
+    SeedOutcome out;
+    const auto t0 = std::chrono::steady_clock::now();
     std::vector<sim::EvaluationResult> results;
-    while (optimiser && out.evaluations < o.budget) {
+    std::optional<sim::EvaluationResult> best;
+    std::vector<double> best_genes;
+    while (out.evaluations < o.budget) {
       opt::Optimizer& opt = *optimiser;
       const std::vector<int> pending = opt.pending();
       std::vector<const std::vector<double>*> genomes;
@@ -347,7 +316,12 @@ int main(int argc, char** argv) {
           best_genes = *genomes[k];
           improved = true;
         }
-        progress(out.evaluations, *best);
+        if (out.evaluations == next_progress) {
+          next_progress += kProgressEvals;
+          std::printf("seed_%d_best_at_%lld: %.4f m (%.3f m/s), %s\n", seed, out.evaluations, best->distance_m,
+                      best->speed_m_s, best->fell ? "falls" : "stays up");
+          std::fflush(stdout);
+        }
       }
       // Only a gait worth reporting (good quality) can show that a bound
       // limits the answer; an early random best on a bound shows nothing.
