@@ -92,7 +92,6 @@ struct Options {
   double sigma0 = 0;        // CMA-ES sigma0_fraction; 0: its default
   std::string extra_params;  // --params: more `key = value` params lines, ';'-separated
   std::string out_dir;  // non-empty: each seed's best genome and its model written here
-  bool phase_gene = false;  // one more gene: the controller's phase at t = 0
   std::string then;         // non-empty: the optimiser that takes over at then_at evaluations
   long long then_at = 0;
   std::string then_params;  // its params, ';'-separated
@@ -101,7 +100,7 @@ struct Options {
 constexpr const char* kUsage =
     "usage: strider-bench-search [--optimiser ga|cmaes] [--species NAME] "
     "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--widen-upright 0|1] [--fall-penalty F] [--stall G] [--tries K] [--centre 0|1] [--dt S] [--threads N] "
-    "[--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR] [--then KIND --then-at EVALS --then-params TEXT] [--phase-gene 0|1]\n";
+    "[--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR] [--then KIND --then-at EVALS --then-params TEXT]\n";
 
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr, "strider-bench-search: %s\n%s", why.c_str(), kUsage);
@@ -121,7 +120,7 @@ Options parse(int argc, char** argv) {
       args, {{"--optimiser", "--species", "--seeds", "--budget", "--population", "--robust", "--step-robust",
               "--widen", "--widen-upright", "--fall-penalty", "--stall", "--tries", "--centre", "--dt", "--threads",
               "--models", "--model", "--from", "--sigma0", "--out", "--params", "--then", "--then-at",
-              "--then-params", "--phase-gene"},
+              "--then-params"},
              {"--help", "-h"},
              {}});
   if (a.has("--help") || a.has("-h")) {
@@ -159,7 +158,6 @@ Options parse(int argc, char** argv) {
     else if (f == "--then") o.then = v;
     else if (f == "--then-at") o.then_at = static_cast<long long>(number(f, v));
     else if (f == "--then-params") o.then_params = v;
-    else if (f == "--phase-gene") o.phase_gene = number(f, v) != 0;
   }
   if (o.budget < 1) usage("--budget must be at least 1");
   if (!(o.robust >= 0 && o.robust <= 0.5)) usage("--robust must be in [0, 0.5]");
@@ -170,8 +168,6 @@ Options parse(int argc, char** argv) {
   if (o.sigma0 < 0 || (o.sigma0 > 0 && o.optimiser != "cmaes")) usage("--sigma0 is CMA-ES's and must be > 0");
   if (!o.then.empty() && o.then_at < 1) usage("--then needs --then-at EVALS >= 1");
   if (!o.then.empty() && o.tries > 1) usage("--then and --tries cannot be combined");
-  if (o.phase_gene && (o.widen > 0 || o.centre || !o.from_genome.empty() || !o.then.empty()))
-    usage("--phase-gene takes none of --widen, --centre, --from, --then");
   if (o.threads <= 0) o.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // Made now, so a folder that cannot be made fails before the search, not after it.
   std::error_code made;
@@ -182,28 +178,13 @@ Options parse(int argc, char** argv) {
 }
 
 // Evaluates genomes[i] into out[i] on `threads` threads.
-// With phase_gene, a genome's last gene is the controller's phase at t = 0.
-// dt_s > 0: a re-simulation at that step from the nominal start, once.
-Result<sim::EvaluationResult> evaluate_genome(const CompiledModel& model, const std::vector<double>& genes,
-                                              bool phase_gene, double dt_s = 0) {
-  sim::EvaluationOptions options;
-  if (dt_s > 0) {
-    options.dt_s = dt_s;
-    options.start_speed_factors = {1.0};
-    options.step_factors = {1.0};
-  }
-  if (!phase_gene) return sim::evaluate(model, genes, options);
-  options.start_phase = genes.back();
-  return sim::evaluate(model, std::vector<double>(genes.begin(), genes.end() - 1), options);
-}
-
 void evaluate_all(const CompiledModel& model, const std::vector<const std::vector<double>*>& genomes,
-                  std::vector<sim::EvaluationResult>& out, int threads, bool phase_gene) {
+                  std::vector<sim::EvaluationResult>& out, int threads) {
   out.assign(genomes.size(), {});
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < genomes.size();) {
-      auto r = evaluate_genome(model, *genomes[i], phase_gene);
+      auto r = sim::evaluate(model, *genomes[i]);
       if (r.ok()) {
         out[i] = std::move(r).value();
       } else {
@@ -264,8 +245,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", to_string(model.errors()).c_str());
     return 1;
   }
-  std::vector<opt::GeneBound> bounds = genome::GenomeLayout(model.value()).all_bounds();
-  if (o.phase_gene) bounds.push_back({0.0, std::nextafter(1.0, 0.0)});
+  const std::vector<opt::GeneBound> bounds = genome::GenomeLayout(model.value()).all_bounds();
   std::vector<std::vector<double>> initial;  // --centre: one genome at the middle of every gene's range
   if (o.centre) {
     initial.emplace_back();
@@ -322,7 +302,7 @@ int main(int argc, char** argv) {
       const std::vector<int> pending = opt.pending();
       std::vector<const std::vector<double>*> genomes;
       for (int i : pending) genomes.push_back(&opt.ask()[static_cast<std::size_t>(i)].genes);
-      evaluate_all(seed_model, genomes, results, o.threads, o.phase_gene);
+      evaluate_all(seed_model, genomes, results, o.threads);
       bool improved = false;
       for (std::size_t k = 0; k < pending.size(); ++k) {
         ++out.evaluations;
@@ -396,16 +376,13 @@ int main(int argc, char** argv) {
     total_evals += out.evaluations;
     out.best = *best;
     out.best_fitness_m = best->fitness;
-    auto hs = evaluate_genome(seed_model, best_genes, o.phase_gene,
-                              seed_model.evaluation.finest_dt_s(seed_model.world.dt_s) / 2);
+    auto hs = sim::resimulate_at_half_step(seed_model, best_genes);
     if (hs.ok()) out.half_step = hs.value();
-    if (o.phase_gene) std::printf("seed_%d_best_start_phase: %.4f\n", seed, best_genes.back());
     out.bound_binding = sim::cycle_time_bound_binding(seed_model, out.best.cycle_time_s).has_value();
     if (!o.out_dir.empty()) {
       const std::string stem = o.out_dir + "/seed-" + std::to_string(seed);
       std::ofstream g(stem + ".genome", std::ios::binary | std::ios::trunc);
-      g << genome::format_genome(genome::GenomeLayout(seed_model),
-                                 o.phase_gene ? std::vector<double>(best_genes.begin(), best_genes.end() - 1) : best_genes);
+      g << genome::format_genome(genome::GenomeLayout(seed_model), best_genes);
       std::ofstream m(stem + ".xml", std::ios::binary | std::ios::trunc);
       m << seed_model.text;
       if (!g || !m) usage("cannot write " + stem + ".genome or " + stem + ".xml");

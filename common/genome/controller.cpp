@@ -4,9 +4,9 @@
 
 namespace strider::genome {
 
-Controller::Controller(const CompiledModel& model, const Genome& genome, std::optional<double> start_phase)
+Controller::Controller(const CompiledModel& model, const Genome& genome)
     : cycle_time_s_(genome[GenomeLayout::cycle_time_gene()]),
-      start_phase_(start_phase ? *start_phase : model.start_state ? model.start_state->phase : 0.0),
+      start_phase_(model.start_state ? model.start_state->phase : 0.0),
       muscles_(model.muscles.size()) {
   table_.resize(kPeriodsPerCycle * muscles_);
   for (std::size_t m = 0; m < muscles_; ++m) {

@@ -5,7 +5,6 @@
 // Excitation is piecewise constant; a period boundary belongs to the period
 // it starts.
 #include <cstddef>
-#include <optional>
 #include <vector>
 
 #include "common/genome/genome_layout.hpp"
@@ -16,8 +15,7 @@ namespace strider::genome {
 class Controller {
  public:
   // Precondition: layout.check(genome) is empty (validated genome).
-  // start_phase, when given, replaces the model's <start_state phase>.
-  Controller(const CompiledModel& model, const Genome& genome, std::optional<double> start_phase = std::nullopt);
+  Controller(const CompiledModel& model, const Genome& genome);
 
   double cycle_time_s() const { return cycle_time_s_; }
   // Fraction of a cycle already done at t = 0 (the model's <start_state phase>).

@@ -292,9 +292,7 @@ Result<EvaluationResult> evaluate(const CompiledModel& model, const genome::Geno
                                   const EvaluationOptions& options, const std::string& genome_source) {
   const genome::GenomeLayout layout(model);
   if (Diagnostics d = layout.check(genes, genome_source); !d.empty()) return d;
-  if (options.start_phase && !(*options.start_phase >= 0 && *options.start_phase < 1))
-    return Diagnostics{Diagnostic{genome_source, 0, "start_phase", "", "must be in [0, 1), got " + fmt(*options.start_phase)}};
-  const genome::Controller controller(model, genes, options.start_phase);
+  const genome::Controller controller(model, genes);
   const std::vector<double>& speeds =
       options.start_speed_factors.empty() ? model.evaluation.start_speed_factors : options.start_speed_factors;
   const std::vector<double>& steps =

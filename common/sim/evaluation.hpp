@@ -49,8 +49,6 @@ struct EvaluationOptions {
   // Empty: the model's evaluation settings. Otherwise these.
   std::vector<double> start_speed_factors;
   std::vector<double> step_factors;  // of dt_s (or the model's step)
-  // The controller's phase at t = 0 in [0, 1), instead of the model's.
-  std::optional<double> start_phase;
 };
 
 // One row of the stick-figure trajectory; values are in the order of
