@@ -27,6 +27,11 @@
 # GRACE_MINUTES more, default 30), because an exported record re-runs its
 # open round from the start on import: stopping mid-round wastes that round.
 #
+# RECORD_OUT, when set, is the folder a single campaign's record is exported
+# to instead of results/SPECIES, e.g. another seed of a species' campaign:
+#   CAMPAIGN_ARGS='... --seed 2' RECORD_OUT=results/seed-spread/homo-seed-2 \
+#     bash scripts/run-campaign.sh homo 60
+#
 # STRIDER_BIN_DIR, when set, is a folder holding strider, strider-server and
 # strider-client to use as they are (nothing is installed or built): e.g. a
 # copy, so the source tree can be rebuilt while a campaign runs.
@@ -73,7 +78,7 @@ else
   else
     ids+=("$($strider campaign create --db "$db" --species "$species" "${create_args[@]}")")
   fi
-  outs+=("results/$species")
+  outs+=("${RECORD_OUT:-results/$species}")
 fi
 port=$((47000 + RANDOM % 2000))
 $server_exe --db "$db" --listen 127.0.0.1:$port >"$work/server.log" 2>&1 &
