@@ -83,14 +83,14 @@ LABEL_SPOTS = [(6, 4, "left", "bottom"), (6, -4, "left", "top"), (-6, 4, "right"
 
 def label_points(ax, points, xs, ys):
     """Labels each point with its species (italic, * if provisional) at the first spot where the label
-    overlaps no other label or marker and stays inside the axes, else at the spot overlapping least.
-    Call after the layout is fixed."""
+    overlaps no other label, keeps clear of every other marker (so it cannot be read as that point's)
+    and stays inside the axes, else at the spot overlapping least. Call after the layout is fixed."""
     fig = ax.figure
     fig.canvas.draw()
     renderer = fig.canvas.get_renderer()
     inside = ax.get_window_extent(renderer)
     centres = ax.transData.transform(list(zip(xs, ys)))
-    r = 4 * fig.dpi / 72  # a marker's half size in pixels, with a margin
+    r = 10 * fig.dpi / 72  # another marker's half size in pixels, with room to tell the labels apart
     markers = [matplotlib.transforms.Bbox([[cx - r, cy - r], [cx + r, cy + r]]) for cx, cy in centres]
 
     def overlap(a, b):

@@ -64,35 +64,36 @@
     <item what="world dt_s" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model dilophosaurus 2515dfddb699e580adab3d4ce36bb17415db21e4bd9d172926909f0e00976b25, whose step is 1e-04 s" />
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model dilophosaurus 2515dfddb699e580adab3d4ce36bb17415db21e4bd9d172926909f0e00976b25: a fall costs this fraction of a whole time limit at the start speed" />
     <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model dilophosaurus 187db701590d9e828b1e26a9e2a629a2653ac620a180625a7ad770bfcf03488d: fitness is the worst distance over these fractions of the time step" />
-    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model dilophosaurus f6ec46d20edef464c382a2ce63b67a507ed1f7960088adce9a0f4a26b39bc188: the state at the end of whole cycle 5 (t = 2.482 s, cycle time 0.620356 s) of genome the best gait of campaign round 1 on model f6ec46d20ede" />
+    <item what="genome cycle_time_min_s" status="DERIVED" note="run setting (campaign round 6: lower cycle-time bound 0.4662 s was binding) on model dilophosaurus 4e70c791e6e418da8f4cc1c2ea9b5b25b250752c45253e3392aa6386e0dd247d, whose bound is 0.46615858131930366 s" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model dilophosaurus 55cb1ae56cb37fc91652e224cf614fca4014d21ae512fbeb2e9f39d620f43bf6: the state at the end of whole cycle 4 (t = 2.869 s, cycle time 0.717319 s) of genome the best gait of campaign round 15 on model 55cb1ae56cb3" />
   </provenance>
   <!-- Dilophosaurus wetherilli: body mass 430 kg, leg length 1.35 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
   <world dt_s="0.001" erp="0.2" cfm="1e-10" gravity_m_s2="9.81" time_limit_s="3" contact_stiffness_n_m="624933.3333333333" contact_damping_n_s_m="16392.721962301846" friction="1" />
   <fall min_trunk_com_height_m="0.675" max_trunk_pitch_rad="1.0471975511965976" />
-  <genome cycle_time_min_s="0.46615858131930366" cycle_time_max_s="0.9323171626386073" activation_min="0" activation_max="1" />
+  <genome cycle_time_min_s="0.3729268650554429" cycle_time_max_s="0.9323171626386073" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
   <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
-  <start_state phase="0.00024083917844208713" note="the state at the end of whole cycle 5 (t = 2.482 s, cycle time 0.620356 s) of genome the best gait of campaign round 1 on model f6ec46d20ede">
-    <body segment="trunk" x_m="0" y_m="1.0091249624525396" angle_rad="-0.2376047479613329" vx_m_s="6.7886844268215345" vy_m_s="-0.07880062642658632" omega_rad_s="-0.45990593313822875" />
-    <body segment="thigh_left" x_m="-0.14871177198204855" y_m="0.8305066003737123" angle_rad="-1.3210688770121939" vx_m_s="6.656538144281847" vy_m_s="-0.02322545454122668" omega_rad_s="-0.6784768644952083" />
-    <body segment="shank_left" x_m="-0.2958699184056144" y_m="0.42974818881460497" angle_rad="-2.739824231672162" vx_m_s="6.398761063072143" vy_m_s="0.04368701380766685" omega_rad_s="-0.5322736738162067" />
-    <body segment="foot_left" x_m="-0.5284051716867637" y_m="0.16277157783592" angle_rad="-1.5802876419294147" vx_m_s="6.878574138855374" vy_m_s="0.16148067514948578" omega_rad_s="3.150047667185465" />
-    <body segment="thigh_right" x_m="-0.004590690957199328" y_m="0.937843912721792" angle_rad="-0.5402224340084906" vx_m_s="6.676904027852276" vy_m_s="-0.20853728086918236" omega_rad_s="-1.110940430493746" />
-    <body segment="shank_right" x_m="0.1883249576605106" y_m="0.5439003749411185" angle_rad="-1.8919613489247844" vx_m_s="7.448637818420687" vy_m_s="-0.8279442909222074" omega_rad_s="4.105850089885914" />
-    <body segment="foot_right" x_m="0.24511685472416467" y_m="0.20541979723124204" angle_rad="-0.6357937910842728" vx_m_s="10.350964128040193" vy_m_s="1.414159086506252" omega_rad_s="18.99828645969203" />
-    <muscle name="hip_extensor_left" ce_length_m="0.05251421056087646" path_velocity_m_s="-0.022442778603942726" />
-    <muscle name="hip_flexor_left" ce_length_m="0.15038159869504178" path_velocity_m_s="0.023711002276549653" />
-    <muscle name="knee_extensor_left" ce_length_m="0.057157737501110736" path_velocity_m_s="-0.010195209072277889" />
-    <muscle name="knee_flexor_left" ce_length_m="0.07670848400596142" path_velocity_m_s="0.009978332214805041" />
-    <muscle name="ankle_extensor_left" ce_length_m="0.0704835407908687" path_velocity_m_s="0.17016573181116712" />
-    <muscle name="ankle_flexor_left" ce_length_m="0.040648546824772244" path_velocity_m_s="-0.1713959933322684" />
-    <muscle name="hip_extensor_right" ce_length_m="0.14282627577979087" path_velocity_m_s="-0.07303555370796744" />
-    <muscle name="hip_flexor_right" ce_length_m="0.06502456919423412" path_velocity_m_s="0.07134865548771852" />
-    <muscle name="knee_extensor_right" ce_length_m="0.055565265571033425" path_velocity_m_s="-0.3618367055386873" />
-    <muscle name="knee_flexor_right" ce_length_m="0.08297031769372969" path_velocity_m_s="0.362536736138952" />
-    <muscle name="ankle_extensor_right" ce_length_m="0.07997266845793284" path_velocity_m_s="0.6861961819899509" />
-    <muscle name="ankle_flexor_right" ce_length_m="0.05079036243572432" path_velocity_m_s="-0.6972844772712428" />
+  <start_state phase="0.9996598556687037" note="the state at the end of whole cycle 4 (t = 2.869 s, cycle time 0.717319 s) of genome the best gait of campaign round 15 on model 55cb1ae56cb3">
+    <body segment="trunk" x_m="0" y_m="1.0368084438429594" angle_rad="-0.41571714120645936" vx_m_s="8.262374995059625" vy_m_s="-0.32494409955834447" omega_rad_s="-0.8591839637259028" />
+    <body segment="thigh_left" x_m="-0.14897033710860086" y_m="0.8912680275675693" angle_rad="-1.3750094953602692" vx_m_s="7.977423426853273" vy_m_s="-0.22900430168178573" omega_rad_s="-1.5497016621815867" />
+    <body segment="shank_left" x_m="-0.2893583263952948" y_m="0.4441691046979418" angle_rad="-2.540845356555498" vx_m_s="7.483465625414837" vy_m_s="-0.30207362111627634" omega_rad_s="-0.11092671260518465" />
+    <body segment="foot_left" x_m="-0.482883637594842" y_m="0.13401515715337342" angle_rad="-1.4910311573884143" vx_m_s="7.123280485041187" vy_m_s="-0.30693043552241345" omega_rad_s="-2.0465171311309693" />
+    <body segment="thigh_right" x_m="-0.1079434110193418" y_m="0.9033095230049306" angle_rad="-1.1936609749328198" vx_m_s="10.074806353930084" vy_m_s="0.5248166447261984" omega_rad_s="7.909211002899364" />
+    <body segment="shank_right" x_m="-0.1787011530770144" y_m="0.4526362783472592" angle_rad="-2.439962668433427" vx_m_s="13.71800452948219" vy_m_s="-0.14230811016976488" omega_rad_s="8.421841699314609" />
+    <body segment="foot_right" x_m="-0.29768055994831855" y_m="0.13809866157728004" angle_rad="-1.126012282994469" vx_m_s="18.829817613316816" vy_m_s="-0.06090417378471846" omega_rad_s="24.395095145544257" />
+    <muscle name="hip_extensor_left" ce_length_m="0.06614751827121816" path_velocity_m_s="-0.07634057134742189" />
+    <muscle name="hip_flexor_left" ce_length_m="0.13810637750767338" path_velocity_m_s="0.07780218097763747" />
+    <muscle name="knee_extensor_left" ce_length_m="0.04130031884511996" path_velocity_m_s="-0.09972888454906625" />
+    <muscle name="knee_flexor_left" ce_length_m="0.09550855528418402" path_velocity_m_s="0.09987608296060935" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.0698001234272697" path_velocity_m_s="-0.08970517191919658" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.04949967129088614" path_velocity_m_s="0.08960167421856458" />
+    <muscle name="hip_extensor_right" ce_length_m="0.0900301388128499" path_velocity_m_s="1.0211760734906428" />
+    <muscle name="hip_flexor_right" ce_length_m="0.12256088479501207" path_velocity_m_s="-1.0227214444765431" />
+    <muscle name="knee_extensor_right" ce_length_m="0.045543235523823326" path_velocity_m_s="-0.038433231119849864" />
+    <muscle name="knee_flexor_right" ce_length_m="0.08807423013667824" path_velocity_m_s="0.033097073494803286" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.08126319418736112" path_velocity_m_s="0.7436097538926489" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.02780942161875782" path_velocity_m_s="-0.7130558784371743" />
   </start_state>
   <!-- trunk: two cones base to base, rear cone 2.10338775 m, base radius 0.2613931911972677 m; limbs: frusta; density 1000 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="301" inertia_kg_m2="136.25456178644072" length_m="4.2067755" com_x_m="2.10338775" com_y_m="0" />
