@@ -246,9 +246,13 @@ TEST_F(Report, FigureDataAreTheRecordsPoints) {
   }
   // index.md lists the same bars, a campaign that has not ended as cut by budget.
   const std::string index = read(*out_ + "/index.md");
-  const auto at = index.find("| *Homo* | ");
-  ASSERT_NE(at, std::string::npos) << "no sensitivity table in index.md";
-  EXPECT_NE(index.find("cut by budget (running): provisional", at), std::string::npos);
+  const auto section = index.find("## Figure 4"), end = index.find("## Animations");
+  ASSERT_TRUE(section != std::string::npos && end != std::string::npos);
+  const std::string figure4 = index.substr(section, end - section);
+  EXPECT_NE(figure4.find("| species | variant |"), std::string::npos) << "no sensitivity table under Figure 4";
+  for (const char* name : {"homo-fixture-round0", "homo-fixture-nogait"})
+    EXPECT_NE(figure4.find(cli::md_count(record(name)["evaluations"].get<long long>()) + " |"), std::string::npos) << name;
+  EXPECT_NE(figure4.find("cut by budget (running): provisional"), std::string::npos);
 }
 
 // The animation's frames are rows of the record's own trajectory
