@@ -171,9 +171,8 @@ Options parse(int argc, char** argv) {
   if (o.threads <= 0) o.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // Made now, so a folder that cannot be made fails before the search, not after it.
   std::error_code made;
-  if (!o.out_dir.empty() && !std::filesystem::is_directory(o.out_dir) &&
-      !std::filesystem::create_directories(o.out_dir, made))
-    usage("--out: cannot make the folder " + o.out_dir + (made ? ": " + made.message() : ""));
+  if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir, made);
+  if (made) usage("--out: cannot make the folder " + o.out_dir + ": " + made.message());
   return o;
 }
 

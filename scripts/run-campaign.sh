@@ -42,6 +42,10 @@ if [ "${1:-}" = "--sweep" ]; then sweep=1; shift; fi
 species=${1:?$usage}
 minutes=${2:?$usage}
 record=${3:-}
+if [ "$sweep" = 1 ] && [ -n "${RECORD_OUT:-}" ]; then
+  echo "run-campaign.sh: RECORD_OUT is for a single campaign; a sweep writes results/SPECIES-VARIANT/" >&2
+  exit 2
+fi
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 if [ -n "${STRIDER_BIN_DIR:-}" ]; then
