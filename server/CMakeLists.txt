@@ -8,7 +8,7 @@ endforeach()
 # acceptor, sessions): everything of the server but main().
 add_library(strider_server
   coordinator/run_coordinator.cpp coordinator/coordinator.cpp coordinator/spot_check_draw.cpp coordinator/client_trust.cpp
-  coordinator/verification_vote.cpp
+  coordinator/verification_vote.cpp coordinator/plan_retry.cpp
   net/listen_address.cpp net/session.cpp net/server.cpp)
 target_link_libraries(strider_server PUBLIC strider_core strider_protocol strider_opt strider_sched strider_store strider_campaign
                       Boost::boost Threads::Threads)

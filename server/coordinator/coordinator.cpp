@@ -139,24 +139,43 @@ void Coordinator::poll_campaigns() {
     }
     // The open round's run is done: plan what follows (a morph simulation
     // at most, a fraction of a second) and write it in one transaction.
+    // The lookups note a failed read: it may be transient, unlike a
+    // plan that fails on what it read (PlanRetry).
+    bool read_failed = false;
     campaign::PlanInputs inputs;
-    inputs.best_genome = [this](std::int64_t r) { return reader_->best_genome(r); };
-    inputs.model_text = [this](const std::string& hash) -> Result<std::string> {
+    inputs.best_genome = [this, &read_failed](std::int64_t r) {
+      auto best = reader_->best_genome(r);
+      if (!best.ok()) read_failed = true;
+      return best;
+    };
+    inputs.model_text = [this, &read_failed](const std::string& hash) -> Result<std::string> {
       auto xml = reader_->model_xml(hash);
-      if (!xml.ok()) return xml.errors();
+      if (!xml.ok()) {
+        read_failed = true;
+        return xml.errors();
+      }
       if (!xml.value()) return Result<std::string>::failure(Diagnostic{"database", 0, "model " + hash, "", "not found"});
       return *xml.value();
     };
     auto plan = campaign::plan_next(c, rounds.value(), inputs);
     std::weak_ptr<Coordinator> weak = weak_from_this();
     const std::int64_t id = c.id;
+    const std::string planning = "round " + std::to_string(open.round + 1) + " cannot be planned: ";
+    if (!plan.ok() && plan_retry_.retry(id, read_failed)) {
+      log("campaign " + std::to_string(id) + " " + planning + "reading the database failed (" +
+          std::to_string(plan_retry_.failures(id)) + " of " + std::to_string(plan_retry_.attempts()) +
+          " reads in a row), tried again at the next poll: " + to_string(plan.errors()));
+      continue;
+    }
     if (!plan.ok()) {
       // Paused, saying why, rather than left "running" with nothing to run:
       // `strider campaign status` shows it, and `campaign resume` tries the
       // plan again once the cause is put right. The open round stays open,
       // so nothing it found is lost.
-      const std::string why = "paused: round " + std::to_string(open.round + 1) +
-                              " cannot be planned: " + to_string(plan.errors());
+      const std::string why = "paused: " + planning + to_string(plan.errors()) +
+                              (read_failed ? " (after " + std::to_string(plan_retry_.attempts()) +
+                                                 " failed reads of the database in a row)"
+                                           : "");
       log("campaign " + std::to_string(id) + " " + why);
       campaigns_advancing_.insert(id);
       store_.set_campaign_state(id, store::CampaignState::paused, why, [weak, id](const store::WriteResult& r) {
@@ -168,6 +187,7 @@ void Coordinator::poll_campaigns() {
       });
       continue;
     }
+    plan_retry_.reset(id);
     const store::CampaignAdvance& a = plan.value().advance;
     log("campaign " + std::to_string(c.id) + " round " + std::to_string(a.round) + " done (" +
         (a.good_quality ? "good quality" : "not good quality") + "): " +

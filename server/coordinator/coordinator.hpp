@@ -25,6 +25,7 @@
 
 #include "server/coordinator/client_link.hpp"
 #include "server/coordinator/live_board.hpp"
+#include "server/coordinator/plan_retry.hpp"
 #include "server/coordinator/run_coordinator.hpp"
 #include "server/store/store.hpp"
 
@@ -117,6 +118,7 @@ class Coordinator : public std::enable_shared_from_this<Coordinator> {
   std::map<std::int64_t, std::unique_ptr<RunCoordinator>> runs_;
   std::set<std::int64_t> dropped_;  // runs paused, cancelled or finished while this server ran
   std::set<std::int64_t> campaigns_advancing_;  // advance (or pause) written, not yet committed
+  PlanRetry plan_retry_;  // campaigns whose plan failed on a database read
   std::int64_t round_robin_ = 0;    // last run served
   std::unordered_map<std::int64_t, std::string> flagged_;
   ClientTrust trust_;  // spot-check rates, shared by every run
