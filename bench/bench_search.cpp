@@ -95,13 +95,12 @@ struct Options {
   std::string then;         // non-empty: the optimiser that takes over at then_at evaluations
   long long then_at = 0;
   std::string then_params;  // its params, ';'-separated
-  double late_bonus_s = 0;  // probe: search fitness + this x the trunk's speed over the last second
 };
 
 constexpr const char* kUsage =
     "usage: strider-bench-search [--optimiser ga|cmaes] [--species NAME] "
     "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--widen-upright 0|1] [--fall-penalty F] [--stall G] [--tries K] [--centre 0|1] [--dt S] [--threads N] "
-    "[--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR] [--then KIND --then-at EVALS --then-params TEXT] [--late-speed-bonus S]\n";
+    "[--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR] [--then KIND --then-at EVALS --then-params TEXT]\n";
 
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr, "strider-bench-search: %s\n%s", why.c_str(), kUsage);
@@ -121,7 +120,7 @@ Options parse(int argc, char** argv) {
       args, {{"--optimiser", "--species", "--seeds", "--budget", "--population", "--robust", "--step-robust",
               "--widen", "--widen-upright", "--fall-penalty", "--stall", "--tries", "--centre", "--dt", "--threads",
               "--models", "--model", "--from", "--sigma0", "--out", "--params", "--then", "--then-at",
-              "--then-params", "--late-speed-bonus"},
+              "--then-params"},
              {"--help", "-h"},
              {}});
   if (a.has("--help") || a.has("-h")) {
@@ -141,7 +140,6 @@ Options parse(int argc, char** argv) {
     } else if (f == "--budget") o.budget = static_cast<long long>(number(f, v));
     else if (f == "--population") o.population = static_cast<int>(number(f, v));
     else if (f == "--robust") o.robust = number(f, v);
-    else if (f == "--late-speed-bonus") o.late_bonus_s = number(f, v);
     else if (f == "--step-robust") o.step_robust = number(f, v) != 0;
     else if (f == "--widen") o.widen = static_cast<int>(number(f, v));
     else if (f == "--widen-upright") o.widen_upright = number(f, v) != 0;
@@ -163,7 +161,6 @@ Options parse(int argc, char** argv) {
   }
   if (o.budget < 1) usage("--budget must be at least 1");
   if (!(o.robust >= 0 && o.robust <= 0.5)) usage("--robust must be in [0, 0.5]");
-  if (!(o.late_bonus_s >= 0)) usage("--late-speed-bonus must be >= 0");
   if (!(o.dt_s > 0)) usage("--dt must be > 0");
   if (o.stall < 0) usage("--stall must be >= 0");
   if (o.tries < 1) usage("--tries must be at least 1");
@@ -179,39 +176,16 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-// The trunk's mean speed over the last second of a run (to its fall or its
-// time limit), from frames every kLateFrameS; the whole run's mean if shorter.
-constexpr double kLateWindowS = 1.0;
-constexpr double kLateFrameS = 0.25;
-double late_speed_m_s(const sim::EvaluationResult& r) {
-  const auto& cols = r.kinematics.columns;
-  const auto col = static_cast<std::size_t>(std::find(cols.begin(), cols.end(), "trunk_com_x") - cols.begin());
-  const auto& f = r.kinematics.frames;
-  if (col >= cols.size() || f.size() < 2) return 0;
-  std::size_t from = 0;
-  while (from + 1 < f.size() && f.back().time_s - f[from + 1].time_s >= kLateWindowS - 1e-9) ++from;
-  const double span = f.back().time_s - f[from].time_s;
-  return span > 0 ? (f.back().values[col] - f[from].values[col]) / span : 0;
-}
-
-// Evaluates genomes[i] into out[i] on `threads` threads. late_bonus_s > 0
-// (the probe): a run that stays up scores its distance plus late_bonus_s x
-// its late speed, so a gait still speeding up at the end outranks a steady
-// one that went as far.
+// Evaluates genomes[i] into out[i] on `threads` threads.
 void evaluate_all(const CompiledModel& model, const std::vector<const std::vector<double>*>& genomes,
-                  std::vector<sim::EvaluationResult>& out, int threads, double late_bonus_s) {
+                  std::vector<sim::EvaluationResult>& out, int threads) {
   out.assign(genomes.size(), {});
-  sim::EvaluationOptions options;
-  if (late_bonus_s > 0) options.kinematics_interval_s = kLateFrameS;
   std::atomic<std::size_t> next{0};
   auto work = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < genomes.size();) {
-      auto r = sim::evaluate(model, *genomes[i], options);
+      auto r = sim::evaluate(model, *genomes[i]);
       if (r.ok()) {
         out[i] = std::move(r).value();
-        if (late_bonus_s > 0 && !out[i].fell && !out[i].diverged)
-          out[i].fitness += late_bonus_s * late_speed_m_s(out[i]);
-        out[i].kinematics = {};
       } else {
         out[i].fitness = -1e9;  // cannot happen for genomes inside the bounds
         out[i].fell = true;
@@ -293,7 +267,6 @@ int main(int argc, char** argv) {
   if (!o.from_genome.empty()) std::printf("from: %s\n", o.from_genome.c_str());
   if (o.sigma0 > 0) std::printf("sigma0: %g\n", o.sigma0);
   if (!o.extra_params.empty()) std::printf("params: %s\n", o.extra_params.c_str());
-  if (o.late_bonus_s > 0) std::printf("late_speed_bonus_s: %g\n", o.late_bonus_s);
   if (!o.then.empty())
     std::printf("then: %s at %lld evaluations, params %s\n", o.then.c_str(), o.then_at, o.then_params.c_str());
   std::fflush(stdout);
@@ -328,7 +301,7 @@ int main(int argc, char** argv) {
       const std::vector<int> pending = opt.pending();
       std::vector<const std::vector<double>*> genomes;
       for (int i : pending) genomes.push_back(&opt.ask()[static_cast<std::size_t>(i)].genes);
-      evaluate_all(seed_model, genomes, results, o.threads, o.late_bonus_s);
+      evaluate_all(seed_model, genomes, results, o.threads);
       bool improved = false;
       for (std::size_t k = 0; k < pending.size(); ++k) {
         ++out.evaluations;
