@@ -57,7 +57,6 @@
 #include <thread>
 #include <vector>
 
-#include "common/core/rng.hpp"
 #include "common/flags/flag_parser.hpp"
 #include "common/genome/genome_file.hpp"
 #include "common/genome/genome_layout.hpp"
@@ -96,13 +95,12 @@ struct Options {
   std::string then;         // non-empty: the optimiser that takes over at then_at evaluations
   long long then_at = 0;
   std::string then_params;  // its params, ';'-separated
-  bool init_arcsine = false;  // probe: first population's activations arcsine-distributed (near 0 or 1)
 };
 
 constexpr const char* kUsage =
     "usage: strider-bench-search [--optimiser ga|cmaes] [--species NAME] "
     "[--seeds A-B] [--budget EVALS] [--population N] [--robust E] [--step-robust 0|1] [--widen K] [--widen-upright 0|1] [--fall-penalty F] [--stall G] [--tries K] [--centre 0|1] [--dt S] [--threads N] "
-    "[--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR] [--then KIND --then-at EVALS --then-params TEXT] [--init-arcsine 0|1]\n";
+    "[--models DIR] [--model FILE] [--from GENOME] [--sigma0 F] [--params TEXT] [--out DIR] [--then KIND --then-at EVALS --then-params TEXT]\n";
 
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr, "strider-bench-search: %s\n%s", why.c_str(), kUsage);
@@ -122,7 +120,7 @@ Options parse(int argc, char** argv) {
       args, {{"--optimiser", "--species", "--seeds", "--budget", "--population", "--robust", "--step-robust",
               "--widen", "--widen-upright", "--fall-penalty", "--stall", "--tries", "--centre", "--dt", "--threads",
               "--models", "--model", "--from", "--sigma0", "--out", "--params", "--then", "--then-at",
-              "--then-params", "--init-arcsine"},
+              "--then-params"},
              {"--help", "-h"},
              {}});
   if (a.has("--help") || a.has("-h")) {
@@ -142,7 +140,6 @@ Options parse(int argc, char** argv) {
     } else if (f == "--budget") o.budget = static_cast<long long>(number(f, v));
     else if (f == "--population") o.population = static_cast<int>(number(f, v));
     else if (f == "--robust") o.robust = number(f, v);
-    else if (f == "--init-arcsine") o.init_arcsine = number(f, v) != 0;
     else if (f == "--step-robust") o.step_robust = number(f, v) != 0;
     else if (f == "--widen") o.widen = static_cast<int>(number(f, v));
     else if (f == "--widen-upright") o.widen_upright = number(f, v) != 0;
@@ -270,7 +267,6 @@ int main(int argc, char** argv) {
   if (!o.from_genome.empty()) std::printf("from: %s\n", o.from_genome.c_str());
   if (o.sigma0 > 0) std::printf("sigma0: %g\n", o.sigma0);
   if (!o.extra_params.empty()) std::printf("params: %s\n", o.extra_params.c_str());
-  if (o.init_arcsine) std::printf("init_arcsine: 1\n");
   if (!o.then.empty())
     std::printf("then: %s at %lld evaluations, params %s\n", o.then.c_str(), o.then_at, o.then_params.c_str());
   std::fflush(stdout);
@@ -285,25 +281,7 @@ int main(int argc, char** argv) {
     if (o.sigma0 > 0) params += "sigma0_fraction = " + std::to_string(o.sigma0) + "\n";
     params += param_lines(o.extra_params);
     CompiledModel seed_model = model.value();  // widened bounds apply to this seed only
-    // --init-arcsine (probe): the first population's activations drawn from
-    // the arcsine law (Beta(1/2, 1/2), by inversion: sin^2(pi u / 2)), so
-    // most muscles start near off or fully on instead of half on; the cycle
-    // time stays uniform.
-    std::vector<std::vector<double>> seed_initial = initial;
-    if (o.init_arcsine) {
-      Rng rng(0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(seed));
-      const int n = o.population > 0 ? o.population : 100;
-      while (static_cast<int>(seed_initial.size()) < n) {
-        std::vector<double> g;
-        for (std::size_t i = 0; i < bounds.size(); ++i) {
-          const double u = rng.uniform01();
-          const double x = i == genome::GenomeLayout::cycle_time_gene() ? u : std::pow(std::sin(0.5 * M_PI * u), 2);
-          g.push_back(bounds[i].lo + (bounds[i].hi - bounds[i].lo) * x);
-        }
-        seed_initial.push_back(std::move(g));
-      }
-    }
-    auto created = opt::create_optimizer(o.optimiser, params, bounds, static_cast<std::uint64_t>(seed), seed_initial);
+    auto created = opt::create_optimizer(o.optimiser, params, bounds, static_cast<std::uint64_t>(seed), initial);
     if (!created.ok()) {
       std::fprintf(stderr, "%s\n", to_string(created.errors()).c_str());
       return 1;
