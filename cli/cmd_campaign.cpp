@@ -1,4 +1,4 @@
-// strider campaign create | list | status | pause | resume | cancel: the
+// strider campaign create | list | status | pause | resume | cancel | extend: the
 // method's whole procedure (repeat until good quality, then gait morphing)
 // as one job the server runs round after round (docs/campaigns.md).
 #include <cstdio>
@@ -44,6 +44,7 @@ constexpr const char* kUsage =
     "       strider campaign list --db FILE [--json]\n"
     "       strider campaign status --db FILE --campaign ID [--json]\n"
     "       strider campaign pause|resume|cancel --db FILE --campaign ID\n"
+    "       strider campaign extend --db FILE --campaign ID --max-tries N\n"
     "       strider campaign export --db FILE --campaign ID -o DIR\n"
     "       strider campaign import DIR --db FILE\n"
     "  create  stores the model and the campaign with its first run; prints the campaign id.\n"
@@ -60,6 +61,9 @@ constexpr const char* kUsage =
     "  list    one line per campaign: id, name, state, phase, rounds, top speed\n"
     "  status  the campaign and every round: run, phase, model, best speed and distance\n"
     "  pause, resume, cancel  the campaign together with the run of its open round\n"
+    "  extend  more tries for a campaign that ended in phase 1 without a good-quality gait\n"
+    "          (the method repeats runs until one is): up to N in all, the next with the next\n"
+    "          seed, as if created with --max-tries N; a running server starts it\n"
     "  export  the campaign record in DIR: campaign.json (settings, outcome, every round's seed,\n"
     "          evaluations, wall time, best genome and its re-simulated metrics and checks, the\n"
     "          clients' build fingerprints), rounds/round-NN.xml|.genome (each round's model and\n"
@@ -318,6 +322,42 @@ int campaign_set_state(const std::vector<std::string>& args, const std::string& 
   return 0;
 }
 
+// Store::extend_campaign_tries, after checking what it needs, so that a
+// refusal says why.
+int campaign_extend(const std::vector<std::string>& args) {
+  const ParsedArgs a = parse_args(args, {{"--db", "--campaign", "--max-tries"}, {"--help"}});
+  if (auto stop = check_usage(a, kUsage, {"--db", "--campaign", "--max-tries"}, kErrors)) return *stop;
+  const auto id = parse_id(*a.value("--campaign"));
+  if (!id) return fail("--campaign '" + *a.value("--campaign") + "' is not a campaign id (a positive integer)");
+  int max_tries = 0;
+  std::string error;
+  if (!int_flag(a, "--max-tries", 1, 1000, &max_tries, &error)) return fail(error);
+  const std::string name = "campaign " + std::to_string(*id);
+  int before = 0;
+  {
+    auto reader = service::open_reader(*a.value("--db"));
+    if (!reader.ok()) return fail_diagnostics(reader.errors());
+    auto c = reader.value()->campaign(*id);
+    if (!c.ok()) return fail_diagnostics(c.errors());
+    if (c.value().state != store::CampaignState::done || c.value().phase != 1)
+      return fail(name + " is " + std::string(store::to_string(c.value().state)) + " in phase " +
+                  std::to_string(c.value().phase) +
+                  "; only a campaign that ended in phase 1 (no good-quality gait) can be given more tries");
+    before = c.value().max_tries;
+    if (max_tries <= before)
+      return fail("--max-tries " + std::to_string(max_tries) + ": " + name + " has had " + std::to_string(before) +
+                  " tries; give more than that");
+  }
+  auto store = service::open_store(*a.value("--db"));
+  if (!store.ok()) return fail_diagnostics(store.errors());
+  auto r = service::wait(store.value()->extend_campaign_tries(*id, max_tries));
+  if (!r.ok()) return fail_diagnostics(r.errors());
+  if (r.value() == 0) return fail(name + " changed while this ran; see strider campaign status", 1);
+  std::printf("%s: up to %d tries (had %d); a running server starts try %d\n", name.c_str(), max_tries, before,
+              before + 1);
+  return 0;
+}
+
 bool write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << text;
@@ -502,6 +542,7 @@ int run(const std::vector<std::string>& args) {
                      {"pause", set_state("pause")},
                      {"resume", set_state("resume")},
                      {"cancel", set_state("cancel")},
+                     {"extend", campaign_extend},
                      {"export", campaign_export},
                      {"import", campaign_import}},
                     kErrors);

@@ -32,6 +32,11 @@
 #   CAMPAIGN_ARGS='... --seed 2' RECORD_OUT=results/seed-spread/homo-seed-2 \
 #     bash scripts/run-campaign.sh homo 60
 #
+# MAX_TRIES, when set, gives a record that ended in phase 1 without a
+# good-quality gait more tries, up to MAX_TRIES in all (`strider campaign
+# extend`; the method repeats runs until one is good quality):
+#   MAX_TRIES=10 bash scripts/run-campaign.sh velociraptor 60 results/velociraptor
+#
 # STRIDER_BIN_DIR, when set, is a folder holding strider, strider-server and
 # strider-client to use as they are (nothing is installed or built): e.g. a
 # copy, so the source tree can be rebuilt while a campaign runs.
@@ -44,6 +49,10 @@ minutes=${2:?$usage}
 record=${3:-}
 if [ "$sweep" = 1 ] && [ -n "${RECORD_OUT:-}" ]; then
   echo "run-campaign.sh: RECORD_OUT is for a single campaign; a sweep writes results/SPECIES-VARIANT/" >&2
+  exit 2
+fi
+if [ -n "${MAX_TRIES:-}" ] && { [ "$sweep" = 1 ] || [ -z "$record" ]; }; then
+  echo "run-campaign.sh: MAX_TRIES is for continuing a single record (RECORD_DIR); a new campaign takes --max-tries in CAMPAIGN_ARGS" >&2
   exit 2
 fi
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -79,6 +88,7 @@ if [ "$sweep" = 1 ]; then
 else
   if [ -n "$record" ]; then
     ids+=("$($strider campaign import "$record" --db "$db")")
+    if [ -n "${MAX_TRIES:-}" ]; then $strider campaign extend --db "$db" --campaign "${ids[0]}" --max-tries "$MAX_TRIES"; fi
   else
     ids+=("$($strider campaign create --db "$db" --species "$species" "${create_args[@]}")")
   fi

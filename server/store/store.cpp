@@ -469,6 +469,30 @@ std::future<WriteResult> Store::set_campaign_state(std::int64_t campaign, Campai
       std::move(done));
 }
 
+std::future<WriteResult> Store::extend_campaign_tries(std::int64_t campaign, int max_tries, Completion done) {
+  const std::int64_t now = options_.clock_ms();
+  return writer_->submit(
+      [campaign, max_tries, now](SqliteDb& db) -> WriteResult {
+        // Only a campaign that ended in phase 1: its every round is a try.
+        auto changed = changes_or(
+            db, exec_bound(db,
+                           "UPDATE campaigns SET max_tries = ?1, state = 'running', outcome = NULL, updated_ms = ?2 "
+                           "WHERE id = ?3 AND state = 'done' AND phase = 1 AND max_tries < ?1 AND NOT EXISTS "
+                           "(SELECT 1 FROM campaign_rounds WHERE campaign = ?3 AND (phase <> 1 OR good_quality = 1))",
+                           [&](SqliteStatement& st) {
+                             st.bind(1, static_cast<std::int64_t>(max_tries)).bind(2, now).bind(3, campaign);
+                           }));
+        if (!changed.ok() || changed.value() == 0) return changed;
+        Status s = exec_bound(db,
+                              "UPDATE campaign_rounds SET completed_ms = NULL WHERE campaign = ? AND round = "
+                              "(SELECT MAX(round) FROM campaign_rounds WHERE campaign = ?)",
+                              [&](SqliteStatement& st) { st.bind(1, campaign).bind(2, campaign); });
+        if (!s.ok()) return s.errors();
+        return std::int64_t{1};
+      },
+      std::move(done));
+}
+
 std::future<WriteResult> Store::record_result(const EvaluationResult& result, Completion done) {
   const std::int64_t now = options_.clock_ms();
   return writer_->submit(

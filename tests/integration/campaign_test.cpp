@@ -272,5 +272,73 @@ TEST_F(CampaignLoopback, ImportedRecordContinuesFromItsLastCompletedRound) {
   }
 }
 
+// The method repeats runs until one is good quality, so --max-tries is only
+// a budget: a campaign that ended in phase 1 without a good-quality gait,
+// given more tries, goes on with the next seed as if created with them, and
+// so does its exported record imported elsewhere.
+TEST_F(CampaignLoopback, AnEndedPhaseOneGivenMoreTriesGoesOnAsIfCreatedWithThem) {
+  const std::string db = path("c.db");
+  ASSERT_EQ(strider({"campaign", "create", "--db", db, "--model", kModelsDir + "/test-biped.xml", "--population", "10",
+                     "--generations", "3", "--stall-generations", "0", "--max-tries", "1", "--seed", "6"})
+                .status,
+            0);
+  ServerProcess server = start_server(db, "127.0.0.1:0", {"--verification-seconds", "1"});
+  ASSERT_TRUE(server.process);
+  start_client(server.address, "alpha");
+  std::string st;
+  ASSERT_TRUE(wait_for_campaign_done(db, server.process, st)) << st;
+  ASSERT_NE(st.find("no good-quality gait"), std::string::npos) << st;
+  const std::string rec = path("record");
+  ASSERT_EQ(strider({"campaign", "export", "--db", db, "--campaign", "1", "-o", rec}).status, 0);
+
+  const auto same = strider({"campaign", "extend", "--db", db, "--campaign", "1", "--max-tries", "1"});
+  EXPECT_EQ(same.status, 2);
+  EXPECT_NE(same.err.find("--max-tries 1: campaign 1 has had 1 tries; give more than that"), std::string::npos)
+      << same.err;
+  const auto more = strider({"campaign", "extend", "--db", db, "--campaign", "1", "--max-tries", "2"});
+  ASSERT_EQ(more.status, 0) << more.err;
+  EXPECT_EQ(more.out, "campaign 1: up to 2 tries (had 1); a running server starts try 2\n");
+  const auto twice = strider({"campaign", "extend", "--db", db, "--campaign", "1", "--max-tries", "3"});
+  EXPECT_EQ(twice.status, 2);  // running again, not ended
+  EXPECT_NE(twice.err.find("campaign 1 is running in phase 1; only a campaign that ended in phase 1"),
+            std::string::npos)
+      << twice.err;
+  ASSERT_TRUE(wait_for_campaign_done(db, server.process, st)) << st;
+  EXPECT_NE(st.find("in 2 tries"), std::string::npos) << st;
+  auto reader = open_reader(db);
+  ASSERT_TRUE(reader);
+  const auto rounds = reader->campaign_rounds(1);
+  ASSERT_TRUE(rounds.ok());
+  ASSERT_EQ(rounds.value().size(), 2u);
+  EXPECT_EQ(reader->campaign(1).value().max_tries, 2);
+  for (std::size_t r = 0; r < 2; ++r) {
+    const auto info = reader->run_info(rounds.value()[r].run);
+    ASSERT_TRUE(info.ok());
+    EXPECT_EQ(info.value().seed, 6u + 7919u * r);
+    EXPECT_EQ(rounds.value()[r].good_quality, false) << "round " << r;
+    expect_same_run(stored_history(db, rounds.value()[r].run), reference_for(db, rounds.value()[r].run));
+  }
+
+  // The one-try record, imported and extended on another machine, makes the
+  // same second try.
+  const std::string other = path("other.db");
+  ASSERT_EQ(strider({"campaign", "import", rec, "--db", other}).status, 0);
+  ASSERT_EQ(strider({"campaign", "extend", "--db", other, "--campaign", "1", "--max-tries", "2"}).status, 0);
+  ServerProcess there = start_server(other, "127.0.0.1:0", {"--verification-seconds", "1"});
+  ASSERT_TRUE(there.process);
+  start_client(there.address, "beta");
+  ASSERT_TRUE(wait_for_campaign_done(other, there.process, st)) << st;
+  EXPECT_NE(st.find("in 2 tries"), std::string::npos) << st;
+  auto other_reader = open_reader(other);
+  const auto copied = other_reader->campaign_rounds(1);
+  ASSERT_TRUE(copied.ok());
+  ASSERT_EQ(copied.value().size(), 2u);
+  EXPECT_EQ(copied.value()[0].run, 0);  // imported
+  const auto best = reader->best_genome(rounds.value()[1].run);
+  const auto copy_best = other_reader->best_genome(copied.value()[1].run);
+  ASSERT_TRUE(best.ok() && best.value() && copy_best.ok() && copy_best.value());
+  EXPECT_TRUE(same_bits(copy_best.value()->genes, best.value()->genes));
+}
+
 }  // namespace
 }  // namespace strider::integration

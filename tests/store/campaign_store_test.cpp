@@ -1,6 +1,7 @@
 // Campaign rows: created with their first run in one transaction; a round
 // closes and the next starts in one transaction, exactly once; pause,
-// resume and cancel carry the open round's run along.
+// resume and cancel carry the open round's run along; a phase 1 that ended
+// without a good-quality try can be given more tries, nothing else can.
 #include <gtest/gtest.h>
 
 #include <optional>
@@ -189,6 +190,71 @@ TEST(CampaignStore, PauseResumeCancelCarryTheOpenRunAlong) {
   ASSERT_EQ(c.store->set_campaign_state(c.id, CampaignState::cancelled).get().value(), 1);
   EXPECT_EQ(c.reader->run_info(run).value().state, RunState::cancelled);
   EXPECT_EQ(c.store->set_campaign_state(c.id, CampaignState::running).get().value(), 0);  // ended for good
+}
+
+// The end of phase 1 without a good-quality try: what closes round `round`
+// and ends the campaign.
+CampaignAdvance no_more_tries(std::int64_t campaign, int round) {
+  CampaignAdvance a;
+  a.campaign = campaign;
+  a.round = round;
+  a.best_speed_m_s = 3.5;
+  a.best_distance_m = 10.5;
+  a.good_quality = false;
+  a.phase = 1;
+  a.outcome = "no good-quality gait (no fall, at least 15 m) in 5 tries";
+  return a;
+}
+
+TEST(CampaignStore, MoreTriesReopenAPhaseOneThatEndedWithoutAGoodGait) {
+  testing::TempDir dir;
+  Campaign c = make(dir.file("c.db"));
+  EXPECT_EQ(c.store->extend_campaign_tries(c.id, 7).get().value(), 0);  // still running
+  ASSERT_EQ(c.store->advance_campaign(no_more_tries(c.id, 0), nullptr).get().value(), 1);
+  ASSERT_EQ(c.reader->campaign(c.id).value().state, CampaignState::done);
+  EXPECT_EQ(c.store->extend_campaign_tries(c.id, 5).get().value(), 0);  // no more than it had (5)
+  ASSERT_EQ(c.store->extend_campaign_tries(c.id, 7).get().value(), 1);
+  const auto info = c.reader->campaign(c.id).value();
+  EXPECT_EQ(info.state, CampaignState::running);
+  EXPECT_EQ(info.max_tries, 7);
+  EXPECT_EQ(info.outcome, std::nullopt);
+  // The last try is open again, with what it found: a server advances it
+  // once more, now to the next try.
+  const auto rounds = c.reader->campaign_rounds(c.id).value();
+  ASSERT_EQ(rounds.size(), 1u);
+  EXPECT_EQ(rounds[0].good_quality, false);
+  EXPECT_EQ(rounds[0].best_speed_m_s, 3.5);
+  CampaignAdvance next = next_round(c.id, 0);
+  next.good_quality = false;
+  next.phase = 1;
+  const auto optimizer = ga(5 + 7919);
+  ASSERT_EQ(c.store->advance_campaign(next, optimizer.get()).get().value(), 1);
+  EXPECT_EQ(c.reader->campaign_rounds(c.id).value().size(), 2u);
+  EXPECT_EQ(c.store->extend_campaign_tries(c.id, 9).get().value(), 0);  // running again
+}
+
+TEST(CampaignStore, MoreTriesAreRefusedOnceACampaignReachedPhaseTwo) {
+  testing::TempDir dir;
+  Campaign c = make(dir.file("c.db"));
+  const auto optimizer = ga(5 + 7919);
+  ASSERT_EQ(c.store->advance_campaign(next_round(c.id, 0), optimizer.get()).get().value(), 1);
+  CampaignAdvance end;
+  end.campaign = c.id;
+  end.round = 1;
+  end.phase = 2;
+  end.outcome = "plateau";
+  ASSERT_EQ(c.store->advance_campaign(end, nullptr).get().value(), 1);
+  EXPECT_EQ(c.store->extend_campaign_tries(c.id, 9).get().value(), 0);
+  EXPECT_EQ(c.reader->campaign(c.id).value().state, CampaignState::done);
+  EXPECT_EQ(c.reader->campaign(c.id).value().max_tries, 5);
+}
+
+TEST(CampaignStore, ACancelledCampaignGetsNoMoreTries) {
+  testing::TempDir dir;
+  Campaign c = make(dir.file("c.db"));
+  ASSERT_EQ(c.store->set_campaign_state(c.id, CampaignState::cancelled).get().value(), 1);
+  EXPECT_EQ(c.store->extend_campaign_tries(c.id, 9).get().value(), 0);
+  EXPECT_EQ(c.reader->campaign(c.id).value().state, CampaignState::cancelled);
 }
 
 TEST(CampaignStore, ACampaignsFirstRunMustBeOnItsModel) {
