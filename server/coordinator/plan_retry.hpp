@@ -1,13 +1,13 @@
 #pragma once
 // What the coordinator does when a campaign's next round cannot be planned
 // (docs/campaigns.md "Crash safety"). A failed database read among the
-// planner's lookups may be transient (a busy or briefly
-// unreadable file), and pausing a campaign that runs for days for it would
-// leave the clients idle until someone resumes it: the plan is tried again
-// at the next polls, up to `attempts` reads in a row, before the campaign
-// is paused with the reason. Any other failure (a model that does not load,
-// a morph that fails) is deterministic, so trying again cannot help: it
-// pauses at once.
+// planner's lookups may be transient (a busy or briefly unreadable file),
+// and pausing a campaign that runs for days for it would leave the clients
+// idle until someone resumes it: the plan is tried again at the next polls,
+// up to `attempts` failed reads in a row, before the campaign is paused
+// with the reason. Any other failure (a model that does not load, a morph
+// that fails) is deterministic, so trying again cannot help: it pauses at
+// once.
 #include <cstdint>
 #include <map>
 
