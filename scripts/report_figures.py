@@ -83,8 +83,9 @@ LABEL_SPOTS = [(6, 4, "left", "bottom"), (6, -4, "left", "top"), (-6, 4, "right"
 
 def label_points(ax, points, xs, ys):
     """Labels each point with its species (italic, * if provisional) at the first spot where the label
-    overlaps no other label, keeps clear of every other marker (so it cannot be read as that point's)
-    and stays inside the axes, else at the spot overlapping least. Call after the layout is fixed."""
+    overlaps no other label, keeps clear of every other marker, is nearer its own marker than any
+    other (so it cannot be read as another point's) and stays inside the axes, else at the spot
+    costing least. Call after the layout is fixed."""
     fig = ax.figure
     fig.canvas.draw()
     renderer = fig.canvas.get_renderer()
@@ -98,6 +99,10 @@ def label_points(ax, points, xs, ys):
         h = min(a.y1, b.y1) - max(a.y0, b.y0)
         return w * h if w > 0 and h > 0 else 0.0
 
+    def gap(box, c):
+        """Distance in pixels from point c to the nearest part of box."""
+        return math.hypot(max(box.x0 - c[0], 0, c[0] - box.x1), max(box.y0 - c[1], 0, c[1] - box.y1))
+
     placed = []
     for i in sorted(range(len(points)), key=lambda k: (xs[k], ys[k])):
         p = points[i]
@@ -109,6 +114,9 @@ def label_points(ax, points, xs, ys):
             box = t.get_window_extent(renderer)
             cost = sum(overlap(box, b) for b in placed) + sum(overlap(box, m) for k, m in enumerate(markers) if k != i)
             cost += box.width * box.height - overlap(box, inside)  # the part outside the axes
+            # A label nearer another marker than its own reads as that point's.
+            if any(gap(box, c) < gap(box, centres[i]) for k, c in enumerate(centres) if k != i):
+                cost += box.width * box.height
             if best is None or cost < best[2]:
                 if best is not None:
                     best[0].remove()

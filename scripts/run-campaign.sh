@@ -41,6 +41,11 @@
 # strider-client to use as they are (nothing is installed or built): e.g. a
 # copy, so the source tree can be rebuilt while a campaign runs.
 set -euo pipefail
+# The whole script is one block, read before it runs: bash otherwise reads a
+# script as it goes, so editing it (a git pull) while a campaign runs for
+# hours would make the running one execute the new file's bytes from where
+# it was, and skip the grace period and the export's order.
+{
 usage="usage: run-campaign.sh [--sweep] SPECIES MINUTES [RECORD_DIR]"
 sweep=0
 if [ "${1:-}" = "--sweep" ]; then sweep=1; shift; fi
@@ -157,3 +162,5 @@ while any_running && [ $SECONDS -lt $grace_end ]; do
   [ $still_open = 0 ] && break
   sleep 5
 done
+exit
+}

@@ -65,7 +65,7 @@
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model allosaurus 7b8f0959f8be4cb3929d2500714924e6c36504106447885d22b25a5ca878962d: a fall costs this fraction of a whole time limit at the start speed" />
     <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model allosaurus 9b3336b085eaf8004633a395c99a7da0a2e1adf3a88679f2036cd876e5f25d5e: fitness is the worst distance over these fractions of the time step" />
     <item what="genome cycle_time_min_s" status="DERIVED" note="run setting (campaign round 2: lower cycle-time bound 0.5307 s was binding) on model allosaurus d18dad8e718126f4f28b85b598b57bce512898fe84d4e3bb27c7257cacc2ffb2, whose bound is 0.5307448924342753 s" />
-    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model allosaurus 98cc8a47cc84cab74365373d16be9074129181a895cfbdfeca7a7d47d55ca319: the state at the end of whole cycle 11 (t = 4.889 s, cycle time 0.488849 s) of genome the best gait of campaign round 4 on model 98cc8a47cc84" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model allosaurus bc04a4c5c4efb624d3f389ef1169aed3716545f79376de89f92b2c330a14a7b1: the state at the end of whole cycle 11 (t = 4.889 s, cycle time 0.488849 s) of genome the best gait of campaign round 8 on model bc04a4c5c4ef" />
   </provenance>
   <!-- Allosaurus fragilis: body mass 1400 kg, leg length 1.75 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
@@ -74,26 +74,26 @@
   <genome cycle_time_min_s="0.4245959139474202" cycle_time_max_s="1.0614897848685505" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
   <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
-  <start_state phase="0.0007618344911755059" note="the state at the end of whole cycle 11 (t = 4.889 s, cycle time 0.488849 s) of genome the best gait of campaign round 4 on model 98cc8a47cc84">
-    <body segment="trunk" x_m="0" y_m="1.2519986499083462" angle_rad="-0.2965738182934492" vx_m_s="15.14563162579353" vy_m_s="0.35016676550619513" omega_rad_s="-0.3319405504099289" />
-    <body segment="thigh_left" x_m="-0.19254227252049816" y_m="1.0070771714029363" angle_rad="-1.354489581286333" vx_m_s="11.417691646487423" vy_m_s="-0.3972292839719882" omega_rad_s="-11.533447858353954" />
-    <body segment="shank_left" x_m="-0.3374215416122013" y_m="0.39733309169014636" angle_rad="-2.511277590671658" vx_m_s="4.671179881327073" vy_m_s="0.8422452383096044" omega_rad_s="-9.833205364759865" />
-    <body segment="foot_left" x_m="-0.429894513539395" y_m="0.08151313945349482" angle_rad="-0.7220573555963744" vx_m_s="1.2796497301354661" vy_m_s="1.3961411593550672" omega_rad_s="-11.97131119236753" />
-    <body segment="thigh_right" x_m="-0.21253530932622766" y_m="1.0033211840533196" angle_rad="-1.41545145454876" vx_m_s="20.053627761579612" vy_m_s="1.1590419338503546" omega_rad_s="14.801971067045068" />
-    <body segment="shank_right" x_m="-0.43718642130181706" y_m="0.514726442966535" angle_rad="-2.97545433162155" vx_m_s="27.0753707549996" vy_m_s="-1.0221902224468562" omega_rad_s="10.702117029470896" />
-    <body segment="foot_right" x_m="-0.8023027095968445" y_m="0.26892278122635427" angle_rad="-1.8870584825186278" vx_m_s="26.68107194482797" vy_m_s="-3.9477101552384943" omega_rad_s="-4.7053105962747335" />
-    <muscle name="hip_extensor_left" ce_length_m="0.08557521872526788" path_velocity_m_s="-1.5785741993249447" />
-    <muscle name="hip_flexor_left" ce_length_m="0.187504169102744" path_velocity_m_s="1.6251842996224397" />
-    <muscle name="knee_extensor_left" ce_length_m="0.05503311672407042" path_velocity_m_s="-0.16717930331669462" />
-    <muscle name="knee_flexor_left" ce_length_m="0.12471912437482395" path_velocity_m_s="0.15235730060453312" />
-    <muscle name="ankle_extensor_left" ce_length_m="0.09384677201032575" path_velocity_m_s="-0.12884428889015087" />
-    <muscle name="ankle_flexor_left" ce_length_m="0.03224210253120757" path_velocity_m_s="0.1358946523782878" />
-    <muscle name="hip_extensor_right" ce_length_m="0.0735641965578639" path_velocity_m_s="2.02649219691961" />
-    <muscle name="hip_flexor_right" ce_length_m="0.19887769601327007" path_velocity_m_s="-2.1366778018120924" />
-    <muscle name="knee_extensor_right" ce_length_m="0.08700837850456444" path_velocity_m_s="0.3764323852103735" />
-    <muscle name="knee_flexor_right" ce_length_m="0.08325898989568814" path_velocity_m_s="-0.3665758670666208" />
-    <muscle name="ankle_extensor_right" ce_length_m="0.09877573220076453" path_velocity_m_s="-0.9273233239488476" />
-    <muscle name="ankle_flexor_right" ce_length_m="0.06512669531508748" path_velocity_m_s="0.92239404637251" />
+  <start_state phase="0.00018050225990506874" note="the state at the end of whole cycle 11 (t = 4.889 s, cycle time 0.488849 s) of genome the best gait of campaign round 8 on model bc04a4c5c4ef">
+    <body segment="trunk" x_m="0" y_m="1.2113666837280799" angle_rad="-0.3285473857658678" vx_m_s="18.624994677595478" vy_m_s="0.7538528352529558" omega_rad_s="-0.4132712715360198" />
+    <body segment="thigh_left" x_m="-0.22752085039995507" y_m="0.968743855310342" angle_rad="-1.4690966078060474" vx_m_s="14.21671110921653" vy_m_s="0.39505790501892846" omega_rad_s="-13.397602804012855" />
+    <body segment="shank_left" x_m="-0.4390885988783424" y_m="0.3758673109050691" angle_rad="-2.6118510165268773" vx_m_s="6.6085757727473835" vy_m_s="2.5969783085580107" omega_rad_s="-11.043495259164159" />
+    <body segment="foot_left" x_m="-0.5519366638680054" y_m="0.08168540140399125" angle_rad="-0.7481616184713094" vx_m_s="2.1618034107922464" vy_m_s="2.47163374360533" omega_rad_s="-19.80638926119015" />
+    <body segment="thigh_right" x_m="-0.26543881674408" y_m="0.96706753045164" angle_rad="-1.5828883692112155" vx_m_s="24.0795589185544" vy_m_s="0.7453947382937389" omega_rad_s="16.255101663585588" />
+    <body segment="shank_right" x_m="-0.5676961208510676" y_m="0.5017584419308959" angle_rad="-3.072459023017906" vx_m_s="31.541905843658093" vy_m_s="-3.171701741260997" omega_rad_s="12.666070118025456" />
+    <body segment="foot_right" x_m="-0.951876686358645" y_m="0.29111719805237773" angle_rad="-1.9678117519050766" vx_m_s="29.702842740177818" vy_m_s="-6.173127778349835" omega_rad_s="-10.958654299859047" />
+    <muscle name="hip_extensor_left" ce_length_m="0.0744974314638229" path_velocity_m_s="-1.736178839464364" />
+    <muscle name="hip_flexor_left" ce_length_m="0.19797943460431341" path_velocity_m_s="1.8364996282161927" />
+    <muscle name="knee_extensor_left" ce_length_m="0.05451134660132381" path_velocity_m_s="-0.23108340027455654" />
+    <muscle name="knee_flexor_left" ce_length_m="0.12585061795490196" path_velocity_m_s="0.21113580311682423" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.095076144042626" path_velocity_m_s="-0.5311301527384238" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.02578308406717251" path_velocity_m_s="0.5406932626451644" />
+    <muscle name="hip_extensor_right" ce_length_m="0.05644576250422585" path_velocity_m_s="1.952310328362017" />
+    <muscle name="hip_flexor_right" ce_length_m="0.2159486686402571" path_velocity_m_s="-2.2305631868579923" />
+    <muscle name="knee_extensor_right" ce_length_m="0.08021296581006782" path_velocity_m_s="0.33188874356682163" />
+    <muscle name="knee_flexor_right" ce_length_m="0.09020994500201172" path_velocity_m_s="-0.3183636070637763" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.09968073988619379" path_velocity_m_s="-1.41754665185434" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.05961821676572025" path_velocity_m_s="1.4189158806791058" />
   </start_state>
   <!-- trunk: two cones base to base, rear cone 2.7266137500000003 m, base radius 0.41425896977456655 m; limbs: frusta; density 1000 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="980" inertia_kg_m2="753.8001517092144" length_m="5.453227500000001" com_x_m="2.7266137500000003" com_y_m="0" />

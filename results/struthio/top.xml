@@ -63,8 +63,8 @@
     <item what="input swing_passive_torque_fraction = 0.5" status="PLACEHOLDER" note="builder rule: the swing hip and knee start flexed until the stretched extensor's passive torque is half what its flexor holds at full activation, leaving the flexor the other half to drive the swing (issue 7: the start state may not put more passive torque on a joint than its antagonist can hold)" />
     <item what="world dt_s" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model struthio b0b4d1254efd5ac27967cea567dc3bfc36c7ec41b26e8a8dd505e87a73bb635b, whose step is 1e-04 s" />
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model struthio b0b4d1254efd5ac27967cea567dc3bfc36c7ec41b26e8a8dd505e87a73bb635b: a fall costs this fraction of a whole time limit at the start speed" />
-    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model struthio 390842468fad5b876b3ee5059f665823ad633a6066c29bde55d3e811fe315555: the state at the end of whole cycle 4 (t = 2.593 s, cycle time 0.648278 s) of genome the best gait of campaign round 4 on model 390842468fad" />
     <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model struthio f11f72f2a81e0032727f82a83e3d33117416f1c0242467a5b27ce171fff4aa12: fitness is the worst distance over these fractions of the time step" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model struthio 37e2490139c5c35722ec9a2a41967b8cea24bebcc76eca8df1f5cb3b4aa29527: the state at the end of whole cycle 4 (t = 2.848 s, cycle time 0.711921 s) of genome the best gait of campaign round 12 on model 37e2490139c5" />
   </provenance>
   <!-- Struthio camelus: body mass 65.3 kg, leg length 1.086 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
@@ -73,26 +73,26 @@
   <genome cycle_time_min_s="0.4181014866258099" cycle_time_max_s="0.8362029732516199" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
   <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
-  <start_state phase="0.9998293707660495" note="the state at the end of whole cycle 4 (t = 2.593 s, cycle time 0.648278 s) of genome the best gait of campaign round 4 on model 390842468fad">
-    <body segment="trunk" x_m="0" y_m="0.823914596669947" angle_rad="-0.35061616208590257" vx_m_s="6.134663019825089" vy_m_s="0.2802181889720062" omega_rad_s="1.8270403669189816" />
-    <body segment="thigh_left" x_m="-0.10306478157133014" y_m="0.7927712469265742" angle_rad="-0.9992304697018642" vx_m_s="6.188484917459266" vy_m_s="0.09002177603414485" omega_rad_s="1.795088100900287" />
-    <body segment="shank_left" x_m="-0.20850112435658374" y_m="0.5711009179321448" angle_rad="-2.633992245419329" vx_m_s="6.079961487456322" vy_m_s="0.8102404993688509" omega_rad_s="-3.1864338800907923" />
-    <body segment="foot_left" x_m="-0.5463788207030529" y_m="0.29342585099276275" angle_rad="-2.2852753607928604" vx_m_s="5.376517216624327" vy_m_s="1.7298155429272108" omega_rad_s="-2.1399843007981056" />
-    <body segment="thigh_right" x_m="-0.09394660828893642" y_m="0.7993373829512324" angle_rad="-0.8941893272911536" vx_m_s="6.175723187370065" vy_m_s="0.1055668287733556" omega_rad_s="1.7829917745170172" />
-    <body segment="shank_right" x_m="-0.14916953076213169" y_m="0.5370918304621756" angle_rad="-2.3348076884352147" vx_m_s="7.213229550501106" vy_m_s="-0.5417877260707779" omega_rad_s="5.566794075914127" />
-    <body segment="foot_right" x_m="-0.18690367120471585" y_m="0.18109484143691695" angle_rad="-1.0675463083129395" vx_m_s="8.88131463701027" vy_m_s="-0.9255038052805902" omega_rad_s="4.012801724813944" />
-    <muscle name="hip_extensor_left" ce_length_m="0.07178586198332584" path_velocity_m_s="-0.0030296544777652645" />
-    <muscle name="hip_flexor_left" ce_length_m="0.0925723798219966" path_velocity_m_s="0.0030327841077926188" />
-    <muscle name="knee_extensor_left" ce_length_m="0.06028387120203801" path_velocity_m_s="0.27796769078825" />
-    <muscle name="knee_flexor_left" ce_length_m="0.05449658861954352" path_velocity_m_s="-0.2786271334598023" />
-    <muscle name="ankle_extensor_left" ce_length_m="0.031342610159458" path_velocity_m_s="0.03738252907548034" />
-    <muscle name="ankle_flexor_left" ce_length_m="0.06866447165718745" path_velocity_m_s="-0.04035315885841939" />
-    <muscle name="hip_extensor_right" ce_length_m="0.08076230292642628" path_velocity_m_s="-0.004171771501804145" />
-    <muscle name="hip_flexor_right" ce_length_m="0.08277965747327498" path_velocity_m_s="0.004171782230111276" />
-    <muscle name="knee_extensor_right" ce_length_m="0.05032529768986021" path_velocity_m_s="-0.21152823228279272" />
-    <muscle name="knee_flexor_right" ce_length_m="0.06275680404370482" path_velocity_m_s="0.21005287656106209" />
-    <muscle name="ankle_extensor_right" ce_length_m="0.06464404432496897" path_velocity_m_s="-0.05962953775145996" />
-    <muscle name="ankle_flexor_right" ce_length_m="0.0336512383954235" path_velocity_m_s="0.055631186256954734" />
+  <start_state phase="0.000566958656782468" note="the state at the end of whole cycle 4 (t = 2.848 s, cycle time 0.711921 s) of genome the best gait of campaign round 12 on model 37e2490139c5">
+    <body segment="trunk" x_m="0" y_m="0.883534039370644" angle_rad="-0.13064552038304605" vx_m_s="9.032584665829539" vy_m_s="0.6011366276271523" omega_rad_s="3.0252556852863335" />
+    <body segment="thigh_left" x_m="-0.1167029619090485" y_m="0.8130137269296035" angle_rad="-1.0502949642426764" vx_m_s="9.233275602972334" vy_m_s="0.24057244759360324" omega_rad_s="2.8943028470118057" />
+    <body segment="shank_left" x_m="-0.20232470437751005" y_m="0.5507465570083152" angle_rad="-2.4178332612538194" vx_m_s="9.951466234550498" vy_m_s="0.0381411047061128" omega_rad_s="2.5973536046979477" />
+    <body segment="foot_left" x_m="-0.43731408349466605" y_m="0.19149471671061577" angle_rad="-1.9001466764541057" vx_m_s="9.938238483042475" vy_m_s="-0.2491049870493941" omega_rad_s="-1.7585636789098826" />
+    <body segment="thigh_right" x_m="-0.07510459787158297" y_m="0.8562396829355663" angle_rad="-0.48212730982324953" vx_m_s="9.02559092623497" vy_m_s="0.2047463388354659" omega_rad_s="1.2393472720818361" />
+    <body segment="shank_right" x_m="-0.05496849659388303" y_m="0.6101160681480494" angle_rad="-2.10463063410378" vx_m_s="9.217855237015133" vy_m_s="0.29649278489353853" omega_rad_s="0.6128714934441509" />
+    <body segment="foot_right" x_m="-0.029098081537949128" y_m="0.23983698187442426" angle_rad="-0.9418184146339366" vx_m_s="8.978071093549266" vy_m_s="-0.027426872770236" omega_rad_s="-1.9028573632962553" />
+    <muscle name="hip_extensor_left" ce_length_m="0.04818697893218739" path_velocity_m_s="-0.011099621474469634" />
+    <muscle name="hip_flexor_left" ce_length_m="0.1192085830946264" path_velocity_m_s="0.011511822394782989" />
+    <muscle name="knee_extensor_left" ce_length_m="0.043956144621596985" path_velocity_m_s="0.016822697250229446" />
+    <muscle name="knee_flexor_left" ce_length_m="0.06448116805327934" path_velocity_m_s="-0.016795649813550195" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.03433760930132898" path_velocity_m_s="-0.16296531256088098" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.054353803169945675" path_velocity_m_s="0.16182110053636345" />
+    <muscle name="hip_extensor_right" ce_length_m="0.0987979062535231" path_velocity_m_s="-0.16716009341369298" />
+    <muscle name="hip_flexor_right" ce_length_m="0.06381416559122223" path_velocity_m_s="0.16666394705427967" />
+    <muscle name="knee_extensor_right" ce_length_m="0.05799862943362468" path_velocity_m_s="0.034714310580580277" />
+    <muscle name="knee_flexor_right" ce_length_m="0.050199982154684936" path_velocity_m_s="-0.035189031144688965" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.05695956634905123" path_velocity_m_s="-0.0939805902925861" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.030569013730007647" path_velocity_m_s="0.09347758468369882" />
   </start_state>
   <!-- trunk: two cones base to base, rear cone 0.543 m, base radius 0.20048246294573369 m; limbs: frusta; density 1000 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="45.709999999999994" inertia_kg_m2="1.623339577865862" length_m="1.086" com_x_m="0.543" com_y_m="0" />
