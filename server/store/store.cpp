@@ -473,12 +473,13 @@ std::future<WriteResult> Store::extend_campaign_tries(std::int64_t campaign, int
   const std::int64_t now = options_.clock_ms();
   return writer_->submit(
       [campaign, max_tries, now](SqliteDb& db) -> WriteResult {
-        // Only a campaign that ended in phase 1: its every round is a try.
+        // Only a campaign that ended in phase 1, which it does only after
+        // max_tries tries none of which was good quality (a good one starts
+        // phase 2).
         auto changed = changes_or(
             db, exec_bound(db,
                            "UPDATE campaigns SET max_tries = ?1, state = 'running', outcome = NULL, updated_ms = ?2 "
-                           "WHERE id = ?3 AND state = 'done' AND phase = 1 AND max_tries < ?1 AND NOT EXISTS "
-                           "(SELECT 1 FROM campaign_rounds WHERE campaign = ?3 AND (phase <> 1 OR good_quality = 1))",
+                           "WHERE id = ?3 AND state = 'done' AND phase = 1 AND max_tries < ?1",
                            [&](SqliteStatement& st) {
                              st.bind(1, static_cast<std::int64_t>(max_tries)).bind(2, now).bind(3, campaign);
                            }));
