@@ -46,7 +46,7 @@ constexpr const char* kUsage =
     "       strider campaign pause|resume|cancel --db FILE --campaign ID\n"
     "       strider campaign extend --db FILE --campaign ID --max-tries N\n"
     "       strider campaign export --db FILE --campaign ID -o DIR\n"
-    "       strider campaign import DIR --db FILE\n"
+    "       strider campaign import DIR --db FILE [--rounds N] [--name NAME] [--morph-FLAG V ...]\n"
     "  create  stores the model and the campaign with its first run; prints the campaign id.\n"
     "          Phase 1: independent runs (seed S, S + 7919, ...) until one's best is good\n"
     "          quality (no fall, >= 15 m), at most --max-tries, each of at most --try-generations\n"
@@ -67,7 +67,12 @@ constexpr const char* kUsage =
     "  export  the campaign record in DIR: campaign.json (settings, outcome, every round's seed,\n"
     "          evaluations, wall time, best genome and its re-simulated metrics and checks, the\n"
     "          clients' build fingerprints), rounds/round-NN.xml|.genome (each round's model and\n"
-    "          best), top.xml, top.genome and top-kinematics.csv (the top-speed round's)\n";
+    "          best), top.xml, top.genome and top-kinematics.csv (the top-speed round's)\n"
+    "  import  a record (export's DIR), every value checked and every best re-simulated first;\n"
+    "          a running server continues it from its last completed round. --rounds N: only\n"
+    "          its first N completed rounds, the campaign as it stood then, running again;\n"
+    "          --morph-FLAG (as create): new settings for its morphing rounds, while every kept\n"
+    "          round is a try (a comparison of round designs from the same tries)\n";
 
 constexpr CommandErrors kErrors{"campaign"};
 int fail(const std::string& message, int status = 2) { return kErrors.fail(message, status); }
@@ -509,18 +514,65 @@ int campaign_export(const std::vector<std::string>& args) {
   return 0;
 }
 
+// A branch of a record (import --rounds N, --morph-FLAG): the campaign as it
+// stood once its first N rounds were done, running again, optionally with
+// new morphing-round settings. Those may only be given while every kept round
+// is a try (phase 1), so that no kept round was made by the settings they
+// replace: the branch is then the campaign created with them, whose tries
+// ran on the record's build.
+std::optional<std::string> branch(const ParsedArgs& a, CampaignRecord& r) {
+  std::string error;
+  if (const auto n = a.value("--rounds")) {
+    int keep = 0;
+    if (!int_flag(a, "--rounds", 1, 1000000, &keep, &error)) return error;
+    if (static_cast<std::size_t>(keep) > r.rounds.size())
+      return "--rounds " + *n + ": the record has " + std::to_string(r.rounds.size()) + " completed round(s)";
+    r.rounds.resize(static_cast<std::size_t>(keep));
+    r.models.resize(static_cast<std::size_t>(keep));  // one per round, in order
+    r.info.state = store::CampaignState::running;
+    r.info.outcome.reset();
+    r.info.phase = r.rounds.back().phase;
+  }
+  bool any_morph = false;
+  for (const std::string& f : kOptimiserFlags) any_morph = any_morph || a.has(morph_twin(f));
+  if (any_morph) {
+    for (const store::CampaignRound& round : r.rounds)
+      if (round.phase != 1)
+        return "--morph- flags: the record's round " + std::to_string(round.round) +
+               " is a morphing round, made with the settings they would replace; keep only its tries with --rounds " +
+               std::to_string(round.round);
+    const store::CampaignInfo::OptimiserSpec now = campaign::round_optimiser(r.info, 2);
+    const std::string kind = a.value("--morph-optimiser").value_or(now.kind);
+    if (kind != "ga" && kind != "cmaes") return "--morph-optimiser '" + kind + "' is not ga or cmaes";
+    ParsedArgs m;
+    for (const std::string& f : kOptimiserFlags)
+      if (const auto v = a.value(morph_twin(f)); v && f != "--optimiser") m.values[f] = *v;
+    // Flags not given keep the record's morphing settings when the optimiser
+    // stays the same, else the new optimiser's defaults.
+    const Result<std::string> params = optimiser_params(m, kind, &error, kind == now.kind ? now.params : "");
+    if (!error.empty()) return "--morph-" + error.substr(2);
+    if (!params.ok()) return params.errors().front().message;
+    r.info.morph_optimiser = store::CampaignInfo::OptimiserSpec{kind, params.value()};
+  }
+  if (const auto name = a.value("--name")) r.info.name = *name;
+  return std::nullopt;
+}
+
 int campaign_import(const std::vector<std::string>& args) {
   if (args.size() < 2 || args[1].rfind("--", 0) == 0) return fail(std::string("import needs the record's directory first\n") + kUsage);
   const std::string dir = args[1];
   std::vector<std::string> rest{args[0]};
   rest.insert(rest.end(), args.begin() + 2, args.end());
-  const ParsedArgs a = parse_args(rest, {{"--db"}, {"--help"}});
+  FlagSpec flags{{"--db", "--rounds", "--name"}, {"--help"}};
+  for (const std::string& f : kOptimiserFlags) flags.with_value.insert(morph_twin(f));
+  const ParsedArgs a = parse_args(rest, flags);
   if (auto stop = check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;
-  const auto record = read_campaign_record(dir);
+  auto record = read_campaign_record(dir);
   if (!record.ok()) return fail_diagnostics(record.errors());
+  CampaignRecord& r = record.value();
+  if (const auto problem = branch(a, r)) return fail(*problem);
   auto store = service::open_store(*a.value("--db"));
   if (!store.ok()) return fail_diagnostics(store.errors());
-  const CampaignRecord& r = record.value();
   auto id = service::wait(store.value()->import_campaign(r.info, r.rounds, r.models));
   if (!id.ok()) return fail_diagnostics(id.errors());
   std::printf("%lld\n", static_cast<long long>(id.value()));

@@ -41,10 +41,12 @@ inline bool double_flag(const ParsedArgs& a, const std::string& flag, double* ou
   return true;
 }
 
-// The chosen optimiser's parameters, as text, from the flags. A flag error
-// (a usage error) is written to *error and the text is left empty; invalid
-// parameters are diagnostics.
-inline Result<std::string> optimiser_params(const ParsedArgs& a, const std::string& kind, std::string* error) {
+// The chosen optimiser's parameters, as text, from the flags over `base`
+// (a stored parameters' text of the same optimiser; empty: the defaults). A
+// flag error (a usage error) is written to *error and the text is left
+// empty; invalid parameters are diagnostics.
+inline Result<std::string> optimiser_params(const ParsedArgs& a, const std::string& kind, std::string* error,
+                                            const std::string& base = "") {
   auto refuse = [&](std::initializer_list<const char*> flags) {
     for (const char* f : flags)
       if (a.has(f)) {
@@ -57,7 +59,9 @@ inline Result<std::string> optimiser_params(const ParsedArgs& a, const std::stri
     if (refuse({"--elite", "--tournament", "--crossover", "--mutation-probability", "--mutation-sigma",
                 "--stall-generations"}))
       return std::string();
-    opt::CmaesParams params;
+    const Result<opt::CmaesParams> stored = opt::CmaesParams::from_text(base);
+    if (!stored.ok()) return stored.errors();
+    opt::CmaesParams params = stored.value();
     if (!int_flag(a, "--population", 2, opt::kCmaesMaxPopulation, &params.population_size, error) ||
         !int_flag(a, "--generations", 1, 100000000, &params.max_generations, error) ||
         !int_flag(a, "--restarts", 0, 20, &params.max_restarts, error) ||
@@ -67,7 +71,9 @@ inline Result<std::string> optimiser_params(const ParsedArgs& a, const std::stri
     return params.to_text();
   }
   if (refuse({"--sigma0", "--restarts"})) return std::string();
-  opt::GaParams params;
+  const Result<opt::GaParams> stored = opt::GaParams::from_text(base);
+  if (!stored.ok()) return stored.errors();
+  opt::GaParams params = stored.value();
   if (!int_flag(a, "--population", 2, 10000000, &params.population_size, error) ||
       !int_flag(a, "--generations", 1, 100000000, &params.max_generations, error) ||
       !int_flag(a, "--elite", 0, 10000000, &params.elite_count, error) ||

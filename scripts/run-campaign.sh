@@ -37,6 +37,13 @@
 # extend`; the method repeats runs until one is good quality):
 #   MAX_TRIES=10 bash scripts/run-campaign.sh velociraptor 60 results/velociraptor
 #
+# IMPORT_ARGS, when set, are flags of `strider campaign import` for the
+# record: a branch of it, e.g. its tries (rounds 0-3) with morphing rounds of
+# 50 generations, a comparison of round designs from the same tries:
+#   IMPORT_ARGS='--rounds 4 --morph-generations 50' \
+#     RECORD_OUT=results/experiments/dromaius-morph-50-generations \
+#     bash scripts/run-campaign.sh dromaius 60 results/dromaius
+#
 # STRIDER_BIN_DIR, when set, is a folder holding strider, strider-server and
 # strider-client to use as they are (nothing is installed or built): e.g. a
 # copy, so the source tree can be rebuilt while a campaign runs.
@@ -58,6 +65,10 @@ if [ "$sweep" = 1 ] && [ -n "${RECORD_OUT:-}" ]; then
 fi
 if [ -n "${MAX_TRIES:-}" ] && { [ "$sweep" = 1 ] || [ -z "$record" ]; }; then
   echo "run-campaign.sh: MAX_TRIES is for continuing a single record (RECORD_DIR); a new campaign takes --max-tries in CAMPAIGN_ARGS" >&2
+  exit 2
+fi
+if [ -n "${IMPORT_ARGS:-}" ] && { [ "$sweep" = 1 ] || [ -z "$record" ]; }; then
+  echo "run-campaign.sh: IMPORT_ARGS are for importing a single record (RECORD_DIR)" >&2
   exit 2
 fi
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -92,7 +103,9 @@ if [ "$sweep" = 1 ]; then
   done
 else
   if [ -n "$record" ]; then
-    ids+=("$($strider campaign import "$record" --db "$db")")
+    # shellcheck disable=SC2206  # the flags are words
+    import_args=(${IMPORT_ARGS:-})
+    ids+=("$($strider campaign import "$record" --db "$db" "${import_args[@]}")")
     if [ -n "${MAX_TRIES:-}" ]; then $strider campaign extend --db "$db" --campaign "${ids[0]}" --max-tries "$MAX_TRIES"; fi
   else
     ids+=("$($strider campaign create --db "$db" --species "$species" "${create_args[@]}")")

@@ -11,7 +11,8 @@ function(strider_integration_test name)
     STRIDER_SERVER_BIN="$<TARGET_FILE:strider-server>"
     STRIDER_CLIENT_BIN="$<TARGET_FILE:strider-client>"
     STRIDER_CLIENT_FAULTS_BIN="$<TARGET_FILE:strider-client-faults>"
-    STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+    STRIDER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+    STRIDER_RECORDS_DIR="${PROJECT_SOURCE_DIR}/tests/report/records")
 endfunction()
 
 strider_integration_test(test_integration_loopback loopback_test.cpp)

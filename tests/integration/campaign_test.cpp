@@ -340,5 +340,71 @@ TEST_F(CampaignLoopback, AnEndedPhaseOneGivenMoreTriesGoesOnAsIfCreatedWithThem)
   EXPECT_TRUE(same_bits(copy_best.value()->genes, best.value()->genes));
 }
 
+// A branch of a record: its tries kept (--rounds), its morphing rounds given
+// new settings (--morph-FLAG). The server morphs from the kept good-quality
+// try exactly as the record's campaign did (the same round-1 model, seed
+// and start), only with the new optimiser settings. Refused, with the round
+// named, when a kept round is a morphing round the new settings would not
+// have made.
+TEST_F(CampaignLoopback, ABranchOfARecordsTriesMorphsWithItsNewSettings) {
+  const std::string rec = std::string(STRIDER_RECORDS_DIR) + "/homo";  // round 0 a good-quality try, rounds 1-5 morphing
+  const auto too_late = strider({"campaign", "import", rec, "--db", path("late.db"), "--rounds", "2",
+                                 "--morph-generations", "1"});
+  EXPECT_EQ(too_late.status, 2);
+  EXPECT_NE(too_late.err.find("round 1 is a morphing round"), std::string::npos) << too_late.err;
+  const auto too_many = strider({"campaign", "import", rec, "--db", path("late.db"), "--rounds", "7"});
+  EXPECT_EQ(too_many.status, 2);
+  EXPECT_NE(too_many.err.find("the record has 6 completed round(s)"), std::string::npos) << too_many.err;
+  EXPECT_FALSE(std::filesystem::exists(path("late.db")));  // refused before any database is touched
+
+  // A prefix alone: the campaign as it stood after round 2, running again.
+  const auto prefix = strider({"campaign", "import", rec, "--db", path("prefix.db"), "--rounds", "3"});
+  ASSERT_EQ(prefix.status, 0) << prefix.err;
+  const Json prefix_status =
+      parse_json(strider({"campaign", "status", "--db", path("prefix.db"), "--campaign", "1", "--json"}).out);
+  EXPECT_EQ(prefix_status.value("state", ""), "running");
+  EXPECT_EQ(prefix_status["rounds"].size(), 3u);
+
+  const std::string db = path("branch.db");
+  const auto im = strider({"campaign", "import", rec, "--db", db, "--rounds", "1", "--morph-population", "4",
+                           "--morph-generations", "1", "--name", "homo branch"});
+  ASSERT_EQ(im.status, 0) << im.err;
+  auto reader = open_reader(db);
+  ASSERT_TRUE(reader);
+  const store::CampaignInfo branch = reader->campaign(1).value();
+  EXPECT_EQ(branch.name, "homo branch");
+  EXPECT_EQ(branch.phase, 1);
+  ASSERT_TRUE(branch.morph_optimiser.has_value());
+  EXPECT_EQ(branch.morph_optimiser->kind, "ga");
+  // The flags given over the record's own parameters, the rest kept.
+  std::string expected = branch.optimiser_params;
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"population_size = ", "4"},
+                                   {"max_generations = ", "1"}}) {
+    const auto at = expected.find(key);
+    ASSERT_NE(at, std::string::npos) << expected;
+    expected.replace(at + key.size(), expected.find('\n', at) - at - key.size(), value);
+  }
+  EXPECT_EQ(branch.morph_optimiser->params, expected);
+
+  ServerProcess server = start_server(db, "127.0.0.1:0", {"--verification-seconds", "1"});
+  ASSERT_TRUE(server.process);
+  start_client(server.address, "alpha");
+  ASSERT_TRUE(wait_until(
+      [&] {
+        const auto rounds = reader->campaign_rounds(1);
+        return rounds.ok() && rounds.value().size() >= 2 && rounds.value()[1].good_quality.has_value();
+      },
+      seconds(90), {server.process}));
+  const auto rounds = reader->campaign_rounds(1).value();
+  EXPECT_EQ(rounds[1].phase, 2);
+  const Json original = parse_json(read_file(rec + "/campaign.json"));
+  EXPECT_EQ(rounds[1].model_hash, original["rounds"][1].value("model_hash", ""));  // the same morph
+  const auto info = reader->run_info(rounds[1].run);
+  ASSERT_TRUE(info.ok());
+  EXPECT_EQ(info.value().seed, 1u + 7919u);
+  EXPECT_EQ(info.value().ga_params, expected);
+  EXPECT_EQ(rounds[1].evaluations, std::optional<std::int64_t>(4));  // one generation of 4
+}
+
 }  // namespace
 }  // namespace strider::integration
