@@ -63,6 +63,8 @@
     <item what="input swing_passive_torque_fraction = 0.5" status="PLACEHOLDER" note="builder rule: the swing hip and knee start flexed until the stretched extensor's passive torque is half what its flexor holds at full activation, leaving the flexor the other half to drive the swing (issue 7: the start state may not put more passive torque on a joint than its antagonist can hold)" />
     <item what="world dt_s" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model dromaius 30ee0ab740bb0fa2bf2e54fd1fcd2e2f214f7b0f36c374b2c18ac5e63a140c79, whose step is 1e-04 s" />
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model dromaius 30ee0ab740bb0fa2bf2e54fd1fcd2e2f214f7b0f36c374b2c18ac5e63a140c79: a fall costs this fraction of a whole time limit at the start speed" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model dromaius 3488044d575e95482d21cf46282920f04faf9217c1ac1ab1fcaccf384330dac8: the state at the end of whole cycle 4 (t = 2.487 s, cycle time 0.621836 s) of genome the best gait of campaign round 2 on model 3488044d575e" />
+    <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model dromaius eaca36e2cf7a6b770eaa83c210da2cd076958218386ea1f52533a916d1a89a87: fitness is the worst distance over these fractions of the time step" />
   </provenance>
   <!-- Dromaius novaehollandiae: body mass 27.2 kg, leg length 0.864 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
@@ -70,7 +72,28 @@
   <fall min_trunk_com_height_m="0.432" max_trunk_pitch_rad="1.0471975511965976" />
   <genome cycle_time_min_s="0.3729268650554429" cycle_time_max_s="0.7458537301108858" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
-  <evaluation fall_penalty_fraction="1" />
+  <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
+  <start_state phase="0.9994451671016518" note="the state at the end of whole cycle 4 (t = 2.487 s, cycle time 0.621836 s) of genome the best gait of campaign round 2 on model 3488044d575e">
+    <body segment="trunk" x_m="0" y_m="0.6431548936958547" angle_rad="-0.4532348359901115" vx_m_s="6.369357472265971" vy_m_s="-0.07119673691132683" omega_rad_s="1.7179154151768647" />
+    <body segment="thigh_left" x_m="-0.08403431198652278" y_m="0.6269434011936003" angle_rad="-1.1009337317017172" vx_m_s="6.33076288211353" vy_m_s="-0.24920082242815747" omega_rad_s="0.8430367504963638" />
+    <body segment="shank_left" x_m="-0.17137197717935848" y_m="0.4193503242530143" angle_rad="-2.487787654436691" vx_m_s="6.559958540300531" vy_m_s="-0.39375941406156906" omega_rad_s="1.354462228621667" />
+    <body segment="foot_left" x_m="-0.3810169398505341" y_m="0.1508216555145859" angle_rad="-1.9698711090059124" vx_m_s="6.756747306602264" vy_m_s="-0.6070702085641241" omega_rad_s="0.3071326284585315" />
+    <body segment="thigh_right" x_m="-0.0667617295244014" y_m="0.6385689900648865" angle_rad="-0.8557845480029799" vx_m_s="6.413270040415345" vy_m_s="-0.1549326882999099" omega_rad_s="2.2757667508077697" />
+    <body segment="shank_right" x_m="-0.07577874358239534" y_m="0.3992116038855816" angle_rad="-2.068651674686366" vx_m_s="7.273168062816848" vy_m_s="-0.3496763502745648" omega_rad_s="4.334213782221765" />
+    <body segment="foot_right" x_m="-0.047781287699242725" y_m="0.11116168285239346" angle_rad="-0.8537668774076836" vx_m_s="8.592374666211064" vy_m_s="-0.17164912084702574" omega_rad_s="4.87158144277501" />
+    <muscle name="hip_extensor_left" ce_length_m="0.055739101677296586" path_velocity_m_s="-0.06510676396451198" />
+    <muscle name="hip_flexor_left" ce_length_m="0.07584783808574873" path_velocity_m_s="0.06521664962710894" />
+    <muscle name="knee_extensor_left" ce_length_m="0.03536672182323389" path_velocity_m_s="-0.022897304551780517" />
+    <muscle name="knee_flexor_left" ce_length_m="0.05041586876723021" path_velocity_m_s="0.022660928297307814" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.02741778307906561" path_velocity_m_s="-0.03137329986407922" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.045886825467677896" path_velocity_m_s="0.030708688489089475" />
+    <muscle name="hip_extensor_right" ce_length_m="0.07453813764444571" path_velocity_m_s="0.0420914708084974" />
+    <muscle name="hip_flexor_right" ce_length_m="0.057054292683247534" path_velocity_m_s="-0.042067865848510744" />
+    <muscle name="knee_extensor_right" ce_length_m="0.028108405587777333" path_velocity_m_s="-0.09094531532644057" />
+    <muscle name="knee_flexor_right" ce_length_m="0.05945645088666557" path_velocity_m_s="0.09223908289374139" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.04828768466908755" path_velocity_m_s="0.017015057084790453" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.023109958394179075" path_velocity_m_s="-0.014644366963578737" />
+  </start_state>
   <!-- trunk: two cones base to base, rear cone 0.432 m, base radius 0.14506488290851688 m; limbs: frusta; density 1000 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="19.04" inertia_kg_m2="0.41543324664331494" length_m="0.864" com_x_m="0.432" com_y_m="0" />
   <segment name="thigh_left" role="thigh" side="left" mass_kg="2.246448" inertia_kg_m2="0.009176190288680011" length_m="0.19872" com_x_m="0.08514237888000001" com_y_m="0" />

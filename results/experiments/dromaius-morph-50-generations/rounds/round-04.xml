@@ -63,6 +63,8 @@
     <item what="input swing_passive_torque_fraction = 0.5" status="PLACEHOLDER" note="builder rule: the swing hip and knee start flexed until the stretched extensor's passive torque is half what its flexor holds at full activation, leaving the flexor the other half to drive the swing (issue 7: the start state may not put more passive torque on a joint than its antagonist can hold)" />
     <item what="world dt_s" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model dromaius 30ee0ab740bb0fa2bf2e54fd1fcd2e2f214f7b0f36c374b2c18ac5e63a140c79, whose step is 1e-04 s" />
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model dromaius 30ee0ab740bb0fa2bf2e54fd1fcd2e2f214f7b0f36c374b2c18ac5e63a140c79: a fall costs this fraction of a whole time limit at the start speed" />
+    <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model dromaius eaca36e2cf7a6b770eaa83c210da2cd076958218386ea1f52533a916d1a89a87: fitness is the worst distance over these fractions of the time step" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model dromaius b8cf59639fd3a7952c638759329c1118684cdfcdba938304613a00bdd7549b08: the state at the end of whole cycle 5 (t = 2.488 s, cycle time 0.621836 s) of genome the best gait of campaign round 3 on model b8cf59639fd3" />
   </provenance>
   <!-- Dromaius novaehollandiae: body mass 27.2 kg, leg length 0.864 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
@@ -70,7 +72,28 @@
   <fall min_trunk_com_height_m="0.432" max_trunk_pitch_rad="1.0471975511965976" />
   <genome cycle_time_min_s="0.3729268650554429" cycle_time_max_s="0.7458537301108858" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
-  <evaluation fall_penalty_fraction="1" />
+  <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
+  <start_state phase="0.000498474600208354" note="the state at the end of whole cycle 5 (t = 2.488 s, cycle time 0.621836 s) of genome the best gait of campaign round 3 on model b8cf59639fd3">
+    <body segment="trunk" x_m="0" y_m="0.6642392040135447" angle_rad="-0.5098209095968443" vx_m_s="7.014865159595961" vy_m_s="0.17960730941360606" omega_rad_s="1.641138856405851" />
+    <body segment="thigh_left" x_m="-0.08605128367173265" y_m="0.6522764567329098" angle_rad="-1.1732984940417237" vx_m_s="7.058601654794184" vy_m_s="0.04824613149801084" omega_rad_s="1.9463314734711195" />
+    <body segment="shank_left" x_m="-0.1975391379287359" y_m="0.46759084727340267" angle_rad="-2.666511682340369" vx_m_s="7.4815158716473995" vy_m_s="-0.2934172355611442" omega_rad_s="2.745351563951271" />
+    <body segment="foot_left" x_m="-0.4699650418517649" y_m="0.25440259764853806" angle_rad="-2.2815366452257533" vx_m_s="7.280470538178882" vy_m_s="-0.3641079699906114" omega_rad_s="-3.2517296445464376" />
+    <body segment="thigh_right" x_m="-0.06310348954832179" y_m="0.666565189273301" angle_rad="-0.8544523951644178" vx_m_s="7.0402111412145105" vy_m_s="0.10106313801881808" omega_rad_s="2.0920678369674466" />
+    <body segment="shank_right" x_m="-0.07315048446152517" y_m="0.42793823357377814" angle_rad="-2.0761254408055034" vx_m_s="7.41014426749486" vy_m_s="0.1516266646996189" omega_rad_s="1.2453154042190147" />
+    <body segment="foot_right" x_m="-0.06461131043253587" y_m="0.1266168122796727" angle_rad="-0.9866948452341905" vx_m_s="8.538342134383328" vy_m_s="0.6532295716727443" omega_rad_s="6.440833430459028" />
+    <muscle name="hip_extensor_left" ce_length_m="0.05465032483635876" path_velocity_m_s="0.022966584973332926" />
+    <muscle name="hip_flexor_left" ce_length_m="0.07629753835289721" path_velocity_m_s="-0.023019176267152774" />
+    <muscle name="knee_extensor_left" ce_length_m="0.04021176703829957" path_velocity_m_s="-0.03551624692779698" />
+    <muscle name="knee_flexor_left" ce_length_m="0.04588275833295501" path_velocity_m_s="0.03541160554770828" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.024537588437935062" path_velocity_m_s="-0.17939411081613343" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.046903510332444234" path_velocity_m_s="0.17628449153511694" />
+    <muscle name="hip_extensor_right" ce_length_m="0.07905175678987454" path_velocity_m_s="0.03388872467954829" />
+    <muscle name="hip_flexor_right" ce_length_m="0.05331224039250287" path_velocity_m_s="-0.03381363103810431" />
+    <muscle name="knee_extensor_right" ce_length_m="0.028631067361242123" path_velocity_m_s="0.03745812687844241" />
+    <muscle name="knee_flexor_right" ce_length_m="0.05925979131981087" path_velocity_m_s="-0.037875115915131374" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.04405896576832318" path_velocity_m_s="0.15461988955023376" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.024771631261139525" path_velocity_m_s="-0.15209585846970297" />
+  </start_state>
   <!-- trunk: two cones base to base, rear cone 0.432 m, base radius 0.14506488290851688 m; limbs: frusta; density 1000 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="19.04" inertia_kg_m2="0.41543324664331494" length_m="0.864" com_x_m="0.432" com_y_m="0" />
   <segment name="thigh_left" role="thigh" side="left" mass_kg="2.246448" inertia_kg_m2="0.009176190288680011" length_m="0.19872" com_x_m="0.08514237888000001" com_y_m="0" />
