@@ -92,22 +92,30 @@ const std::vector<std::string> kOptimiserFlags = {
 
 std::string morph_twin(const std::string& flag) { return "--morph-" + flag.substr(2); }
 
-// The morphing rounds' optimiser flags: the --morph- twins given, over the
-// campaign's own flags when both name the same optimiser; nothing when no
-// twin is given.
-std::optional<ParsedArgs> morph_flags(const ParsedArgs& a) {
+using OptimiserSpec = store::CampaignInfo::OptimiserSpec;
+
+// The morphing rounds' optimiser from the --morph- twins given, over `base`,
+// the optimiser they would run otherwise (create: the campaign's; import:
+// the record's morphing one): a flag not given keeps base's value when the
+// optimiser stays the same, else the new one's default. Nothing when no twin
+// is given; a usage error goes to *error.
+Result<std::optional<OptimiserSpec>> morph_optimiser(const ParsedArgs& a, const OptimiserSpec& base,
+                                                     std::string* error) {
   bool any = false;
   for (const std::string& f : kOptimiserFlags) any = any || a.has(morph_twin(f));
-  if (!any) return std::nullopt;
-  const std::string kind = a.value("--optimiser").value_or("ga");
-  const std::string morph_kind = a.value(morph_twin("--optimiser")).value_or(kind);
-  ParsedArgs m;
-  for (const std::string& f : kOptimiserFlags) {
-    if (const auto v = a.value(morph_twin(f))) m.values[f] = *v;
-    else if (const auto own = a.value(f); own && morph_kind == kind) m.values[f] = *own;
+  if (!any) return std::optional<OptimiserSpec>();
+  const std::string kind = a.value(morph_twin("--optimiser")).value_or(base.kind);
+  if (kind != "ga" && kind != "cmaes") {
+    *error = "--morph-optimiser '" + kind + "' is not ga or cmaes";
+    return std::optional<OptimiserSpec>();
   }
-  m.values["--optimiser"] = morph_kind;
-  return m;
+  ParsedArgs m;
+  for (const std::string& f : kOptimiserFlags)
+    if (const auto v = a.value(morph_twin(f)); v && f != "--optimiser") m.values[f] = *v;
+  const Result<std::string> params = optimiser_params(m, kind, error, kind == base.kind ? base.params : "");
+  if (!error->empty()) *error = "--morph-" + error->substr(2);
+  if (!params.ok()) return params.errors();
+  return std::optional<OptimiserSpec>(OptimiserSpec{kind, params.value()});
 }
 
 int campaign_create(const std::vector<std::string>& args) {
@@ -145,14 +153,10 @@ int campaign_create(const std::vector<std::string>& args) {
     if (!try_params.ok()) return fail_diagnostics(try_params.errors());
     c.try_optimiser_params = try_params.value();
   }
-  if (const auto m = morph_flags(a)) {
-    const std::string morph_kind = *m->value("--optimiser");
-    if (morph_kind != "ga" && morph_kind != "cmaes") return fail("--morph-optimiser '" + morph_kind + "' is not ga or cmaes");
-    const Result<std::string> morph_params = optimiser_params(*m, morph_kind, &error);
-    if (!error.empty()) return fail("--morph-" + error.substr(2));
-    if (!morph_params.ok()) return fail_diagnostics(morph_params.errors());
-    c.morph_optimiser = store::CampaignInfo::OptimiserSpec{morph_kind, morph_params.value()};
-  }
+  const auto morph = morph_optimiser(a, {kind, c.optimiser_params}, &error);
+  if (!error.empty()) return fail(error);
+  if (!morph.ok()) return fail_diagnostics(morph.errors());
+  c.morph_optimiser = morph.value();
   if (!int_flag(a, "--max-tries", 1, 1000, &c.max_tries, &error) ||
       !int_flag(a, "--min-rounds", 0, 100000, &c.min_rounds, &error) ||
       !int_flag(a, "--max-rounds", 0, 100000, &c.max_rounds, &error) || !double_flag(a, "--plateau", &c.plateau, &error))
@@ -533,26 +537,16 @@ std::optional<std::string> branch(const ParsedArgs& a, CampaignRecord& r) {
     r.info.outcome.reset();
     r.info.phase = r.rounds.back().phase;
   }
-  bool any_morph = false;
-  for (const std::string& f : kOptimiserFlags) any_morph = any_morph || a.has(morph_twin(f));
-  if (any_morph) {
+  const auto morph = morph_optimiser(a, campaign::round_optimiser(r.info, 2), &error);
+  if (!error.empty()) return error;
+  if (!morph.ok()) return morph.errors().front().message;
+  if (morph.value()) {
     for (const store::CampaignRound& round : r.rounds)
       if (round.phase != 1)
         return "--morph- flags: the record's round " + std::to_string(round.round) +
                " is a morphing round, made with the settings they would replace; keep only its tries with --rounds " +
                std::to_string(round.round);
-    const store::CampaignInfo::OptimiserSpec now = campaign::round_optimiser(r.info, 2);
-    const std::string kind = a.value("--morph-optimiser").value_or(now.kind);
-    if (kind != "ga" && kind != "cmaes") return "--morph-optimiser '" + kind + "' is not ga or cmaes";
-    ParsedArgs m;
-    for (const std::string& f : kOptimiserFlags)
-      if (const auto v = a.value(morph_twin(f)); v && f != "--optimiser") m.values[f] = *v;
-    // Flags not given keep the record's morphing settings when the optimiser
-    // stays the same, else the new optimiser's defaults.
-    const Result<std::string> params = optimiser_params(m, kind, &error, kind == now.kind ? now.params : "");
-    if (!error.empty()) return "--morph-" + error.substr(2);
-    if (!params.ok()) return params.errors().front().message;
-    r.info.morph_optimiser = store::CampaignInfo::OptimiserSpec{kind, params.value()};
+    r.info.morph_optimiser = morph.value();
   }
   if (const auto name = a.value("--name")) r.info.name = *name;
   return std::nullopt;

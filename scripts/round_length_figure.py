@@ -24,22 +24,19 @@ results = os.path.join(root, "results")
 
 
 def progress(record):
-    """(evaluations so far, top speed so far) after each round, and the
-    evaluations at which the morphing rounds start (after the good try)."""
+    """(evaluations so far, top speed so far) after each round, and whether
+    the campaign ended."""
     c = json.load(open(os.path.join(record, "campaign.json")))
-    evals, speeds, top, spent, start = [], [], None, 0, None
+    evals, speeds, top, spent = [], [], None, 0
     for r in c["rounds"]:
         if r.get("good_quality") is None:  # the round still open at export
             break
         spent += r["evaluations"]
         if r["good_quality"]:
             top = max(top or 0.0, r["best_speed_m_s"])
-            if start is None:
-                start = spent
         evals.append(spent)
         speeds.append(top)
-    ended = c["state"] == "done"
-    return evals, speeds, start, ended
+    return evals, speeds, c["state"] == "done"
 
 
 def start_ratios(record):
@@ -70,7 +67,7 @@ fig, axes = plt.subplots(2, len(pairs), figsize=(4.2 * len(pairs), 6.4), squeeze
 for ax, below, (species, rounds_150, rounds_50) in zip(axes[0], axes[1], pairs):
     for record, label, colour in ((rounds_150, "150 generations a round", "tab:blue"),
                                   (rounds_50, "50 generations a round", "tab:orange")):
-        evals, speeds, start, ended = progress(record)
+        evals, speeds, ended = progress(record)
         xs = [e / 1000 for e, s in zip(evals, speeds) if s is not None]
         ys = [s for s in speeds if s is not None]
         ax.step(xs, ys, where="post", color=colour, label=label + ("" if ended else " (running)"))
