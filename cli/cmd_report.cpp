@@ -30,7 +30,9 @@ constexpr const char* kUsage =
     "usage: strider report --results DIR -o OUT [--no-figures]\n"
     "  Reads every campaign record DIR/NAME/campaign.json (NAME a bundled species, or\n"
     "  SPECIES-OVERRIDE-VALUE for a sensitivity variant; folders without campaign.json are\n"
-    "  skipped), checks it as `strider campaign import` does, re-simulates each top gait and its\n"
+    "  skipped) and DIR/GROUP/NAME/campaign.json (other campaigns, e.g. seed-spread/: Table 1\n"
+    "  lists the top speed of each on the same model as a species' own; one failing the checks\n"
+    "  is left out, with its reason), checks it as `strider campaign import` does, re-simulates each top gait and its\n"
     "  five robustness probes, and writes to OUT: table1.md, table1.csv, index.md, the figures'\n"
     "  data (figure1.csv, figure1-frames.csv, figure2.csv, figure3.csv, figure3-fit.csv,\n"
     "  figure4.csv), probes-SPECIES.csv, animation-SPECIES.csv and placeholders.csv; then draws\n"
@@ -60,6 +62,27 @@ std::vector<std::string> bundled_species(const std::string& models_dir) {
     if (e.path().extension() == ".xml" && e.path().stem() != "test-biped") s.push_back(e.path().stem().string());
   std::sort(s.begin(), s.end());
   return s;
+}
+
+// DIR's subfolders holding a campaign.json, sorted.
+std::vector<std::string> record_folders(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.is_directory() && std::filesystem::exists(e.path() / "campaign.json")) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// GROUP/NAME for every record one level down, in a DIR/GROUP that is not a
+// record itself, sorted.
+std::vector<std::string> grouped_record_folders(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.is_directory() && !std::filesystem::exists(e.path() / "campaign.json"))
+      for (const std::string& name : record_folders(e.path().string()))
+        out.push_back(e.path().filename().string() + "/" + name);
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 // Runs /usr/bin/python3 SCRIPT OUT; its exit status (127: could not start).
@@ -100,14 +123,34 @@ std::string figure4_table_md(const std::vector<ReportRecord>& records) {
   return s + "\n";
 }
 
+// Every campaign on each species' model, as Table 1's column counts them.
+std::string same_model_table_md(const std::vector<SpeciesRow>& rows) {
+  std::string s =
+      "| species | record | seed | morphing rounds by | state | rounds (good quality) | evaluations | "
+      "top speed m/s |\n|---|---|---|---|---|---|---|---|\n";
+  for (const SpeciesRow& row : rows)
+    for (const ReportRecord* r : row.same_model)
+      s += "| " + md_genus(row.species) + " | " + (r == row.record ? "**" + r->folder + "**" : r->folder) + " | " +
+           std::to_string(r->seed) + " | " + r->morph_design + " | " + state_text(*r) + " | " +
+           std::to_string(r->rounds) + " (" + std::to_string(r->good_rounds) + ") | " + md_count(r->evaluations) +
+           " | " + (r->top ? md_number(r->top->speed_m_s, "%.2f") : no_gait_text(*r)) + " |\n";
+  return s;
+}
+
 std::string index_md(const std::vector<SpeciesRow>& rows, const std::vector<ReportRecord>& records,
-                     const std::string& table1) {
+                     const std::vector<ReportRecord>& others,
+                     const std::vector<std::pair<std::string, std::string>>& not_read, const std::string& table1) {
   std::string s =
       "# Strider report\n\n"
       "Made by `strider report --results results/ -o report/` from the campaign records in results/ "
       "(docs/report.md says what each output is and how it is made). Every value comes from a record that "
       "re-simulates bit for bit on the build that made this report.\n\n"
       "## Table 1\n\n" + table1 + "\nData: [table1.csv](table1.csv) (unrounded).\n\n"
+      "## Campaigns on each species' model\n\n"
+      "The records Table 1's column \"campaigns on the model\" counts: every campaign whose tries ran on the same "
+      "model file as the species' own record (in bold), fastest first. They differ in seed or in how their "
+      "morphing rounds searched; each top speed is a good-quality gait of the same model.\n\n" +
+      same_model_table_md(rows) + "\n"
       "## Figure 1: one stride of each species' top gait\n\n"
       "![Figure 1](figure1.png)\n\n"
       "Stick figures of the last whole cycle of each top gait, " + std::to_string(kCycleFrames) +
@@ -163,10 +206,15 @@ std::string index_md(const std::vector<SpeciesRow>& rows, const std::vector<Repo
   }
   s += "\n## Records read\n\n| record | species | variant | state | rounds (good quality) | evaluations | top speed m/s |\n"
        "|---|---|---|---|---|---|---|\n";
-  for (const ReportRecord& r : records)
-    s += "| " + r.folder + " | " + r.species + " | " + (r.variant.empty() ? "-" : r.variant) + " | " + state_text(r) +
-         " | " + std::to_string(r.rounds) + " (" + std::to_string(r.good_rounds) + ") | " + md_count(r.evaluations) +
-         " | " + (r.top ? md_number(r.top->speed_m_s, "%.2f") : no_gait_text(r)) + " |\n";
+  for (const auto* list : {&records, &others})
+    for (const ReportRecord& r : *list)
+      s += "| " + r.folder + " | " + r.species + " | " + (r.variant.empty() ? "-" : r.variant) + " | " +
+           state_text(r) + " | " + std::to_string(r.rounds) + " (" + std::to_string(r.good_rounds) + ") | " +
+           md_count(r.evaluations) + " | " + (r.top ? md_number(r.top->speed_m_s, "%.2f") : no_gait_text(r)) + " |\n";
+  if (!not_read.empty()) {
+    s += "\nLeft out, as they fail the checks of `strider campaign import` on this build:\n\n";
+    for (const auto& [folder, why] : not_read) s += "- " + folder + ": " + why + "\n";
+  }
   return s;
 }
 
@@ -174,7 +222,9 @@ int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(args, {{"--results", "-o"}, {"--help", "--no-figures"}});
   if (auto stop = check_usage(a, kUsage, {"--results", "-o"}, kErrors)) return *stop;
   const auto started = std::chrono::steady_clock::now();
-  const std::string results = *a.value("--results"), out = *a.value("-o");
+  const std::string out = *a.value("-o");
+  std::string results = *a.value("--results");
+  while (results.size() > 1 && results.back() == '/') results.pop_back();  // "results/" names records results/NAME
   if (!std::filesystem::is_directory(results)) return fail("--results '" + results + "' is not a directory");
 
   const std::string exe = executable_dir();
@@ -197,23 +247,48 @@ int run(const std::vector<std::string>& args) {
     script = *found;
   }
 
-  // Records, in folder order.
-  std::vector<std::string> dirs;
-  for (const auto& e : std::filesystem::directory_iterator(results))
-    if (e.is_directory() && std::filesystem::exists(e.path() / "campaign.json")) dirs.push_back(e.path().filename().string());
-  std::sort(dirs.begin(), dirs.end());
-  std::vector<ReportRecord> records;
-  for (const std::string& d : dirs) {
-    if (!split_record_folder(d, species)) {
-      std::fprintf(stderr, "strider report: skipping %s/%s: not a species (%s) or SPECIES-OVERRIDE-VALUE\n", results.c_str(),
-                   d.c_str(), joined(species).c_str());
-      continue;
+  // Records, in folder order: DIR/NAME (a species' own, or a sensitivity
+  // variant), and DIR/GROUP/NAME (other campaigns, e.g. seed-spread/ and
+  // experiments/), which only Table 1's "campaigns on the model" and the
+  // records' lists read.
+  // A species' own or variant record that fails the checks stops the
+  // report; another campaign's is left out and listed with its reason
+  // (experiments/ keeps records made under earlier rules).
+  std::vector<ReportRecord> records, others;
+  std::vector<std::pair<std::string, std::string>> not_read;  // folder, why
+  Diagnostics errors;
+  const auto read_records = [&](const std::vector<std::string>& folders, std::vector<ReportRecord>& into,
+                                bool required) {
+    for (const std::string& d : folders) {
+      const std::string name = std::filesystem::path(d).filename().string();
+      if (!split_record_folder(name, species)) {
+        std::fprintf(stderr, "strider report: skipping %s/%s: not a species (%s) or SPECIES-OVERRIDE-VALUE\n",
+                     results.c_str(), d.c_str(), joined(species).c_str());
+        continue;
+      }
+      std::fprintf(stderr, "strider report: reading %s/%s\n", results.c_str(), d.c_str());
+      auto r = read_report_record(results + "/" + d, name, species);
+      if (!r.ok() && !required) {
+        std::fprintf(stderr, "strider report: leaving out %s/%s: %s\n", results.c_str(), d.c_str(),
+                     to_string(r.errors()).c_str());
+        not_read.emplace_back(d, to_string(r.errors()));
+        continue;
+      }
+      if (!r.ok()) {
+        errors = r.errors();
+        return false;
+      }
+      r.value().folder = d;
+      into.push_back(std::move(r).value());
     }
-    std::fprintf(stderr, "strider report: reading %s/%s\n", results.c_str(), d.c_str());
-    auto r = read_report_record(results + "/" + d, d, species);
-    if (!r.ok()) return fail_diagnostics(r.errors());
-    records.push_back(std::move(r).value());
-  }
+    return true;
+  };
+  if (!read_records(record_folders(results), records, true) ||
+      !read_records(grouped_record_folders(results), others, false))
+    return fail_diagnostics(errors);
+  std::vector<const ReportRecord*> every_record;
+  for (const auto* list : {&records, &others})
+    for (const ReportRecord& r : *list) every_record.push_back(&r);
 
   // One row per bundled species, lightest first.
   std::vector<SpeciesRow> rows;
@@ -223,6 +298,7 @@ int run(const std::vector<std::string>& args) {
     for (const ReportRecord& r : records)
       if (r.species == s && r.variant.empty()) row.record = &r;
     if (row.record) {
+      row.same_model = campaigns_on_model(*row.record, every_record);
       row.mass_kg = row.record->mass_kg;
       row.leg_length_m = row.record->leg_length_m;
       if (row.record->top) row.probes = run_probes(*row.record->top_model, row.record->top_genes);
@@ -250,7 +326,7 @@ int run(const std::vector<std::string>& args) {
       {"figure2.csv", figure2_csv(rows)},     {"figure3.csv", figure3_csv(rows)},
       {"figure3-fit.csv", figure3_fit_csv(fit, points.size())},
       {"figure4.csv", figure4_csv(records)},  {"placeholders.csv", placeholders_csv(records)},
-      {"index.md", index_md(rows, records, table1)}};
+      {"index.md", index_md(rows, records, others, not_read, table1)}};
   for (const SpeciesRow& r : rows) {
     if (!r.record || !r.record->top) continue;
     auto anim = animation_csv(*r.record);

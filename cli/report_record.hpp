@@ -6,6 +6,7 @@
 // for the stick figures and the animation.
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -30,11 +31,16 @@ struct TopGait {
 
 struct ReportRecord {
   std::string dir;
-  std::string folder;   // "homo", "homo-vmax-12"
+  std::string folder;   // "homo", "homo-vmax-12", "seed-spread/homo-seed-2"
   std::string species;  // "homo"
   std::string variant;  // "" for the species' own record, else "vmax-12"
   std::string state;    // as recorded: running, paused, done, cancelled
   std::optional<std::string> outcome;
+  // Round 0's model: the one the campaign's tries ran on. Records with the
+  // same hash are campaigns on the same model (other seeds, other rounds).
+  std::string tries_model_hash;
+  long long seed = 0;
+  std::string morph_design;  // "ga 100 x 150": the morphing rounds' optimiser, population x generations
   long long evaluations = 0;
   double wall_s = 0;
   int rounds = 0, good_rounds = 0;  // rounds in the record (a running one included), good-quality ones
@@ -62,6 +68,24 @@ inline std::optional<std::pair<std::string, std::string>> split_record_folder(
   return best;
 }
 
+// "ga 100 x 150" from a record's optimiser fields: the morphing rounds'
+// optimiser and its population_size and max_generations (records from
+// before morph_optimiser ran every round with the campaign's optimiser).
+inline std::string morph_design_text(const nlohmann::json& j) {
+  const bool own = j.contains("morph_optimiser") && j["morph_optimiser"].is_string();
+  const std::string kind = own ? j["morph_optimiser"].get<std::string>() : j.value("optimiser", std::string("?"));
+  const char* params_field = own ? "morph_optimiser_params" : "optimiser_params";
+  const std::string params = j.contains(params_field) && j[params_field].is_string() ? j[params_field].get<std::string>() : "";
+  const auto value = [&](const std::string& key) {
+    const std::string prefix = key + " = ";
+    std::istringstream in(params);
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind(prefix, 0) == 0) return line.substr(prefix.size());
+    return std::string("?");
+  };
+  return kind + " " + value("population_size") + " x " + value("max_generations");
+}
+
 inline Result<ReportRecord> read_report_record(const std::string& dir, const std::string& folder,
                                                const std::vector<std::string>& species) {
   auto fail = [&](const std::string& message) {
@@ -79,11 +103,14 @@ inline Result<ReportRecord> read_report_record(const std::string& dir, const std
   r.variant = names->second;
   r.state = j.value("state", std::string());
   if (j.contains("outcome") && j["outcome"].is_string()) r.outcome = j["outcome"].get<std::string>();
+  if (j.contains("seed") && j["seed"].is_number_integer()) r.seed = j["seed"].get<long long>();
+  r.morph_design = morph_design_text(j);
   if (j.contains("evaluations") && j["evaluations"].is_number_integer()) r.evaluations = j["evaluations"].get<long long>();
   if (j.contains("wall_s") && j["wall_s"].is_number()) r.wall_s = j["wall_s"].get<double>();
   // Every round in the record, the one still running included (its
   // evaluations are in the total), as results/README.md counts them.
   for (const auto& round : j["rounds"]) {
+    if (r.rounds == 0) r.tries_model_hash = round.value("model_hash", std::string());
     ++r.rounds;
     if (round.contains("good_quality") && round["good_quality"].is_boolean() && round["good_quality"].get<bool>())
       ++r.good_rounds;

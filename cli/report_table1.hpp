@@ -3,6 +3,7 @@
 // record (results/SPECIES/), or "no record yet". table1.csv holds the
 // records' numbers exactly; table1.md rounds them for reading and says in
 // its notes which values are provisional or rest on placeholders.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -20,7 +21,23 @@ struct SpeciesRow {
   double mass_kg = 0, leg_length_m = 0;  // the record's model, else the bundled model
   const ReportRecord* record = nullptr;  // nothing: no record yet
   std::vector<ProbeOutcome> probes;
+  // Every record whose tries ran on the record's model (record among them),
+  // fastest top gait first, those without one last.
+  std::vector<const ReportRecord*> same_model;
 };
+
+// The campaigns of `all` on `own`'s model, ordered as SpeciesRow::same_model.
+inline std::vector<const ReportRecord*> campaigns_on_model(const ReportRecord& own,
+                                                           const std::vector<const ReportRecord*>& all) {
+  std::vector<const ReportRecord*> same;
+  for (const ReportRecord* r : all)
+    if (r->tries_model_hash == own.tries_model_hash) same.push_back(r);
+  std::stable_sort(same.begin(), same.end(), [](const ReportRecord* x, const ReportRecord* y) {
+    const double vx = x->top ? x->top->speed_m_s : -1, vy = y->top ? y->top->speed_m_s : -1;
+    return vx > vy;
+  });
+  return same;
+}
 
 // l/h = coefficient x (u^2/gh)^exponent, least squares in log-log.
 struct PowerLaw {
@@ -73,7 +90,8 @@ inline std::string table1_csv(const std::vector<SpeciesRow>& rows) {
                              "metabolic_energy_j", "mechanical_energy_j", "metabolic_energy_per_m_j_m",
                              "net_muscle_work_per_m_j_m", "cost_of_transport_j_kg_m", "top_round", "rounds",
                              "good_quality_rounds", "evaluations", "probes_passed", "probes_run", "sourced", "derived",
-                             "placeholder", "state", "provisional"});
+                             "placeholder", "campaigns_on_model", "fastest_on_model_m_s", "fastest_on_model_record",
+                             "state", "provisional"});
   for (const SpeciesRow& s : rows) {
     std::vector<std::string> f{s.species, s.record ? s.record->folder : "", csv_number(s.mass_kg),
                                csv_number(s.leg_length_m)};
@@ -97,10 +115,14 @@ inline std::string table1_csv(const std::vector<SpeciesRow>& rows) {
       f.push_back(g ? std::to_string(probes_ran(s.probes)) : "");
       for (const char* p : {"SOURCED", "DERIVED", "PLACEHOLDER"})
         f.push_back(r.provenance.count(p) ? std::to_string(r.provenance.at(p)) : "");
+      f.push_back(std::to_string(s.same_model.size()));
+      const ReportRecord* fastest = s.same_model.empty() || !s.same_model[0]->top ? nullptr : s.same_model[0];
+      f.push_back(fastest ? csv_number(fastest->top->speed_m_s) : "");
+      f.push_back(fastest ? csv_text(fastest->folder) : "");
       f.push_back(csv_text(g ? state_text(r) : state_text(r) + "; " + no_gait_text(r)));
       f.push_back(csv_text(provisional_reason(r)));
     } else {
-      f.insert(f.end(), 8, "");
+      f.insert(f.end(), 11, "");
       f.push_back("no record yet");
       f.push_back("");
     }
@@ -141,21 +163,38 @@ inline std::string md_power_law(const std::optional<PowerLaw>& fit, std::size_t 
          "; Alexander's stride law: l/h = 2.3 (u^2/gh)^0.3.";
 }
 
+// "3: 15.86, **8.77**, 9.19 (a), -": the top speed of every campaign on the
+// row's model, fastest first, the row's own record in bold, a provisional
+// one marked (a), one without a good-quality gait "-".
+inline std::string same_model_md(const SpeciesRow& s) {
+  std::string out = std::to_string(s.same_model.size()) + ":";
+  for (std::size_t i = 0; i < s.same_model.size(); ++i) {
+    const ReportRecord& r = *s.same_model[i];
+    std::string v = r.top ? md_number(r.top->speed_m_s, "%.2f") : "-";
+    if (&r == s.record) v = "**" + v + "**";
+    if (r.top && !provisional_reason(r).empty()) v += " (a)";
+    out += (i == 0 ? " " : ", ") + v;
+  }
+  return out;
+}
+
 inline std::string table1_md(const std::vector<SpeciesRow>& rows, const std::optional<PowerLaw>& fit,
                              std::size_t fit_points) {
   std::string out =
-      "| species | mass kg | h m | top speed m/s | cycle time s | stride m | l/h | Froude | duty factor "
-      "| metabolic J/m | net muscle work J/m | CoT J/(kg m) | rounds (good quality) | evaluations | probes passed "
-      "| S/D/P | state |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "| species | mass kg | h m | top speed m/s | campaigns on the model: top speeds m/s | cycle time s | stride m "
+      "| l/h | Froude | duty factor | metabolic J/m | net muscle work J/m | CoT J/(kg m) | rounds (good quality) "
+      "| evaluations | probes passed | S/D/P | state |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   bool any_provisional = false;
   for (const SpeciesRow& s : rows) {
     std::vector<std::string> f{md_genus(s.species), md_number(s.mass_kg, "%.4g"), md_number(s.leg_length_m, "%.3f")};
     const TopGait* g = s.record && s.record->top ? &*s.record->top : nullptr;
     const bool provisional = s.record && !provisional_reason(*s.record).empty();
     any_provisional = any_provisional || (provisional && g);
+    if (g) f.push_back(md_number(g->speed_m_s, "%.2f") + (provisional ? " (a)" : ""));
+    else f.push_back(s.record ? no_gait_text(*s.record) : "no record yet");
+    f.push_back(s.record ? same_model_md(s) : "-");
     if (g) {
-      f.push_back(md_number(g->speed_m_s, "%.2f") + (provisional ? " (a)" : ""));
       f.push_back(md_number(g->cycle_time_s, "%.3f"));
       f.push_back(md_number(g->stride_length_m, "%.2f"));
       f.push_back(md_number(g->relative_stride, "%.2f"));
@@ -165,7 +204,6 @@ inline std::string table1_md(const std::vector<SpeciesRow>& rows, const std::opt
       f.push_back(md_number(per_metre(g->mechanical_energy_j, *g), "%.1f"));
       f.push_back(md_number(per_metre(g->metabolic_energy_j, *g) / s.mass_kg, "%.2f"));
     } else {
-      f.push_back(s.record ? no_gait_text(*s.record) : "no record yet");
       f.insert(f.end(), 8, "-");
     }
     if (s.record) {
@@ -202,6 +240,11 @@ inline std::string table1_md(const std::vector<SpeciesRow>& rows, const std::opt
       "distance the trunk covered. Net muscle work is the sum of -T dL/dt dt over all muscle-tendon units: "
       "concentric minus eccentric work, negative when the muscles absorb more than they produce. Cost of "
       "transport (CoT) = metabolic energy per metre / body mass.\n"
+      "- Campaigns on the model: every record in the results folder (the species' own, seed-spread/, experiments/, "
+      "or a variant whose override left the model unchanged) whose tries ran on the same model file as the row's "
+      "record, which is in bold: other seeds, other round designs. Each top speed is a good-quality gait of that "
+      "model, so the fastest is the best lower bound found; their spread is how much the answer depends on the "
+      "search path.\n"
       "- Probes passed: how many of the five robustness re-simulations stay up (half and a quarter of the finest "
       "search step, start speed x0.99 and x1.01, the time limit doubled; docs/report.md, probes-SPECIES.csv).\n"
       "- S/D/P: how many of the top model's inputs are SOURCED, DERIVED or PLACEHOLDER (models/README.md). "

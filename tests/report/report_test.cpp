@@ -203,8 +203,12 @@ TEST_F(Report, Table1HoldsTheRecordsNumbersExactly) {
   for (const Row& p : placeholders) listed += p.at("record") == "homo" ? 1 : 0;
   EXPECT_EQ(listed, c["top_model_provenance"]["PLACEHOLDER"].get<std::size_t>());
   EXPECT_NE(find_row(placeholders, "what", "input segment_density_kg_m3 = 1000"), nullptr);
+  // homo-fixture-round0's tries ran on the same model: two campaigns on it, homo the faster.
+  EXPECT_EQ(homo->at("campaigns_on_model"), "2");
+  EXPECT_EQ(number(*homo, "fastest_on_model_m_s"), m["speed_m_s"].get<double>());
+  EXPECT_EQ(homo->at("fastest_on_model_record"), "homo");
   const std::string md = read(*out_ + "/table1.md");
-  EXPECT_NE(md.find("| *Homo* | 71 | 0.994 | 8.92 (a) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| *Homo* | 71 | 0.994 | 8.92 (a) | 2: **8.92** (a), 5.04 (a) |"), std::string::npos) << md;
   EXPECT_NE(md.find("cannot be fitted yet"), std::string::npos) << "one point: no power law";
 }
 
@@ -328,6 +332,44 @@ TEST(ReportInputs, AnEditedRecordIsRefused) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("round-01.xml"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(results + "/out/table1.csv")) << "nothing written from a bad record";
+}
+
+// Records one level down (seed-spread/, experiments/) are other campaigns:
+// Table 1 lists the top speed of each whose tries ran on the row's model,
+// fastest first; one that fails the import checks is left out, with its
+// reason, and does not stop the report; one named after no species is skipped.
+TEST(ReportInputs, OtherCampaignsOnTheModelAreListedBesideTheSpeciesOwn) {
+  const std::string results = temp_dir("report-others");
+  fs::remove_all(results);
+  fs::create_directories(results + "/seed-spread");
+  fs::create_directories(results + "/experiments");
+  fs::copy(kRecords + "/homo-fixture-round0", results + "/homo", fs::copy_options::recursive);
+  fs::copy(kRecords + "/homo", results + "/seed-spread/homo-seed-9", fs::copy_options::recursive);
+  fs::copy(kRecords + "/homo-fixture-nogait", results + "/seed-spread/homo-seed-10", fs::copy_options::recursive);
+  fs::copy(kRecords + "/homo", results + "/experiments/homo-edited", fs::copy_options::recursive);
+  { std::ofstream(results + "/experiments/homo-edited/rounds/round-01.xml", std::ios::app) << " "; }
+  fs::copy(kRecords + "/homo", results + "/experiments/bench", fs::copy_options::recursive);
+  const CmdRun r = run("report --results " + results + "/ -o " + results + "/out --no-figures");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("leaving out " + results + "/experiments/homo-edited: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("round-01.xml"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("skipping " + results + "/experiments/bench"), std::string::npos) << r.out;
+
+  const auto rows = read_csv(results + "/out/table1.csv");
+  const Row* homo = find_row(rows, "species", "homo");
+  ASSERT_NE(homo, nullptr);
+  EXPECT_EQ(number(*homo, "top_speed_m_s"), top_metrics(record("homo-fixture-round0"))["speed_m_s"].get<double>())
+      << "the row is the species' own record";
+  EXPECT_EQ(homo->at("campaigns_on_model"), "2") << "homo-seed-10's tries ran on another model";
+  EXPECT_EQ(number(*homo, "fastest_on_model_m_s"), top_metrics(record("homo"))["speed_m_s"].get<double>());
+  EXPECT_EQ(homo->at("fastest_on_model_record"), "seed-spread/homo-seed-9");
+  const std::string md = read(results + "/out/table1.md");
+  EXPECT_NE(md.find("| 5.04 (a) | 2: 8.92 (a), **5.04** (a) |"), std::string::npos) << md;
+  const std::string index = read(results + "/out/index.md");
+  EXPECT_NE(index.find("| *Homo* | seed-spread/homo-seed-9 | 1 | "), std::string::npos) << index;
+  EXPECT_NE(index.find("| seed-spread/homo-seed-10 | homo | seed-10 |"), std::string::npos) << "listed as read";
+  EXPECT_NE(index.find("- experiments/homo-edited: "), std::string::npos) << index;
+  fs::remove_all(results);
 }
 
 TEST(ReportInputs, MissingResultsAndUnknownFoldersAreReported) {
