@@ -2,6 +2,7 @@
 // The data behind each figure of the report, as CSV: the points plotted,
 // exactly as the records hold them, so that scripts/report_figures.py draws
 // from these files alone and a test can compare them with the records.
+#include <algorithm>
 #include <optional>
 #include <set>
 #include <string>
@@ -78,13 +79,27 @@ inline Result<std::string> animation_csv(const ReportRecord& r) {
   return out;
 }
 
-// figure2.csv: top speed against body mass, species with a top gait.
+// figure2.csv: top speed against body mass, species with a top gait, and
+// the range of top speeds over the species' own record and every other
+// campaign on its model that has ended (SpeciesRow::same_model; one still
+// running, or stopped early, would widen the range by being unfinished).
 inline std::string figure2_csv(const std::vector<SpeciesRow>& rows) {
-  std::string out = csv_row({"species", "mass_kg", "top_speed_m_s", "extant", "provisional"});
-  for (const SpeciesRow& s : rows)
-    if (s.record && s.record->top)
-      out += csv_row({s.species, csv_number(s.mass_kg), csv_number(s.record->top->speed_m_s),
-                      extant_species(s.species) ? "1" : "0", provisional_reason(*s.record).empty() ? "0" : "1"});
+  std::string out = csv_row({"species", "mass_kg", "top_speed_m_s", "extant", "provisional", "campaigns_in_range",
+                             "range_low_m_s", "range_high_m_s"});
+  for (const SpeciesRow& s : rows) {
+    if (!s.record || !s.record->top) continue;
+    double low = s.record->top->speed_m_s, high = low;
+    int in_range = 0;
+    for (const ReportRecord* r : s.same_model)
+      if (r->top && (r == s.record || r->state == "done")) {
+        ++in_range;
+        low = std::min(low, r->top->speed_m_s);
+        high = std::max(high, r->top->speed_m_s);
+      }
+    out += csv_row({s.species, csv_number(s.mass_kg), csv_number(s.record->top->speed_m_s),
+                    extant_species(s.species) ? "1" : "0", provisional_reason(*s.record).empty() ? "0" : "1",
+                    std::to_string(in_range), csv_number(low), csv_number(high)});
+  }
   return out;
 }
 

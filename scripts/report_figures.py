@@ -198,22 +198,35 @@ def figure1(out, species_rows, frames):
 def figure2(out, points, table):
     """Top speed against body mass (log axis), extant and extinct marked apart."""
     fig, ax = plt.subplots(figsize=(5.2, 3.4))
+    ranged = False
     for p in points:
+        # The spread of the ended campaigns on the species' model, where there are several.
+        if int(p.get("campaigns_in_range") or 0) > 1:
+            ax.plot([float(p["mass_kg"])] * 2, [float(p["range_low_m_s"]), float(p["range_high_m_s"])],
+                    color="#999999", lw=1.2, marker="_", ms=7, zorder=1)
+            ranged = True
         mark = EXTANT_MARK if p["extant"] == "1" else EXTINCT_MARK
-        ax.plot(float(p["mass_kg"]), float(p["top_speed_m_s"]), ms=6, **mark)
+        ax.plot(float(p["mass_kg"]), float(p["top_speed_m_s"]), ms=6, zorder=2, **mark)
     with_gait = {p["species"] for p in points}
     missing = [float(r["mass_kg"]) for r in table if r["species"] not in with_gait]
     if missing:
         ax.plot(missing, [0] * len(missing), marker="|", ms=10, color="#999999", linestyle="none", clip_on=False)
     speeds = [float(p["top_speed_m_s"]) for p in points]
+    highest = [float(p.get("range_high_m_s") or p["top_speed_m_s"]) for p in points]
     ax.set_xscale("log")
     masses = [float(r["mass_kg"]) for r in table]
     ax.set_xlim(min(masses) / 2.5, max(masses) * 2.5)
-    ax.set_ylim(0, max(speeds + [5.0]) * 1.25)
+    ax.set_ylim(0, max(highest + [5.0]) * 1.25)
     ax.set_xlabel("body mass (kg)")
     ax.set_ylabel("top speed (m/s)")
-    species_legend(ax, [(plt.Line2D([], [], marker="|", ms=10, color="#999999", linestyle="none"),
-                         "no top gait yet (its mass)")] if missing else [])
+    extra = []
+    if ranged:
+        extra.append((plt.Line2D([], [], color="#999999", lw=1.2, marker="_", ms=7),
+                      "range: its own and the ended campaigns on its model"))
+    if missing:
+        extra.append((plt.Line2D([], [], marker="|", ms=10, color="#999999", linestyle="none"),
+                      "no top gait yet (its mass)"))
+    species_legend(ax, extra)
     provisional_note(fig, points)
     label_points(ax, points, [float(p["mass_kg"]) for p in points], speeds)
     save(fig, out, "figure2")

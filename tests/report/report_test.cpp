@@ -415,6 +415,49 @@ TEST(ReportHelpers, RecordFolderNames) {
   EXPECT_EQ(cli::variant_override("fixture-round0"), std::make_pair(std::string("fixture-round0"), std::string()));
 }
 
+// Campaigns on one model: fastest first, a record without a gait last, one
+// on another model not among them; Figure 2's range spans the row's own
+// record and the ended campaigns only.
+TEST(ReportHelpers, CampaignsOnTheModelAndFigure2sRange) {
+  const auto campaign = [](const std::string& folder, const std::string& hash, const std::string& state,
+                           std::optional<double> speed) {
+    cli::ReportRecord r;
+    r.folder = folder;
+    r.species = "homo";
+    r.tries_model_hash = hash;
+    r.state = state;
+    if (speed) {
+      r.top.emplace();
+      r.top->speed_m_s = *speed;
+    }
+    return r;
+  };
+  const cli::ReportRecord own = campaign("homo", "aa", "running", 7.0),
+                          ended_fast = campaign("seed-spread/homo-seed-2", "aa", "done", 9.0),
+                          ended_slow = campaign("experiments/homo-x", "aa", "done", 5.0),
+                          running_slower = campaign("experiments/homo-y", "aa", "running", 3.0),
+                          no_gait = campaign("seed-spread/homo-seed-3", "aa", "done", std::nullopt),
+                          other_model = campaign("homo-vmax-12", "bb", "done", 20.0);
+  const std::vector<const cli::ReportRecord*> all{&running_slower, &no_gait, &own, &other_model, &ended_slow,
+                                                  &ended_fast};
+  cli::SpeciesRow row;
+  row.species = "homo";
+  row.mass_kg = 71;
+  row.record = &own;
+  row.same_model = cli::campaigns_on_model(own, all);
+  ASSERT_EQ(row.same_model.size(), 5u);
+  EXPECT_EQ(row.same_model[0], &ended_fast);
+  EXPECT_EQ(row.same_model[1], &own);
+  EXPECT_EQ(row.same_model[2], &ended_slow);
+  EXPECT_EQ(row.same_model[3], &running_slower);
+  EXPECT_EQ(row.same_model[4], &no_gait);
+  EXPECT_EQ(cli::same_model_md(row), "5: 9.00, **7.00** (a), 5.00, 3.00 (a), -");
+
+  const std::string csv = cli::figure2_csv({row});
+  const std::string line = csv.substr(csv.find('\n') + 1);
+  EXPECT_EQ(line, "homo,71,7,1,1,3,5,9\n") << "the running 3.00 m/s campaign is outside the range";
+}
+
 TEST(ReportHelpers, CsvFields) {
   EXPECT_EQ(cli::csv_text("a, b"), "\"a, b\"");
   EXPECT_EQ(cli::csv_text("say \"x\""), "\"say \"\"x\"\"\"");
