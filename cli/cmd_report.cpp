@@ -301,7 +301,12 @@ int run(const std::vector<std::string>& args) {
       row.same_model = campaigns_on_model(*row.record, every_record);
       row.mass_kg = row.record->mass_kg;
       row.leg_length_m = row.record->leg_length_m;
-      if (row.record->top) row.probes = run_probes(*row.record->top_model, row.record->top_genes);
+      if (row.record->top) {
+        row.probes = run_probes(*row.record->top_model, row.record->top_genes);
+        auto energy = run_energy(*row.record->top_model, row.record->top_genes);
+        if (!energy.ok()) return fail_diagnostics(energy.errors());
+        row.energy = energy.value();
+      }
     } else {
       const auto m = load_model_file(models_dir + "/" + s + ".xml");
       if (!m.ok()) return fail_diagnostics(m.errors());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/report_csv.hpp"
+#include "cli/report_energy.hpp"
 #include "cli/report_probes.hpp"
 #include "cli/report_record.hpp"
 
@@ -21,6 +22,7 @@ struct SpeciesRow {
   double mass_kg = 0, leg_length_m = 0;  // the record's model, else the bundled model
   const ReportRecord* record = nullptr;  // nothing: no record yet
   std::vector<ProbeOutcome> probes;
+  std::optional<EnergyRun> energy;  // the top gait at an eighth of its finest search step
   // Every record whose tries ran on the record's model (record among them),
   // fastest top gait first, those without one last.
   std::vector<const ReportRecord*> same_model;
@@ -66,9 +68,6 @@ inline std::optional<PowerLaw> fit_power_law(const std::vector<std::pair<double,
   return p;
 }
 
-// Per metre of the whole run (its acceleration from the start included):
-// the energy over the distance the trunk covered.
-inline double per_metre(double energy_j, const TopGait& g) { return energy_j / g.distance_m; }
 
 // Why a record's values are not final, or empty.
 inline std::string provisional_reason(const ReportRecord& r) {
@@ -87,8 +86,9 @@ inline std::string state_text(const ReportRecord& r) { return r.state + (r.outco
 inline std::string table1_csv(const std::vector<SpeciesRow>& rows) {
   std::string out = csv_row({"species", "record", "mass_kg", "leg_length_m", "top_speed_m_s", "cycle_time_s",
                              "stride_length_m", "relative_stride", "froude", "duty_factor", "distance_m",
-                             "metabolic_energy_j", "mechanical_energy_j", "metabolic_energy_per_m_j_m",
-                             "net_muscle_work_per_m_j_m", "cost_of_transport_j_kg_m", "top_round", "rounds",
+                             "metabolic_energy_j", "mechanical_energy_j", "energy_dt_s", "energy_distance_m",
+                             "energy_fall_time_s", "metabolic_energy_per_m_j_m", "net_muscle_work_per_m_j_m",
+                             "cost_of_transport_j_kg_m", "top_round", "rounds",
                              "good_quality_rounds", "evaluations", "probes_passed", "probes_run", "sourced", "derived",
                              "placeholder", "campaigns_on_model", "fastest_on_model_m_s", "fastest_on_model_record",
                              "state", "provisional"});
@@ -96,15 +96,16 @@ inline std::string table1_csv(const std::vector<SpeciesRow>& rows) {
     std::vector<std::string> f{s.species, s.record ? s.record->folder : "", csv_number(s.mass_kg),
                                csv_number(s.leg_length_m)};
     const TopGait* g = s.record && s.record->top ? &*s.record->top : nullptr;
-    if (g) {
+    if (g && s.energy) {
+      const EnergyRun& e = *s.energy;
       for (const double v : {g->speed_m_s, g->cycle_time_s, g->stride_length_m, g->relative_stride, g->froude,
-                             g->duty_factor, g->distance_m, g->metabolic_energy_j, g->mechanical_energy_j,
-                             per_metre(g->metabolic_energy_j, *g), per_metre(g->mechanical_energy_j, *g),
-                             per_metre(g->metabolic_energy_j, *g) / s.mass_kg})
+                             g->duty_factor, g->distance_m, g->metabolic_energy_j, g->mechanical_energy_j, e.dt_s,
+                             e.distance_m, e.fall_time_s, e.metabolic_per_m(), e.net_work_per_m(),
+                             e.metabolic_per_m() / s.mass_kg})
         f.push_back(csv_number(v));
       f.push_back(std::to_string(g->round));
     } else {
-      f.insert(f.end(), 13, "");
+      f.insert(f.end(), 16, "");
     }
     if (s.record) {
       const ReportRecord& r = *s.record;
@@ -200,9 +201,9 @@ inline std::string table1_md(const std::vector<SpeciesRow>& rows, const std::opt
       f.push_back(md_number(g->relative_stride, "%.2f"));
       f.push_back(md_number(g->froude, "%.2f"));
       f.push_back(md_number(g->duty_factor, "%.2f"));
-      f.push_back(md_number(per_metre(g->metabolic_energy_j, *g), "%.0f"));
-      f.push_back(md_number(per_metre(g->mechanical_energy_j, *g), "%.1f"));
-      f.push_back(md_number(per_metre(g->metabolic_energy_j, *g) / s.mass_kg, "%.2f"));
+      f.push_back(s.energy ? md_number(s.energy->metabolic_per_m(), "%.0f") : "-");
+      f.push_back(s.energy ? md_number(s.energy->net_work_per_m(), "%.1f") : "-");
+      f.push_back(s.energy ? md_number(s.energy->metabolic_per_m() / s.mass_kg, "%.2f") : "-");
     } else {
       f.insert(f.end(), 8, "-");
     }
@@ -236,10 +237,13 @@ inline std::string table1_md(const std::vector<SpeciesRow>& rows, const std::opt
       "table1.csv holds them unrounded). Speed: mean forward speed of the trunk's centre of mass over whole cycles; "
       "stride = speed x cycle time; Froude = u^2/(g h); duty factor: the fraction of a cycle a foot is loaded, both "
       "feet's mean.\n"
-      "- Energies per metre are over the whole run (from the start, its acceleration included) divided by the "
-      "distance the trunk covered. Net muscle work is the sum of -T dL/dt dt over all muscle-tendon units: "
-      "concentric minus eccentric work, negative when the muscles absorb more than they produce. Cost of "
-      "transport (CoT) = metabolic energy per metre / body mass.\n"
+      "- Energies per metre are from a re-simulation of the top gait at an eighth of its finest search step "
+      "(table1.csv `energy_dt_s`), over the whole run (from the start, its acceleration included; up to its fall "
+      "where it falls at that step, `energy_fall_time_s`) divided by the distance the trunk covered: at the search "
+      "step the integration adds energy, and net muscle work reads low or negative (results/README.md \"Step "
+      "convergence\"). Net muscle work is the sum of -T dL/dt dt over all muscle-tendon units: concentric minus "
+      "eccentric work, negative when the muscles absorb more than they produce. Cost of transport (CoT) = "
+      "metabolic energy per metre / body mass.\n"
       "- Campaigns on the model: every record in the results folder (the species' own, seed-spread/, experiments/, "
       "or a variant whose override left the model unchanged) whose tries ran on the same model file as the row's "
       "record, which is in bold: other seeds, other round designs. Each top speed is a good-quality gait of that "

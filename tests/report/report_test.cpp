@@ -24,6 +24,7 @@
 #include "cli/report_table1.hpp"
 #include "common/genome/genome_file.hpp"
 #include "common/model/model_loader.hpp"
+#include "common/sim/evaluation.hpp"
 #include "tests/support/shell_command.hpp"
 
 namespace strider {
@@ -172,9 +173,23 @@ TEST_F(Report, Table1HoldsTheRecordsNumbersExactly) {
   const auto model = load_model_file(kRecords + "/homo/top.xml");
   ASSERT_TRUE(model.ok());
   EXPECT_EQ(number(*homo, "mass_kg"), model.value().total_mass_kg);
-  const double per_m = m["metabolic_energy_j"].get<double>() / m["distance_m"].get<double>();
+  // Energies per metre are the top gait's at an eighth of its finest search step, alone.
+  const auto top_model = load_model_file(kRecords + "/homo/top.xml");
+  const auto top_genes = genome::load_genome_file(kRecords + "/homo/top.genome");
+  ASSERT_TRUE(top_model.ok() && top_genes.ok());
+  sim::EvaluationOptions fine;
+  fine.dt_s = top_model.value().evaluation.finest_dt_s(top_model.value().world.dt_s) / 8;
+  fine.step_factors = {1.0};
+  fine.start_speed_factors = {1.0};
+  const auto e = sim::evaluate(top_model.value(), top_genes.value(), fine);
+  ASSERT_TRUE(e.ok());
+  EXPECT_EQ(number(*homo, "energy_dt_s"), fine.dt_s);
+  EXPECT_LT(fine.dt_s, m["dt_s"].get<double>()) << "finer than the reported run";
+  EXPECT_EQ(number(*homo, "energy_distance_m"), e.value().distance_m);
+  EXPECT_EQ(number(*homo, "energy_fall_time_s"), e.value().fell ? e.value().fall_time_s : 0.0);
+  const double per_m = e.value().metabolic_energy_j / e.value().distance_m;
   EXPECT_EQ(number(*homo, "metabolic_energy_per_m_j_m"), per_m);
-  EXPECT_EQ(number(*homo, "net_muscle_work_per_m_j_m"), m["mechanical_energy_j"].get<double>() / m["distance_m"].get<double>());
+  EXPECT_EQ(number(*homo, "net_muscle_work_per_m_j_m"), e.value().mechanical_energy_j / e.value().distance_m);
   EXPECT_EQ(number(*homo, "cost_of_transport_j_kg_m"), per_m / model.value().total_mass_kg);
   EXPECT_EQ(homo->at("top_round"), std::to_string(c["top_round"].get<int>()));
   EXPECT_EQ(homo->at("rounds"), std::to_string(c["rounds"].size()));
