@@ -32,8 +32,9 @@ constexpr const char* kUsage =
     "  SPECIES-OVERRIDE-VALUE for a sensitivity variant; folders without campaign.json are\n"
     "  skipped) and DIR/GROUP/NAME/campaign.json (other campaigns, e.g. seed-spread/: Table 1\n"
     "  lists the top speed of each on the same model as a species' own; one failing the checks\n"
-    "  is left out, with its reason), checks it as `strider campaign import` does, re-simulates each top gait and its\n"
-    "  five robustness probes, and writes to OUT: table1.md, table1.csv, index.md, the figures'\n"
+    "  is left out, with its reason), checks it as `strider campaign import` does, re-simulates\n"
+    "  each top gait, its five robustness probes and a run at an eighth of its search step for\n"
+    "  the energies, and writes to OUT: table1.md, table1.csv, index.md, the figures'\n"
     "  data (figure1.csv, figure1-frames.csv, figure2.csv, figure3.csv, figure3-fit.csv,\n"
     "  figure4.csv), probes-SPECIES.csv, animation-SPECIES.csv and placeholders.csv; then draws\n"
     "  figure1-4 (.png, .svg) and SPECIES.gif with /usr/bin/python3 scripts/report_figures.py\n"
@@ -248,12 +249,11 @@ int run(const std::vector<std::string>& args) {
   }
 
   // Records, in folder order: DIR/NAME (a species' own, or a sensitivity
-  // variant), and DIR/GROUP/NAME (other campaigns, e.g. seed-spread/ and
-  // experiments/), which only Table 1's "campaigns on the model" and the
-  // records' lists read.
-  // A species' own or variant record that fails the checks stops the
-  // report; another campaign's is left out and listed with its reason
-  // (experiments/ keeps records made under earlier rules).
+  // variant), whose failing the checks stops the report, and DIR/GROUP/NAME
+  // (other campaigns, e.g. seed-spread/ and experiments/), which only
+  // Table 1's "campaigns on the model" and the records' lists read; one of
+  // those that fails is left out and listed with its reason (experiments/
+  // keeps records made under earlier rules).
   std::vector<ReportRecord> records, others;
   std::vector<std::pair<std::string, std::string>> not_read;  // folder, why
   Diagnostics errors;

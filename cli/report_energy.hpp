@@ -20,8 +20,7 @@ inline constexpr double kEnergyStepFactor = 0.125;  // of the finest search step
 
 struct EnergyRun {
   double dt_s = 0, distance_m = 0, metabolic_energy_j = 0, mechanical_energy_j = 0;
-  bool fell = false;
-  double fall_time_s = 0;
+  double fall_time_s = 0;  // 0: it stayed up
   double metabolic_per_m() const { return metabolic_energy_j / distance_m; }
   double net_work_per_m() const { return mechanical_energy_j / distance_m; }
 };
@@ -38,7 +37,6 @@ inline Result<EnergyRun> run_energy(const CompiledModel& model, const std::vecto
   out.distance_m = r.value().distance_m;
   out.metabolic_energy_j = r.value().metabolic_energy_j;
   out.mechanical_energy_j = r.value().mechanical_energy_j;
-  out.fell = r.value().fell || r.value().diverged;
   out.fall_time_s = r.value().fell ? r.value().fall_time_s : 0;
   return out;
 }
