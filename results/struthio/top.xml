@@ -64,7 +64,7 @@
     <item what="world dt_s" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model struthio b0b4d1254efd5ac27967cea567dc3bfc36c7ec41b26e8a8dd505e87a73bb635b, whose step is 1e-04 s" />
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model struthio b0b4d1254efd5ac27967cea567dc3bfc36c7ec41b26e8a8dd505e87a73bb635b: a fall costs this fraction of a whole time limit at the start speed" />
     <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model struthio f11f72f2a81e0032727f82a83e3d33117416f1c0242467a5b27ce171fff4aa12: fitness is the worst distance over these fractions of the time step" />
-    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model struthio 37e2490139c5c35722ec9a2a41967b8cea24bebcc76eca8df1f5cb3b4aa29527: the state at the end of whole cycle 4 (t = 2.848 s, cycle time 0.711921 s) of genome the best gait of campaign round 12 on model 37e2490139c5" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model struthio 365f8098f8d53820befde79a5591307c01a5036f7fb56773c2404f5f4800b22a: the state at the end of whole cycle 4 (t = 2.996 s, cycle time 0.748999 s) of genome the best gait of campaign round 23 on model 365f8098f8d5" />
   </provenance>
   <!-- Struthio camelus: body mass 65.3 kg, leg length 1.086 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
@@ -73,26 +73,26 @@
   <genome cycle_time_min_s="0.4181014866258099" cycle_time_max_s="0.8362029732516199" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
   <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
-  <start_state phase="0.000566958656782468" note="the state at the end of whole cycle 4 (t = 2.848 s, cycle time 0.711921 s) of genome the best gait of campaign round 12 on model 37e2490139c5">
-    <body segment="trunk" x_m="0" y_m="0.883534039370644" angle_rad="-0.13064552038304605" vx_m_s="9.032584665829539" vy_m_s="0.6011366276271523" omega_rad_s="3.0252556852863335" />
-    <body segment="thigh_left" x_m="-0.1167029619090485" y_m="0.8130137269296035" angle_rad="-1.0502949642426764" vx_m_s="9.233275602972334" vy_m_s="0.24057244759360324" omega_rad_s="2.8943028470118057" />
-    <body segment="shank_left" x_m="-0.20232470437751005" y_m="0.5507465570083152" angle_rad="-2.4178332612538194" vx_m_s="9.951466234550498" vy_m_s="0.0381411047061128" omega_rad_s="2.5973536046979477" />
-    <body segment="foot_left" x_m="-0.43731408349466605" y_m="0.19149471671061577" angle_rad="-1.9001466764541057" vx_m_s="9.938238483042475" vy_m_s="-0.2491049870493941" omega_rad_s="-1.7585636789098826" />
-    <body segment="thigh_right" x_m="-0.07510459787158297" y_m="0.8562396829355663" angle_rad="-0.48212730982324953" vx_m_s="9.02559092623497" vy_m_s="0.2047463388354659" omega_rad_s="1.2393472720818361" />
-    <body segment="shank_right" x_m="-0.05496849659388303" y_m="0.6101160681480494" angle_rad="-2.10463063410378" vx_m_s="9.217855237015133" vy_m_s="0.29649278489353853" omega_rad_s="0.6128714934441509" />
-    <body segment="foot_right" x_m="-0.029098081537949128" y_m="0.23983698187442426" angle_rad="-0.9418184146339366" vx_m_s="8.978071093549266" vy_m_s="-0.027426872770236" omega_rad_s="-1.9028573632962553" />
-    <muscle name="hip_extensor_left" ce_length_m="0.04818697893218739" path_velocity_m_s="-0.011099621474469634" />
-    <muscle name="hip_flexor_left" ce_length_m="0.1192085830946264" path_velocity_m_s="0.011511822394782989" />
-    <muscle name="knee_extensor_left" ce_length_m="0.043956144621596985" path_velocity_m_s="0.016822697250229446" />
-    <muscle name="knee_flexor_left" ce_length_m="0.06448116805327934" path_velocity_m_s="-0.016795649813550195" />
-    <muscle name="ankle_extensor_left" ce_length_m="0.03433760930132898" path_velocity_m_s="-0.16296531256088098" />
-    <muscle name="ankle_flexor_left" ce_length_m="0.054353803169945675" path_velocity_m_s="0.16182110053636345" />
-    <muscle name="hip_extensor_right" ce_length_m="0.0987979062535231" path_velocity_m_s="-0.16716009341369298" />
-    <muscle name="hip_flexor_right" ce_length_m="0.06381416559122223" path_velocity_m_s="0.16666394705427967" />
-    <muscle name="knee_extensor_right" ce_length_m="0.05799862943362468" path_velocity_m_s="0.034714310580580277" />
-    <muscle name="knee_flexor_right" ce_length_m="0.050199982154684936" path_velocity_m_s="-0.035189031144688965" />
-    <muscle name="ankle_extensor_right" ce_length_m="0.05695956634905123" path_velocity_m_s="-0.0939805902925861" />
-    <muscle name="ankle_flexor_right" ce_length_m="0.030569013730007647" path_velocity_m_s="0.09347758468369882" />
+  <start_state phase="0.00021326108750940875" note="the state at the end of whole cycle 4 (t = 2.996 s, cycle time 0.748999 s) of genome the best gait of campaign round 23 on model 365f8098f8d5">
+    <body segment="trunk" x_m="0" y_m="0.8923089970390913" angle_rad="-0.11725767215575847" vx_m_s="9.197105433586799" vy_m_s="0.5488939459789729" omega_rad_s="2.4744175507439787" />
+    <body segment="thigh_left" x_m="-0.11073129019139927" y_m="0.8233871402102642" angle_rad="-0.9815268240189455" vx_m_s="9.393884209614118" vy_m_s="0.29237964917773945" omega_rad_s="2.771845992465016" />
+    <body segment="shank_left" x_m="-0.16315552322010163" y_m="0.5424423586450701" angle_rad="-2.252855679523424" vx_m_s="10.467995464730524" vy_m_s="-0.09571278915641587" omega_rad_s="4.599218212205869" />
+    <body segment="foot_left" x_m="-0.42754968562022455" y_m="0.1861631478818383" angle_rad="-2.1684346142193722" vx_m_s="11.248115021584708" vy_m_s="-0.7298109046878054" omega_rad_s="0.08141749110715946" />
+    <body segment="thigh_right" x_m="-0.07522838843218693" y_m="0.8630444781555707" angle_rad="-0.4788969053314857" vx_m_s="9.225559911529885" vy_m_s="0.27861749071873554" omega_rad_s="1.588788171699813" />
+    <body segment="shank_right" x_m="-0.05031404684778096" y_m="0.6147093495253733" angle_rad="-2.07944349500619" vx_m_s="9.414334311695804" vy_m_s="0.4329147608650265" omega_rad_s="0.46080818272169577" />
+    <body segment="foot_right" x_m="-0.019145727591681094" y_m="0.2421781706776427" angle_rad="-0.9385417878429627" vx_m_s="8.9582839461514" vy_m_s="-0.012238950967556773" omega_rad_s="-2.9282269072825367" />
+    <muscle name="hip_extensor_left" ce_length_m="0.0523548504744311" path_velocity_m_s="0.026256979224509314" />
+    <muscle name="hip_flexor_left" ce_length_m="0.11449727827265181" path_velocity_m_s="-0.026874814087224363" />
+    <muscle name="knee_extensor_left" ce_length_m="0.03936593456742564" path_velocity_m_s="-0.10217492336267453" />
+    <muscle name="knee_flexor_left" ce_length_m="0.07148214545442821" path_velocity_m_s="0.10190958355987823" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.020296620248146813" path_velocity_m_s="-0.16861317274713405" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.0744657951296014" path_velocity_m_s="0.16821882219048012" />
+    <muscle name="hip_extensor_right" ce_length_m="0.09816131954629143" path_velocity_m_s="-0.08278270719649927" />
+    <muscle name="hip_flexor_right" ce_length_m="0.06320902803774874" path_velocity_m_s="0.08257865313024415" />
+    <muscle name="knee_extensor_right" ce_length_m="0.05651398369465786" path_velocity_m_s="0.06295996714347774" />
+    <muscle name="knee_flexor_right" ce_length_m="0.052988775095588136" path_velocity_m_s="-0.06297073388192298" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.05791427899043966" path_velocity_m_s="-0.12667696778567716" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.02981626585710732" path_velocity_m_s="0.1250754784576369" />
   </start_state>
   <!-- trunk: two cones base to base, rear cone 0.543 m, base radius 0.20048246294573369 m; limbs: frusta; density 1000 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="45.709999999999994" inertia_kg_m2="1.623339577865862" length_m="1.086" com_x_m="0.543" com_y_m="0" />

@@ -64,7 +64,7 @@
     <item what="world dt_s" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model dilophosaurus 2515dfddb699e580adab3d4ce36bb17415db21e4bd9d172926909f0e00976b25, whose step is 1e-04 s" />
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model dilophosaurus 2515dfddb699e580adab3d4ce36bb17415db21e4bd9d172926909f0e00976b25: a fall costs this fraction of a whole time limit at the start speed" />
     <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model dilophosaurus b40a79da3100e74335062b890039f20e690b1790789e631cdd0924ec0b6d39e5: fitness is the worst distance over these fractions of the time step" />
-    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model dilophosaurus 89ba188e3cc6c087d5c92dacccaf247cb90b45be1983926ba5fb2fc8865f8511: the state at the end of whole cycle 4 (t = 2.761 s, cycle time 0.690261 s) of genome the best gait of campaign round 5 on model 89ba188e3cc6" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model dilophosaurus ab59e596d7bf944288eac76d20199139b212c268afe5dbfe36bc85976b0b90d7: the state at the end of whole cycle 5 (t = 2.979 s, cycle time 0.595728 s) of genome the best gait of campaign round 15 on model ab59e596d7bf" />
   </provenance>
   <!-- Dilophosaurus wetherilli: body mass 430 kg, leg length 1.35 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
@@ -73,26 +73,26 @@
   <genome cycle_time_min_s="0.46615858131930366" cycle_time_max_s="0.9323171626386073" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
   <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
-  <start_state phase="0.0004325464955829972" note="the state at the end of whole cycle 4 (t = 2.761 s, cycle time 0.690261 s) of genome the best gait of campaign round 5 on model 89ba188e3cc6">
-    <body segment="trunk" x_m="0" y_m="0.9886304779649377" angle_rad="-0.0768894132491755" vx_m_s="8.78190329648298" vy_m_s="0.47525711833505613" omega_rad_s="0.051622208055120224" />
-    <body segment="thigh_left" x_m="-0.14085614154200954" y_m="0.7800133407266098" angle_rad="-1.262852335279138" vx_m_s="8.935032407748585" vy_m_s="0.5133345401577563" omega_rad_s="0.6844729129892502" />
-    <body segment="shank_left" x_m="-0.27464182405143234" y_m="0.3949872463323069" angle_rad="-2.786879316416072" vx_m_s="9.364623203900038" vy_m_s="-0.028415790845328616" omega_rad_s="2.64762129134175" />
-    <body segment="foot_left" x_m="-0.4842540550963186" y_m="0.1409269002564405" angle_rad="-1.4181159158857741" vx_m_s="8.428691792454241" vy_m_s="-0.8360562957274148" omega_rad_s="-6.991498536428164" />
-    <body segment="thigh_right" x_m="-0.006893232829369822" y_m="0.8888125786866782" angle_rad="-0.5145195332550053" vx_m_s="8.662419744572114" vy_m_s="0.2541523123766863" omega_rad_s="-1.0221499188075733" />
-    <body segment="shank_right" x_m="0.07733981861494854" y_m="0.5799205553347397" angle_rad="-2.4605701504596973" vx_m_s="8.364594047314538" vy_m_s="0.1464719869064235" omega_rad_s="-0.9081100058007647" />
-    <body segment="foot_right" x_m="-0.2568071905369891" y_m="0.3263582962549628" angle_rad="-2.5398579160514516" vx_m_s="8.41748823873634" vy_m_s="0.039527285587315254" omega_rad_s="2.0447534701458907" />
-    <muscle name="hip_extensor_left" ce_length_m="0.03834429785096264" path_velocity_m_s="0.059028916661985065" />
-    <muscle name="hip_flexor_left" ce_length_m="0.16139132767832623" path_velocity_m_s="-0.06598256556428206" />
-    <muscle name="knee_extensor_left" ce_length_m="0.06561794020757605" path_velocity_m_s="-0.13644750278499207" />
-    <muscle name="knee_flexor_left" ce_length_m="0.06719444390390125" path_velocity_m_s="0.13599372685701994" />
-    <muscle name="ankle_extensor_left" ce_length_m="0.08376408777887169" path_velocity_m_s="-0.44666904435530785" />
-    <muscle name="ankle_flexor_left" ce_length_m="0.035756730155993316" path_velocity_m_s="0.44720979836831987" />
-    <muscle name="hip_extensor_right" ce_length_m="0.12590807169233328" path_velocity_m_s="-0.12411570807743799" />
-    <muscle name="hip_flexor_right" ce_length_m="0.07280296620800134" path_velocity_m_s="0.12351461369849992" />
-    <muscle name="knee_extensor_right" ce_length_m="0.09394739393091332" path_velocity_m_s="-0.007861064293873676" />
-    <muscle name="knee_flexor_right" ce_length_m="0.04162789442566763" path_velocity_m_s="0.0076265209706383175" />
-    <muscle name="ankle_extensor_right" ce_length_m="0.014631998709117132" path_velocity_m_s="0.13523461850195595" />
-    <muscle name="ankle_flexor_right" ce_length_m="0.0972377884132967" path_velocity_m_s="-0.13761195520045622" />
+  <start_state phase="0.0007015000323375986" note="the state at the end of whole cycle 5 (t = 2.979 s, cycle time 0.595728 s) of genome the best gait of campaign round 15 on model ab59e596d7bf">
+    <body segment="trunk" x_m="0" y_m="0.9697211771509572" angle_rad="0.03256595047225986" vx_m_s="9.833839711254116" vy_m_s="0.534601476129403" omega_rad_s="0.31240968764383126" />
+    <body segment="thigh_left" x_m="-0.17219335063700214" y_m="0.7302339930662011" angle_rad="-1.3973793893671622" vx_m_s="9.367192499337209" vy_m_s="0.38605457215872646" omega_rad_s="-2.015811155803449" />
+    <body segment="shank_left" x_m="-0.3467943843257437" y_m="0.33431575563008564" angle_rad="-2.78340300664636" vx_m_s="8.67023282575612" vy_m_s="0.46941191441945845" omega_rad_s="-0.8411139208269423" />
+    <body segment="foot_left" x_m="-0.7271856964907109" y_m="0.1604328317454649" angle_rad="-2.6078990316546196" vx_m_s="7.870193394900233" vy_m_s="1.8853064098857124" omega_rad_s="-8.397970059954492" />
+    <body segment="thigh_right" x_m="0.010028096067600245" y_m="0.885154970522357" angle_rad="-0.3350509225195733" vx_m_s="9.81312562218308" vy_m_s="0.4023029304940727" omega_rad_s="-0.294995773514403" />
+    <body segment="shank_right" x_m="0.16627726894585493" y_m="0.5820263414087316" angle_rad="-2.1864516686450637" vx_m_s="9.850286199498761" vy_m_s="0.26681466173879287" omega_rad_s="0.338859477940924" />
+    <body segment="foot_right" x_m="-0.10979069677859243" y_m="0.2708353210315724" angle_rad="-2.4603168329803324" vx_m_s="9.801494376222221" vy_m_s="0.3650974169598673" omega_rad_s="-1.1184084074406564" />
+    <muscle name="hip_extensor_left" ce_length_m="0.02722527798314963" path_velocity_m_s="-0.13684877688360797" />
+    <muscle name="hip_flexor_left" ce_length_m="0.18472960908333258" path_velocity_m_s="0.21497126208835926" />
+    <muscle name="knee_extensor_left" ce_length_m="0.05611999898106958" path_velocity_m_s="-0.08254664989001959" />
+    <muscle name="knee_flexor_left" ce_length_m="0.08273428937300514" path_velocity_m_s="0.08070864568673897" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.030387119669279948" path_velocity_m_s="-0.350755377748202" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.08659651401577828" path_velocity_m_s="0.34954280938259696" />
+    <muscle name="hip_extensor_right" ce_length_m="0.13332070271191393" path_velocity_m_s="-0.06920226578485678" />
+    <muscle name="hip_flexor_right" ce_length_m="0.06469710765271236" path_velocity_m_s="0.06837620732183525" />
+    <muscle name="knee_extensor_right" ce_length_m="0.08845457035228356" path_velocity_m_s="-0.0439821101701765" />
+    <muscle name="knee_flexor_right" ce_length_m="0.049546761812602626" path_velocity_m_s="0.043879844657424005" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.006488826535820779" path_velocity_m_s="-0.08864044018058737" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.10057632481427017" path_velocity_m_s="0.0670785622758352" />
   </start_state>
   <!-- trunk: two cones base to base, rear cone 2.10338775 m, base radius 0.2613931911972677 m; limbs: frusta; density 1000 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="301" inertia_kg_m2="136.25456178644072" length_m="4.2067755" com_x_m="2.10338775" com_y_m="0" />
