@@ -6,7 +6,6 @@
 // for the stick figures and the animation.
 #include <map>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -68,22 +67,18 @@ inline std::optional<std::pair<std::string, std::string>> split_record_folder(
   return best;
 }
 
-// "ga 100 x 150" from a record's optimiser fields: the morphing rounds'
-// optimiser and its population_size and max_generations (records from
-// before morph_optimiser ran every round with the campaign's optimiser).
-inline std::string morph_design_text(const nlohmann::json& j) {
-  const bool own = j.contains("morph_optimiser") && j["morph_optimiser"].is_string();
-  const std::string kind = own ? j["morph_optimiser"].get<std::string>() : j.value("optimiser", std::string("?"));
-  const char* params_field = own ? "morph_optimiser_params" : "optimiser_params";
-  const std::string params = j.contains(params_field) && j[params_field].is_string() ? j[params_field].get<std::string>() : "";
-  const auto value = [&](const std::string& key) {
-    const std::string prefix = key + " = ";
-    std::istringstream in(params);
-    for (std::string line; std::getline(in, line);)
-      if (line.rfind(prefix, 0) == 0) return line.substr(prefix.size());
-    return std::string("?");
+// "ga 100 x 150": the morphing rounds' optimiser, population x generations
+// (campaign::round_optimiser: the campaign's own when it has no morphing
+// one). The record's parameters passed the import checks.
+inline std::string morph_design_text(const store::CampaignInfo& c) {
+  const store::CampaignInfo::OptimiserSpec m = campaign::round_optimiser(c, 2);
+  const auto design = [](const auto& params) {
+    return params.ok() ? std::to_string(params.value().population_size) + " x " +
+                             std::to_string(params.value().max_generations)
+                       : std::string("?");
   };
-  return kind + " " + value("population_size") + " x " + value("max_generations");
+  return m.kind + " " +
+         (m.kind == "ga" ? design(opt::GaParams::from_text(m.params)) : design(opt::CmaesParams::from_text(m.params)));
 }
 
 inline Result<ReportRecord> read_report_record(const std::string& dir, const std::string& folder,
@@ -103,8 +98,8 @@ inline Result<ReportRecord> read_report_record(const std::string& dir, const std
   r.variant = names->second;
   r.state = j.value("state", std::string());
   if (j.contains("outcome") && j["outcome"].is_string()) r.outcome = j["outcome"].get<std::string>();
-  if (j.contains("seed") && j["seed"].is_number_integer()) r.seed = j["seed"].get<long long>();
-  r.morph_design = morph_design_text(j);
+  r.seed = static_cast<long long>(checked.value().info.seed);
+  r.morph_design = morph_design_text(checked.value().info);
   if (j.contains("evaluations") && j["evaluations"].is_number_integer()) r.evaluations = j["evaluations"].get<long long>();
   if (j.contains("wall_s") && j["wall_s"].is_number()) r.wall_s = j["wall_s"].get<double>();
   // Every round in the record, the one still running included (its

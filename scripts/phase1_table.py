@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Prints the phase-1 table of results/README.md: every committed try
 (a phase-1 run, from the method's start) per model, against the bar a try
-must clear. A branch or a continued record repeats its tries, so a try is counted
-once per (model, seed, best fitness): the same seed with other try settings
-is another try. Run: /usr/bin/python3 scripts/phase1_table.py"""
+must clear. A branch or a continued record repeats its tries, so a try is
+counted once per (model, seed, best fitness): the same seed with other try
+settings is another try. Run: /usr/bin/python3 scripts/phase1_table.py"""
 import glob
 import json
 import os

@@ -2,9 +2,10 @@
 """Prints how each species' top gait (results/SPECIES/top.xml, top.genome)
 runs as the time step shrinks: one simulation per step, 1 ms down to
 0.0625 ms (the model's own conservative step is 0.1 ms); a run that falls
-ends there, and its distance, speed and work are up to the fall. A morphing round's fitness is the worst of
-two steps (step_factors "1 0.5"); here each step is run alone, from a copy
-of the model with step_factors "1".
+ends there, and its distance, speed and work are up to the fall. A
+morphing round's fitness is the worst of two steps (step_factors "1 0.5");
+here each step is run alone, from a copy of the model with step_factors
+"1".
 
 Run: /usr/bin/python3 scripts/step_convergence.py [RESULTS_DIR] [STRIDER]
 (STRIDER defaults to build/release/cli/strider)."""
