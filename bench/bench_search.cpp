@@ -306,7 +306,7 @@ int main(int argc, char** argv) {
       for (std::size_t k = 0; k < pending.size(); ++k) {
         ++out.evaluations;
         if (!opt.tell(pending[k], results[k].fitness).ok()) return 1;
-        if (!out.evals_to_good_quality && sim::good_quality(results[k])) {
+        if (!out.evals_to_good_quality && sim::good_quality(seed_model, results[k])) {
           out.evals_to_good_quality = out.evaluations;
           out.wall_to_good_quality_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
@@ -324,7 +324,7 @@ int main(int argc, char** argv) {
       }
       // Only a gait worth reporting (good quality) can show that a bound
       // limits the answer; an early random best on a bound shows nothing.
-      const bool counts = o.widen_upright ? !best->fell && !best->diverged : sim::good_quality(*best);
+      const bool counts = o.widen_upright ? !best->fell && !best->diverged : sim::good_quality(seed_model, *best);
       const auto side = improved && counts
                             ? sim::cycle_time_bound_binding(seed_model, best->cycle_time_s)
                             : std::nullopt;

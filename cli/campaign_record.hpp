@@ -158,8 +158,8 @@ inline Result<CampaignRecord> read_campaign_record(const std::string& dir) {
       round.best_fell = e.value().fell;
       round.best_distance_m = e.value().distance_m;
       // The campaign's rule (server/campaign/campaign_plan.hpp): no fall, at
-      // least 15 m, and still up at half the campaign's step.
-      bool rule = sim::good_quality(e.value());
+      // least the model's bar, and still up at half the campaign's step.
+      bool rule = sim::good_quality(model.value(), e.value());
       if (rule) {
         const auto up = campaign::stays_up_at_half_step(model.value(), round.best_genes);
         if (!up.ok()) return Result<CampaignRecord>(up.errors());

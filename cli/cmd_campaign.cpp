@@ -24,8 +24,9 @@
 #include "cli/service_db.hpp"
 #include "common/genome/genome_file.hpp"
 #include "common/genome/genome_layout.hpp"
-#include "common/sim/evaluation.hpp"
 #include "common/model/model_loader.hpp"
+#include "common/sim/evaluation.hpp"
+#include "common/sim/gait_quality.hpp"
 #include "server/campaign/campaign_plan.hpp"
 #include "server/opt/optimizer_factory.hpp"
 
@@ -40,6 +41,7 @@ constexpr const char* kUsage =
     "                               [--morph-sigma0 F] (and --morph- before any optimiser flag)\n"
     "                               [--plateau 0.01] [--spot-check-fraction 0.03]\n"
     "                               [--dt S] [--robust E] [--step-robust] [--fall-penalty F]\n"
+    "                               [--good-quality-distance M]\n"
     "                               (and the optimiser flags of strider run create)\n"
     "       strider campaign list --db FILE [--json]\n"
     "       strider campaign status --db FILE --campaign ID [--json]\n"
@@ -49,12 +51,13 @@ constexpr const char* kUsage =
     "       strider campaign import DIR --db FILE [--rounds N] [--name NAME] [--morph-FLAG V ...]\n"
     "  create  stores the model and the campaign with its first run; prints the campaign id.\n"
     "          Phase 1: independent runs (seed S, S + 7919, ...) until one's best is good\n"
-    "          quality (no fall, >= 15 m), at most --max-tries, each of at most --try-generations\n"
-    "          generations (default: --generations, as every round); phase 2: each round starts\n"
-    "          from the last good-quality best's end-of-cycle state (gait morphing), until\n"
-    "          at least --min-rounds rounds and the top speed gained < --plateau (fraction)\n"
-    "          over the last 3 rounds, or --max-rounds. A running server runs the rounds, each\n"
-    "          with --spot-check-fraction (as strider run create).\n"
+    "          quality (no fall, >= 15 m, or --good-quality-distance M), at most --max-tries, each\n"
+    "          of at most --try-generations generations (default: --generations, as every\n"
+    "          round); phase 2: each round starts from the last good-quality best's\n"
+    "          end-of-cycle state (gait morphing), until at least --min-rounds rounds and the\n"
+    "          top speed gained < --plateau (fraction) over the last 3 rounds, or --max-rounds.\n"
+    "          A running server runs the rounds, each with --spot-check-fraction (as strider\n"
+    "          run create).\n"
     "          --morph-FLAG: the morphing rounds' own optimiser (e.g. --morph-optimiser cmaes\n"
     "          --morph-sigma0 0.05: a local search around the previous best); with the same\n"
     "          optimiser as the tries, the other optimiser flags carry over.\n"
@@ -120,7 +123,8 @@ Result<std::optional<OptimiserSpec>> morph_optimiser(const ParsedArgs& a, const 
 
 int campaign_create(const std::vector<std::string>& args) {
   FlagSpec flags{{"--db", "--species", "--model", "--seed", "--name", "--max-tries", "--try-generations", "--min-rounds",
-                  "--max-rounds", "--plateau", "--dt", "--robust", "--fall-penalty", "--spot-check-fraction"},
+                  "--max-rounds", "--plateau", "--dt", "--robust", "--fall-penalty", "--good-quality-distance",
+                  "--spot-check-fraction"},
                  {"--help", "--step-robust"}};
   for (const std::string& f : kOptimiserFlags) {
     flags.with_value.insert(f);
@@ -282,6 +286,12 @@ int campaign_status(const std::vector<std::string>& args) {
               static_cast<unsigned long long>(ci.seed), ci.max_tries,
               ci.try_optimiser_params ? " (own optimiser parameters)" : "", ci.min_rounds, ci.max_rounds, ci.plateau,
               morph.c_str());
+  // The bar lives in the campaign's model (`--good-quality-distance`).
+  if (auto xml = reader.value()->model_xml(ci.model_hash); xml.ok() && xml.value()) {
+    if (auto m = load_model_text(*xml.value(), "model " + ci.model_hash); m.ok())
+      std::printf("quality   good when: %s in %.3g s, still up at half the step\n", sim::describe_good_quality(m.value()).c_str(),
+                  m.value().world.time_limit_s);
+  }
   std::printf("top speed %s m/s\n", service::fmt(campaign::top_speed(rounds.value())).c_str());
   if (ci.outcome) std::printf("outcome   %s\n", ci.outcome->c_str());
   std::printf("round  phase    run  model         best m/s  distance m  good quality\n");

@@ -31,6 +31,7 @@
 #include "common/model/model_loader.hpp"
 #include "common/objective/synthetic_objective.hpp"
 #include "common/sim/evaluation.hpp"
+#include "common/sim/gait_quality.hpp"
 #include "common/sim/ode_runtime.hpp"
 #include "server/opt/cmaes_params.hpp"
 #include "server/opt/ga_params.hpp"
@@ -70,6 +71,8 @@ constexpr const char* kUsage =
     "  --robust E      fitness = worst distance over start speeds x(1-E), x1, x(1+E)\n"
     "  --step-robust   fitness = worst distance at the step and at half the step\n"
     "  --fall-penalty F  a fall scores its distance minus F x start speed x time limit (default 1)\n"
+    "  --good-quality-distance M  a gait that stays up is good quality from M metres on\n"
+    "                  (default the model's, the method's 15 m)\n"
     "  --db FILE       keep the database (default: a temporary one, deleted at the end)\n"
     "  --resume        continue the newest unfinished run of this species in --db FILE\n"
     "  -o FILE         exported genome (default: a file in the temporary directory)\n"
@@ -286,8 +289,9 @@ void print_gait(const Target& t, const store::GenomeRecord& best, const std::str
         std::printf("fell           yes, at t = %.4g s (%s)\n", e.fall_time_s, e.fall_reason.c_str());
       else
         std::printf("fell           no (stayed up for %.4g s)\n", e.duration_s);
-      std::printf("distance       %.4g m in %.4g s%s\n", e.distance_m, e.duration_s,
-                  sim::good_quality(e) ? " (good quality: no fall, at least 15 m)" : "");
+      const std::string quality =
+          sim::good_quality(*t.model, e) ? " (good quality: " + sim::describe_good_quality(*t.model) + ")" : "";
+      std::printf("distance       %.4g m in %.4g s%s\n", e.distance_m, e.duration_s, quality.c_str());
       if (e.runs > 1)
         std::printf("robust         the worst of %zu runs (start speed x%.4g, step %.4g s)\n", e.runs,
                     e.start_speed_factor, e.dt_s);
@@ -301,7 +305,7 @@ void print_gait(const Target& t, const store::GenomeRecord& best, const std::str
 int run(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(
       args, {{"--species", "--model", "--objective", "--clients", "--threads", "--budget", "--seed", "--db", "-o",
-              "--optimiser", "--dt", "--robust", "--fall-penalty"},
+              "--optimiser", "--dt", "--robust", "--fall-penalty", "--good-quality-distance"},
              {"--resume", "--help", "--step-robust"}});
   if (auto stop = check_usage(a, kUsage, {}, kErrors)) return *stop;
   if (a.has("--species") + a.has("--model") + a.has("--objective") != 1)

@@ -11,6 +11,7 @@
 #include "cli/json_output.hpp"
 #include "common/genome/genome_layout.hpp"
 #include "common/model/model_loader.hpp"
+#include "common/sim/gait_quality.hpp"
 
 namespace strider::cli {
 namespace {
@@ -41,6 +42,7 @@ int run(const std::vector<std::string>& args) {
     j["trunk_speed_m_s"] = json_number(m.trunk_speed_m_s);
     j["dt_s"] = json_number(m.world.dt_s);
     j["time_limit_s"] = json_number(m.world.time_limit_s);
+    j["good_quality_distance_m"] = json_number(m.evaluation.good_quality_distance_m);
     Json segments = Json::array();
     for (const auto& s : m.segments) {
       Json e = Json::object();
@@ -77,6 +79,7 @@ int run(const std::vector<std::string>& args) {
   std::printf("total mass    %.4f kg\n", m.total_mass_kg);
   std::printf("leg length    %.4f m (start trunk speed %.4g m/s)\n", m.leg_length_m, m.trunk_speed_m_s);
   std::printf("world         dt %.3g s, time limit %.3g s\n", m.world.dt_s, m.world.time_limit_s);
+  std::printf("good quality  %s within the time limit\n", sim::describe_good_quality(m).c_str());
   std::printf("segments      %zu\n", m.segments.size());
   for (const auto& s : m.segments)
     std::printf("  %-16s %9.4f kg %7.4f m\n", s.name.c_str(), s.mass_kg, s.length_m);

@@ -138,6 +138,30 @@ std::string same_model_table_md(const std::vector<SpeciesRow>& rows) {
   return s;
 }
 
+// The campaigns whose model sets another bar than the method's 15 m
+// (docs/campaigns.md "The bar for small animals"): answers to another
+// question, so listed apart from Table 1. Empty when there is none.
+std::string other_bar_md(const std::vector<ReportRecord>& records, const std::vector<ReportRecord>& others) {
+  std::string rows;
+  for (const auto* list : {&records, &others})
+    for (const ReportRecord& r : *list) {
+      if (r.good_quality_distance_m == kMethodGoodQualityDistanceM) continue;
+      rows += "| " + md_genus(r.species) + " | " + r.folder + " | " + md_number(r.good_quality_distance_m, "%.2f") +
+              " m in " + md_number(r.time_limit_s, "%g") + " s (Froude " + md_number(r.bar_froude, "%.2f") + ") | " +
+              state_text(r) + " | " + std::to_string(r.rounds) + " (" + std::to_string(r.good_rounds) + ") | " +
+              md_count(r.evaluations) + " | " + (r.top ? md_number(r.top->speed_m_s, "%.2f") : no_gait_text(r)) +
+              " |\n";
+    }
+  if (rows.empty()) return "";
+  return "## Campaigns at another bar\n\n"
+         "Campaigns whose model counts a run as good quality from another distance than the method's 15 m "
+         "(`--good-quality-distance`, docs/campaigns.md \"The bar for small animals\"). They answer another question "
+         "than Table 1 (how fast the model runs once a gait that reaches that bar is found), so they are not in Table 1 "
+         "or the figures.\n\n"
+         "| species | record | bar | state | rounds (good quality) | evaluations | top speed m/s |\n"
+         "|---|---|---|---|---|---|---|\n" + rows + "\n";
+}
+
 std::string index_md(const std::vector<SpeciesRow>& rows, const std::vector<ReportRecord>& records,
                      const std::vector<ReportRecord>& others,
                      const std::vector<std::pair<std::string, std::string>>& not_read, const std::string& table1) {
@@ -151,7 +175,7 @@ std::string index_md(const std::vector<SpeciesRow>& rows, const std::vector<Repo
       "The records Table 1's column \"campaigns on the model\" counts: every campaign whose tries ran on the same "
       "model file as the species' own record (in bold), fastest first. They differ in seed or in how their "
       "morphing rounds searched; each top speed is a good-quality gait of the same model.\n\n" +
-      same_model_table_md(rows) + "\n"
+      same_model_table_md(rows) + "\n" + other_bar_md(records, others) +
       "## Figure 1: one stride of each species' top gait\n\n"
       "![Figure 1](figure1.png)\n\n"
       "Stick figures of the last whole cycle of each top gait, " + std::to_string(kCycleFrames) +
@@ -276,6 +300,15 @@ int run(const std::vector<std::string>& args) {
       }
       if (!r.ok()) {
         errors = r.errors();
+        return false;
+      }
+      // Table 1 and Figure 4 are the method's answer: a species' or a
+      // variant's record must have been judged by the method's bar.
+      if (required && r.value().good_quality_distance_m != kMethodGoodQualityDistanceM) {
+        errors = {Diagnostic{results + "/" + d, 0, "", "",
+                             "its model counts good quality from " + exact_number(r.value().good_quality_distance_m) +
+                                 " m, not the method's 15 m: a campaign at another bar belongs in a group folder "
+                                 "(e.g. results/experiments/" + d + "-bar-...)"}};
         return false;
       }
       r.value().folder = d;

@@ -31,7 +31,7 @@ constexpr const char* kUsage =
     "usage: strider run create --db FILE (--model FILE | --objective NAME) --seed S\n"
     "                          [--optimiser ga|cmaes] [--population N] [--generations N]\n"
     "                          [--name NAME] [--from RUN] [--dt S] [--robust E] [--step-robust]\n"
-    "                          [--fall-penalty F] [--spot-check-fraction F]\n"
+    "                          [--fall-penalty F] [--good-quality-distance M] [--spot-check-fraction F]\n"
     "                          GA: [--elite K] [--tournament K] [--crossover uniform|blend]\n"
     "                              [--mutation-probability P] [--mutation-sigma F] [--stall-generations G]\n"
     "                          CMA-ES: [--sigma0 F] [--restarts R]\n"
@@ -47,7 +47,9 @@ constexpr const char* kUsage =
     "  --dt S, --robust E, --step-robust  the run's evaluation settings: search step (default the\n"
     "          model's), fitness = worst over start speeds x(1-E), x1, x(1+E), and/or worst at the\n"
     "          step and half the step; --fall-penalty F: a fall scores its distance minus F x start\n"
-    "          speed x time limit; written into a variant of the model the run then uses\n"
+    "          speed x time limit; --good-quality-distance M: a best that stays up is good quality\n"
+    "          from M metres on (default the model's, the method's 15 m); written into a variant\n"
+    "          of the model the run then uses\n"
     "  --spot-check-fraction F  share of a trusted client's results another client re-evaluates\n"
     "          (default 0.03; every result of a new or disputed client; 0 disables spot checks)\n"
     "  --from RUN  generation 0 starts from RUN's last completed generation, best first\n"
@@ -67,7 +69,7 @@ int run_create(const std::vector<std::string>& args) {
   const ParsedArgs a = parse_args(
       args, {{"--db", "--model", "--objective", "--population", "--generations", "--seed", "--name", "--from", "--elite",
               "--tournament", "--crossover", "--mutation-probability", "--mutation-sigma", "--stall-generations",
-              "--optimiser", "--sigma0", "--restarts", "--dt", "--robust", "--fall-penalty",
+              "--optimiser", "--sigma0", "--restarts", "--dt", "--robust", "--fall-penalty", "--good-quality-distance",
               "--spot-check-fraction"},
              {"--help", "--step-robust"}});
   if (auto stop = check_usage(a, kUsage, {"--db"}, kErrors)) return *stop;

@@ -4,6 +4,7 @@
 // metrics are the ones the record states (re-simulated by the exporting
 // build), and its top gait is re-simulated here once, every step recorded,
 // for the stick figures and the animation.
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -46,6 +47,11 @@ struct ReportRecord {
   std::map<std::string, int> provenance;  // the top (else round 0) model's SOURCED/DERIVED/PLACEHOLDER counts
   std::vector<ProvenanceItem> placeholders;  // that model's PLACEHOLDER items
   double mass_kg = 0, leg_length_m = 0;
+  // The bar its rounds were judged by (the model's good_quality_distance_m;
+  // every round of a campaign keeps round 0's).
+  double good_quality_distance_m = kMethodGoodQualityDistanceM;
+  double time_limit_s = 0;
+  double bar_froude = 0;  // (bar / time limit)^2 / (g h): the bar's mean speed as a Froude number
   std::optional<TopGait> top;  // nothing: no good-quality round yet
   std::optional<CompiledModel> top_model;
   std::vector<double> top_genes;
@@ -119,6 +125,10 @@ inline Result<ReportRecord> read_report_record(const std::string& dir, const std
   if (!model.ok()) return Result<ReportRecord>(model.errors());
   r.mass_kg = model.value().total_mass_kg;
   r.leg_length_m = model.value().leg_length_m;
+  r.good_quality_distance_m = model.value().evaluation.good_quality_distance_m;
+  r.time_limit_s = model.value().world.time_limit_s;
+  r.bar_froude = std::pow(r.good_quality_distance_m / r.time_limit_s, 2) /
+                 (model.value().world.gravity_m_s2 * model.value().leg_length_m);
   for (const auto& p : model.value().provenance)
     if (p.status == "PLACEHOLDER") r.placeholders.push_back(p);
   if (j.contains("top_model_provenance") && j["top_model_provenance"].is_object()) {

@@ -128,6 +128,10 @@ struct StartConditions {
   double trunk_angle_rad = 0;
 };
 
+// The method's bar for a run worth building on (docs/method.md "Good quality").
+inline constexpr double kMethodGoodQualityDistanceM = 15.0;
+inline constexpr double kMaxGoodQualityDistanceM = 1000.0;  // more is a unit slip
+
 // How an evaluation's fitness is taken (element <evaluation>). Robustness:
 // the genome is simulated once per combination of a start speed factor
 // (every start velocity scaled by it) and a step factor (dt_s scaled by
@@ -143,6 +147,11 @@ struct EvaluationSettings {
   // run, so fallen runs rank below nearly every run that stays up (the
   // method: "a run in which the animal falls over scores very badly").
   double fall_penalty_fraction = 0.0;  // [0, 10]
+  // A run is good quality (worth building on) when it neither falls nor
+  // diverges within the time limit and covers at least this distance: the
+  // method's 15 m unless the model says otherwise (an explicit experiment,
+  // e.g. the bar at another Froude number for a small animal).
+  double good_quality_distance_m = kMethodGoodQualityDistanceM;  // (0, 1000]
 
   // The smallest step any of the runs uses (s): the search step.
   double finest_dt_s(double dt_s) const { return dt_s * *std::min_element(step_factors.begin(), step_factors.end()); }

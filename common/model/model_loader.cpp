@@ -272,6 +272,11 @@ void Loader::read_evaluation(pugi::xml_node node) {
   model_.evaluation.fall_penalty_fraction = r.number_or("fall_penalty_fraction", 0.0, Range::kNonNegative);
   if (model_.evaluation.fall_penalty_fraction > 10)
     r.error("fall_penalty_fraction", "must be at most 10, got " + model_detail::format_number(model_.evaluation.fall_penalty_fraction));
+  model_.evaluation.good_quality_distance_m =
+      r.number_or("good_quality_distance_m", kMethodGoodQualityDistanceM, Range::kPositive);
+  if (model_.evaluation.good_quality_distance_m > kMaxGoodQualityDistanceM)
+    r.error("good_quality_distance_m", "must be at most " + model_detail::format_number(kMaxGoodQualityDistanceM) +
+                                           " m, got " + model_detail::format_number(model_.evaluation.good_quality_distance_m));
   r.finish();
   draft_.evaluation.line = r.line();
   remember_lines(draft_.evaluation, r, node);

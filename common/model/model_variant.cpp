@@ -67,6 +67,14 @@ Result<std::string> model_variant_text(const CompiledModel& base, const ModelVar
     record(root, "evaluation fall_penalty_fraction",
            from + ": a fall costs this fraction of a whole time limit at the start speed");
   }
+  if (v.good_quality_distance_m) {
+    pugi::xml_node e = root.child("evaluation");
+    if (!e) e = root.insert_child_after("evaluation", root.child("start"));
+    set(e, "good_quality_distance_m", exact_number(*v.good_quality_distance_m));
+    record(root, "evaluation good_quality_distance_m",
+           from + ": a run that stays up is good quality from this distance (m) on; the base model's bar is " +
+               exact_number(base.evaluation.good_quality_distance_m) + " m");
+  }
   if (v.cycle_time_min_s) {
     set(root.child("genome"), "cycle_time_min_s", exact_number(*v.cycle_time_min_s));
     record(root, "genome cycle_time_min_s", from + ", whose bound is " + exact_number(base.genome.cycle_time_min_s) + " s");

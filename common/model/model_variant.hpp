@@ -20,12 +20,13 @@ struct ModelVariant {
   std::optional<std::vector<double>> start_speed_factors;   // <evaluation>
   std::optional<std::vector<double>> step_factors;          // <evaluation>
   std::optional<double> fall_penalty_fraction;              // <evaluation>
+  std::optional<double> good_quality_distance_m;            // <evaluation>
   std::optional<double> cycle_time_min_s, cycle_time_max_s; // <genome>
   std::optional<StartState> start_state;                    // <start_state>, replacing any the base has
   std::string start_state_note;  // where the state comes from, e.g. "end of cycle 7 of genome ..."
   std::string reason;  // e.g. "strider run create --dt 0.001", for the provenance notes
 
-  bool empty() const { return !dt_s && !start_speed_factors && !step_factors && !fall_penalty_fraction && !cycle_time_min_s && !cycle_time_max_s && !start_state; }
+  bool empty() const { return !dt_s && !start_speed_factors && !step_factors && !fall_penalty_fraction && !good_quality_distance_m && !cycle_time_min_s && !cycle_time_max_s && !start_state; }
 };
 
 // The variant's model text, compiled to check it. The base must be a valid

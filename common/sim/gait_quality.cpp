@@ -7,8 +7,14 @@
 
 namespace strider::sim {
 
-bool good_quality(const EvaluationResult& r) {
-  return !r.fell && !r.diverged && r.distance_m >= kGoodQualityDistanceM;
+bool good_quality(const CompiledModel& model, const EvaluationResult& r) {
+  return !r.fell && !r.diverged && r.distance_m >= model.evaluation.good_quality_distance_m;
+}
+
+std::string describe_good_quality(const CompiledModel& model) {
+  char text[64];
+  std::snprintf(text, sizeof text, "no fall, at least %g m", model.evaluation.good_quality_distance_m);
+  return text;
 }
 
 std::optional<BoundSide> cycle_time_bound_binding(const CompiledModel& model, double cycle_time_s) {

@@ -10,9 +10,11 @@
 namespace strider::sim {
 
 // The method's rule for a run worth building on: no fall within the time
-// limit, no divergence, and at least this distance covered.
-inline constexpr double kGoodQualityDistanceM = 15.0;
-bool good_quality(const EvaluationResult& r);
+// limit, no divergence, and at least the model's bar covered (15 m, the
+// method's, unless the model sets <evaluation good_quality_distance_m>).
+bool good_quality(const CompiledModel& model, const EvaluationResult& r);
+// The rule as output states it: "no fall, at least 15 m".
+std::string describe_good_quality(const CompiledModel& model);
 
 // A best gait whose cycle time lies within this fraction of a bound's value
 // sits on that bound: the bound, not the model, may be what limits it.

@@ -78,17 +78,18 @@ store::CampaignInfo::OptimiserSpec round_optimiser(const store::CampaignInfo& c,
   return {c.optimiser_kind, c.optimiser_params};
 }
 
-bool good_quality(const std::optional<store::GenomeRecord>& best) {
+bool good_quality(const std::optional<store::GenomeRecord>& best, double bar_m) {
   if (!best || !best->metrics.fell || *best->metrics.fell) return false;
   const auto d = distance_m(*best);
-  return d && *d >= sim::kGoodQualityDistanceM;
+  return d && *d >= bar_m;
 }
 
 // How phase 1's tries fell short, for the outcome of a campaign that found
 // no good-quality gait: the try whose best went farthest without falling,
-// and why it does not count (under 15 m, or a fall at half the step), or,
+// and why it does not count (under the bar, or a fall at half the step), or,
 // when every try's best fell, how the last one did.
-std::string farthest_try(const std::vector<store::CampaignRound>& rounds, const std::optional<store::GenomeRecord>& last) {
+std::string farthest_try(const std::vector<store::CampaignRound>& rounds, const std::optional<store::GenomeRecord>& last,
+                         double bar_m) {
   const store::CampaignRound* far = nullptr;
   int index = 0, far_index = 0;
   for (const store::CampaignRound& r : rounds) {
@@ -102,7 +103,7 @@ std::string farthest_try(const std::vector<store::CampaignRound>& rounds, const 
   if (far)
     return "the farthest, try " + std::to_string(far_index) + ", went " + fmt("%.2f m", *far->best_distance_m) +
            " without falling" +
-           (*far->best_distance_m >= sim::kGoodQualityDistanceM ? " but fell at half the step" : "");
+           (*far->best_distance_m >= bar_m ? " but fell at half the step" : "");
   if (!last) return "the last try's best is missing";
   return "every try's best fell, the last at t = " + fmt("%.3f s", last->metrics.fall_time_s.value_or(0));
 }
@@ -114,16 +115,18 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   store::CampaignRound& last = rounds.back();
   const auto best = round_best(last, inputs.best_genome);
   if (!best.ok()) return best.errors();
-  last.good_quality = good_quality(best.value());
+  // The round's model holds the bar its best must reach.
+  const auto last_text = inputs.model_text(last.model_hash);
+  if (!last_text.ok()) return last_text.errors();
+  const auto last_model = load_model_text(last_text.value(), "model " + last.model_hash);
+  if (!last_model.ok()) return last_model.errors();
+  const double bar_m = last_model.value().evaluation.good_quality_distance_m;
+  last.good_quality = good_quality(best.value(), bar_m);
   if (*last.good_quality) {
     // A gait that falls at half the search step is the integrator's, not
     // the body's: it neither counts for the top speed nor seeds morphing.
-    const auto text = inputs.model_text(last.model_hash);
-    if (!text.ok()) return text.errors();
-    const auto model = load_model_text(text.value(), "model " + last.model_hash);
-    if (!model.ok()) return model.errors();
     // A morphing round's fitness already includes it (step factors 1 and 0.5).
-    const auto up = stays_up_at_half_step(model.value(), best.value()->genes);
+    const auto up = stays_up_at_half_step(last_model.value(), best.value()->genes);
     if (!up.ok()) return up.errors();
     last.good_quality = up.value();
   }
@@ -153,8 +156,8 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   std::optional<std::int64_t> parent;
   if (c.phase == 1 && !a.good_quality) {
     if (tries >= c.max_tries) {
-      a.outcome = "no good-quality gait (no fall, at least 15 m) in " + std::to_string(tries) +
-                  (tries == 1 ? " try" : " tries") + "; " + farthest_try(rounds, best.value());
+      a.outcome = "no good-quality gait (" + sim::describe_good_quality(last_model.value()) + ") in " + std::to_string(tries) +
+                  (tries == 1 ? " try" : " tries") + "; " + farthest_try(rounds, best.value(), bar_m);
       return plan;
     }
   } else {

@@ -1,7 +1,8 @@
 #pragma once
 // What a campaign does once its open round's run is done (the method's
 // procedure, docs/campaigns.md). A round is good quality when its best does
-// not fall within the time limit, covers at least 15 m, and still stays up
+// not fall within the time limit, covers at least the model's bar (the
+// method's 15 m unless the model sets another), and still stays up
 // when re-simulated at half the campaign's step, world dt_s (else it is the
 // integrator's gait, not the body's).
 // - phase 1: the round's best is good quality -> phase 2 starts; otherwise
@@ -81,9 +82,10 @@ const std::string& try_params(const store::CampaignInfo& c);
 // when it has one, else the campaign's optimiser.
 store::CampaignInfo::OptimiserSpec round_optimiser(const store::CampaignInfo& c, int phase);
 
-// Whether a run's best, as reported, is good quality (no fall, >= 15 m);
-// plan_next adds the half-step check.
-bool good_quality(const std::optional<store::GenomeRecord>& best);
+// Whether a run's best, as reported, is good quality (no fall, at least
+// bar_m, the round model's good_quality_distance_m); plan_next adds the
+// half-step check.
+bool good_quality(const std::optional<store::GenomeRecord>& best, double bar_m);
 
 // Precondition: rounds is the campaign's rounds in order, the last one open
 // and its run done. An error only if a lookup, the morph or the optimiser

@@ -67,7 +67,9 @@ store::GenomeRecord record(bool fell, double distance_m, double speed_m_s, std::
 // Fakes: run id -> its best; the fixture model (and any morphed one) by hash.
 struct Fakes {
   std::map<std::int64_t, store::GenomeRecord> best;
-  std::map<std::string, std::string> models{{fixture().model.content_hash, fixture().model.text}};
+  // "other" stands for a morphed round's model (the same bar).
+  std::map<std::string, std::string> models{{fixture().model.content_hash, fixture().model.text},
+                                            {"other", fixture().model.text}};
   PlanInputs inputs() {
     PlanInputs in;
     in.best_genome = [this](std::int64_t run) -> Result<std::optional<store::GenomeRecord>> {
@@ -94,18 +96,22 @@ store::CampaignRound round(int r, int phase, std::int64_t run, const std::string
   return x;
 }
 
-TEST(CampaignPlan, GoodQualityNeedsNoFallAndFifteenMetres) {
-  EXPECT_TRUE(good_quality(record(false, 15.0, 5)));
-  EXPECT_FALSE(good_quality(record(false, 14.99, 5)));
-  EXPECT_FALSE(good_quality(record(true, 20, 7)));
-  EXPECT_FALSE(good_quality(std::nullopt));
+TEST(CampaignPlan, GoodQualityNeedsNoFallAndTheBar) {
+  EXPECT_TRUE(good_quality(record(false, 15.0, 5), 15));
+  EXPECT_FALSE(good_quality(record(false, 14.99, 5), 15));
+  EXPECT_FALSE(good_quality(record(true, 20, 7), 15));
+  EXPECT_FALSE(good_quality(std::nullopt, 15));
+  // Another bar (a model's good_quality_distance_m) moves the line, not the fall rule.
+  EXPECT_TRUE(good_quality(record(false, 10.5, 3.5), 10.5));
+  EXPECT_FALSE(good_quality(record(false, 10.49, 3.5), 10.5));
+  EXPECT_FALSE(good_quality(record(true, 20, 7), 10.5));
   // As clients report it: fitness, no distance. Unpenalised when it stays up.
   store::GenomeRecord reported = record(false, 0, 5);
   reported.metrics.distance_m.reset();
   reported.fitness = 15.5;
-  EXPECT_TRUE(good_quality(reported));
+  EXPECT_TRUE(good_quality(reported, 15));
   reported.metrics.fell = true;  // a fall's fitness carries its penalty: not a distance
-  EXPECT_FALSE(good_quality(reported));
+  EXPECT_FALSE(good_quality(reported, 15));
   EXPECT_FALSE(distance_m(reported).has_value());
 }
 
@@ -164,6 +170,30 @@ TEST(CampaignPlan, PhaseOneEndsAfterMaxTriesSayingSo) {
   far.best_distance_m = 14.0;
   EXPECT_EQ(plan_next(campaign(1), {far, near, round(2, 1, 102, h)}, f.inputs()).value().advance.outcome,
             "no good-quality gait (no fall, at least 15 m) in 3 tries; the farthest, try 1, went 14.00 m without falling");
+}
+
+// A model with its own bar: the campaign judges and states its tries by it.
+TEST(CampaignPlan, PhaseOneJudgesTheTriesByTheModelsBar) {
+  ModelVariant v;
+  v.reason = "test --good-quality-distance 10.5";
+  v.good_quality_distance_m = 10.5;
+  const CompiledModel low = make_model_variant(fixture().model, v).value();
+  ASSERT_EQ(low.evaluation.good_quality_distance_m, 10.5);
+  Fakes f;
+  f.models[low.content_hash] = low.text;
+  f.best[102] = record(false, 10.2, 3.4);
+  store::CampaignInfo c = campaign(1);
+  c.model_hash = low.content_hash;
+  auto far = round(0, 1, 100, low.content_hash, false);
+  far.best_distance_m = 14.0;  // over this bar, so it fell at half the step
+  auto near = round(1, 1, 101, low.content_hash, false);
+  near.best_distance_m = 9.0;
+  const auto plan = plan_next(c, {far, near, round(2, 1, 102, low.content_hash)}, f.inputs());
+  ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
+  EXPECT_FALSE(plan.value().advance.good_quality);
+  EXPECT_EQ(plan.value().advance.outcome,
+            "no good-quality gait (no fall, at least 10.5 m) in 3 tries; the farthest, try 1, went 14.00 m without "
+            "falling but fell at half the step");
 }
 
 // Phase 1's tries may search longer than the morphing rounds (their own

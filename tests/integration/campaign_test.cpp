@@ -35,9 +35,14 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
   const auto created = strider({"campaign", "create", "--db", db, "--model", kModelsDir + "/test-biped.xml", "--population",
                                 "10", "--generations", "2", "--try-generations", "3", "--stall-generations", "0",
                                 "--max-tries", "2", "--seed", "3", "--morph-optimiser", "cmaes", "--morph-population",
-                                "6", "--morph-sigma0", "0.05", "--spot-check-fraction", "0.5"});
+                                "6", "--morph-sigma0", "0.05", "--spot-check-fraction", "0.5",
+                                "--good-quality-distance", "40"});
   ASSERT_EQ(created.status, 0) << created.err;
   ASSERT_EQ(created.out, "1\n");
+  // The bar is the campaign model's, and status states it.
+  EXPECT_NE(strider({"campaign", "status", "--db", db, "--campaign", "1"}).out.find(
+                "quality   good when: no fall, at least 40 m in 3 s, still up at half the step"),
+            std::string::npos);
   const ServerProcess server = start_server(db);
   ASSERT_TRUE(server.process);
   for (const char* id : {"alpha", "beta"}) start_client(server.address, id);
@@ -45,7 +50,7 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
   const bool ended = wait_for_campaign_done(db, server.process, status);
   ASSERT_TRUE(ended) << status;
   EXPECT_TRUE(parse_json(status)["rounds"].is_array()) << status;
-  EXPECT_NE(status.find("\"outcome\":\"no good-quality gait (no fall, at least 15 m) in 2 tries"), std::string::npos)
+  EXPECT_NE(status.find("\"outcome\":\"no good-quality gait (no fall, at least 40 m) in 2 tries"), std::string::npos)
       << status;
   EXPECT_TRUE(parse_json(status)["top_speed_m_s"].is_null()) << status;
   // Two rounds, each a run of its own seed, each the reference run.

@@ -414,5 +414,21 @@ TEST(ModelErrors, FallPenaltyFraction) {
   EXPECT_EQ(errors_of(zero), Lines{at(zero, "<evaluation", "evaluation attribute 'step_factors': factor 0 is outside (0, 1]")});
 }
 
+TEST(ModelErrors, GoodQualityDistance) {
+  const std::string start(kStart);
+  EXPECT_EQ(load_model_text(valid_model(), "m.xml").value().evaluation.good_quality_distance_m,
+            kMethodGoodQualityDistanceM);
+  const auto ok = load_model_text(
+      replace_once(valid_model(), start, start + "\n  <evaluation good_quality_distance_m=\"10.5\"/>"), "m.xml");
+  ASSERT_TRUE(ok.ok()) << to_string(ok.errors());
+  EXPECT_EQ(ok.value().evaluation.good_quality_distance_m, 10.5);
+  const std::string big = replace_once(valid_model(), start, start + "\n  <evaluation good_quality_distance_m=\"15000\"/>");
+  EXPECT_EQ(errors_of(big),
+            Lines{at(big, "<evaluation", "evaluation attribute 'good_quality_distance_m': must be at most 1000 m, got 15000")});
+  const std::string zero = replace_once(valid_model(), start, start + "\n  <evaluation good_quality_distance_m=\"0\"/>");
+  ASSERT_EQ(errors_of(zero).size(), 1u);
+  EXPECT_NE(errors_of(zero)[0].find("good_quality_distance_m"), std::string::npos) << errors_of(zero)[0];
+}
+
 }  // namespace
 }  // namespace strider

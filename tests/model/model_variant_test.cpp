@@ -41,6 +41,23 @@ TEST(ModelVariant, ReplacesSettingsAndRecordsThem) {
   EXPECT_TRUE(has_item(m, "genome cycle_time_max_s", "whose bound is"));
 }
 
+TEST(ModelVariant, AnotherGoodQualityBarIsRecordedWithTheMethods) {
+  const CompiledModel b = test::valid_compiled_model();
+  ModelVariant v;
+  v.reason = "strider campaign create --good-quality-distance 10.5";
+  v.good_quality_distance_m = 10.5;
+  const auto r = make_model_variant(b, v);
+  ASSERT_TRUE(r.ok()) << to_string(r.errors());
+  EXPECT_EQ(r.value().evaluation.good_quality_distance_m, 10.5);
+  EXPECT_NE(r.value().content_hash, b.content_hash);
+  EXPECT_TRUE(has_item(r.value(), "evaluation good_quality_distance_m", "the base model's bar is 15 m"));
+  // A variant that leaves the bar alone keeps it.
+  ModelVariant step;
+  step.reason = "strider run create --dt 0.002";
+  step.dt_s = 0.002;
+  EXPECT_EQ(make_model_variant(r.value(), step).value().evaluation.good_quality_distance_m, 10.5);
+}
+
 TEST(ModelVariant, AppliedTwiceKeepsOneItemPerSetting) {
   ModelVariant v;
   v.reason = "a";

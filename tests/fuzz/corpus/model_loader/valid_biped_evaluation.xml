@@ -7,7 +7,7 @@
   <fall min_trunk_com_height_m="0.3" max_trunk_pitch_rad="1.0"/>
   <genome cycle_time_min_s="0.4" cycle_time_max_s="0.8"/>
   <start froude="1.5" support_side="left" trunk_angle_rad="0"/>
-  <evaluation start_speed_factors="0.99 1 1.01" step_factors="1 0.5"/>
+  <evaluation start_speed_factors="0.99 1 1.01" step_factors="1 0.5" fall_penalty_fraction="1" good_quality_distance_m="10.5"/>
   <segment name="trunk" role="trunk" mass_kg="40" inertia_kg_m2="2" length_m="0.6" com_x_m="0.3" com_y_m="0"/>
   <segment name="thigh_left" role="thigh" side="left" mass_kg="6" inertia_kg_m2="0.1" length_m="0.4" com_x_m="0.2" com_y_m="0"/>
   <segment name="shank_left" role="shank" side="left" mass_kg="3" inertia_kg_m2="0.05" length_m="0.4" com_x_m="0.2" com_y_m="0"/>
