@@ -330,6 +330,7 @@ int run(const std::vector<std::string>& args) {
     row.species = s;
     for (const ReportRecord& r : records)
       if (r.species == s && r.variant.empty()) row.record = &r;
+    row.other_bar = campaigns_at_other_bar(s, every_record);
     if (row.record) {
       row.same_model = campaigns_on_model(*row.record, every_record);
       row.mass_kg = row.record->mass_kg;

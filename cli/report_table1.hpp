@@ -26,19 +26,37 @@ struct SpeciesRow {
   // Every record whose tries ran on the record's model (record among them),
   // fastest top gait first, those without one last.
   std::vector<const ReportRecord*> same_model;
+  // The species' campaigns at another bar than the method's (not in the
+  // row: an answer to another question), fastest first.
+  std::vector<const ReportRecord*> other_bar;
 };
 
 // The campaigns of `all` on `own`'s model, ordered as SpeciesRow::same_model.
+inline void sort_fastest_first(std::vector<const ReportRecord*>& records) {
+  std::stable_sort(records.begin(), records.end(), [](const ReportRecord* x, const ReportRecord* y) {
+    const double vx = x->top ? x->top->speed_m_s : -1, vy = y->top ? y->top->speed_m_s : -1;
+    return vx > vy;
+  });
+}
+
 inline std::vector<const ReportRecord*> campaigns_on_model(const ReportRecord& own,
                                                            const std::vector<const ReportRecord*>& all) {
   std::vector<const ReportRecord*> same;
   for (const ReportRecord* r : all)
     if (r->tries_model_hash == own.tries_model_hash) same.push_back(r);
-  std::stable_sort(same.begin(), same.end(), [](const ReportRecord* x, const ReportRecord* y) {
-    const double vx = x->top ? x->top->speed_m_s : -1, vy = y->top ? y->top->speed_m_s : -1;
-    return vx > vy;
-  });
+  sort_fastest_first(same);
   return same;
+}
+
+// The campaigns of `all` on `species` judged by another bar than the
+// method's 15 m, ordered as SpeciesRow::other_bar.
+inline std::vector<const ReportRecord*> campaigns_at_other_bar(const std::string& species,
+                                                               const std::vector<const ReportRecord*>& all) {
+  std::vector<const ReportRecord*> other;
+  for (const ReportRecord* r : all)
+    if (r->species == species && r->good_quality_distance_m != kMethodGoodQualityDistanceM) other.push_back(r);
+  sort_fastest_first(other);
+  return other;
 }
 
 // l/h = coefficient x (u^2/gh)^exponent, least squares in log-log.
@@ -179,6 +197,22 @@ inline std::string same_model_md(const SpeciesRow& s) {
   return out;
 }
 
+// "*Velociraptor*: 7.10 m/s (a) at 10.52 m (Froude 2.56, experiments/...)":
+// the notes' line for Table 1's campaigns at another bar; empty when none.
+inline std::string other_bar_note(const std::vector<SpeciesRow>& rows) {
+  std::string list;
+  for (const SpeciesRow& s : rows)
+    for (const ReportRecord* r : s.other_bar)
+      list += std::string(list.empty() ? "" : "; ") + md_genus(s.species) + ": " +
+              (r->top ? md_number(r->top->speed_m_s, "%.2f") + " m/s" + (provisional_reason(*r).empty() ? "" : " (a)")
+                      : no_gait_text(*r)) +
+              " at " + md_number(r->good_quality_distance_m, "%.2f") + " m (Froude " + md_number(r->bar_froude, "%.2f") +
+              ", " + r->folder + ")";
+  if (list.empty()) return "";
+  return "- Not in the table: campaigns that count good quality from another distance than the method's 15 m in the "
+         "time limit (docs/campaigns.md \"The bar for small animals\"; index.md): " + list + ".\n";
+}
+
 inline std::string table1_md(const std::vector<SpeciesRow>& rows, const std::optional<PowerLaw>& fit,
                              std::size_t fit_points) {
   std::string out =
@@ -254,7 +288,7 @@ inline std::string table1_md(const std::vector<SpeciesRow>& rows, const std::opt
       "- S/D/P: how many of the top model's inputs are SOURCED, DERIVED or PLACEHOLDER (models/README.md). "
       "PLACEHOLDER values are guesses, each listed with its reason in the model's `<provenance>` and in "
       "placeholders.csv; every row rests on them, so no row is a reproduction of Sellers & Manning 2007.\n"
-      "- " + md_power_law(fit, fit_points) + "\n";
+      "- " + md_power_law(fit, fit_points) + "\n" + other_bar_note(rows);
   return out;
 }
 

@@ -1,15 +1,19 @@
 #!/usr/bin/python3
-"""Makes tests/report/records/ (the report test's fixture) from a real
-campaign record, results/experiments/homo-before-knee-stop/ (the first Homo
-campaign, 12 rounds). Every record made is one that passes `strider campaign
-import`'s checks: only rounds are dropped or renumbered, never a value edited.
+"""Makes tests/report/records/ (the report test's fixture) from real
+campaign records, results/experiments/homo-before-knee-stop/ (the first Homo
+campaign, 12 rounds) and results/experiments/velociraptor-bar-at-homo-froude/
+(a campaign judged by another bar than the method's 15 m). Every record made
+is one that passes `strider campaign import`'s checks: only rounds are
+dropped or renumbered, never a value edited.
 
 - homo/: that record trimmed to rounds 0-5 (round 5 is its top round), the
   totals summed over those rounds;
 - homo-fixture-round0/: its round 0 alone as a record (a variant whose top
   speed is round 0's, 5.04 m/s);
 - homo-fixture-nogait/: its round 7 (not good quality) alone as round 0 (a
-  variant without a good-quality gait).
+  variant without a good-quality gait);
+- velociraptor-fixture-bar/: the Velociraptor campaign's round 0 alone, its
+  try that was good quality at that campaign's bar, 10.52 m.
 
 Run from the repository root: /usr/bin/python3 tests/report/make_fixtures.py"""
 import copy
@@ -18,10 +22,11 @@ import os
 import shutil
 
 SOURCE = "results/experiments/homo-before-knee-stop"
+BAR_SOURCE = "results/experiments/velociraptor-bar-at-homo-froude"
 OUT = "tests/report/records"
 
 
-def write_record(name, doc, rounds, top):
+def write_record(name, doc, rounds, top, source=SOURCE):
     """rounds: [(source round number, new round number)]; top: source round of the top gait or None."""
     d = os.path.join(OUT, name)
     shutil.rmtree(d, ignore_errors=True)
@@ -34,7 +39,7 @@ def write_record(name, doc, rounds, top):
         r["round"] = dst
         c["rounds"].append(r)
         for ext in ("xml", "genome"):
-            shutil.copy(os.path.join(SOURCE, "rounds", f"round-{src:02d}.{ext}"),
+            shutil.copy(os.path.join(source, "rounds", f"round-{src:02d}.{ext}"),
                         os.path.join(d, "rounds", f"round-{dst:02d}.{ext}"))
     c["model_hash"] = c["rounds"][0]["model_hash"]
     c["evaluations"] = sum(r["evaluations"] for r in c["rounds"])
@@ -47,11 +52,11 @@ def write_record(name, doc, rounds, top):
         new_top = dict(rounds)[top]
         c["top_round"] = new_top
         c["top_speed_m_s"] = by_number[top]["best_speed_m_s"]
-        shutil.copy(os.path.join(SOURCE, "rounds", f"round-{top:02d}.xml"), os.path.join(d, "top.xml"))
-        shutil.copy(os.path.join(SOURCE, "rounds", f"round-{top:02d}.genome"), os.path.join(d, "top.genome"))
+        shutil.copy(os.path.join(source, "rounds", f"round-{top:02d}.xml"), os.path.join(d, "top.xml"))
+        shutil.copy(os.path.join(source, "rounds", f"round-{top:02d}.genome"), os.path.join(d, "top.genome"))
         if top == doc["top_round"]:
-            shutil.copy(os.path.join(SOURCE, "top-kinematics.csv"), os.path.join(d, "top-kinematics.csv"))
-            assert open(os.path.join(SOURCE, "top.xml")).read() == open(os.path.join(d, "top.xml")).read()
+            shutil.copy(os.path.join(source, "top-kinematics.csv"), os.path.join(d, "top-kinematics.csv"))
+            assert open(os.path.join(source, "top.xml")).read() == open(os.path.join(d, "top.xml")).read()
         else:
             # Counted as the exporter counts them: every <item status=...> of the top model's provenance.
             xml = open(os.path.join(d, "top.xml")).read()
@@ -64,3 +69,5 @@ doc = json.load(open(os.path.join(SOURCE, "campaign.json")))
 write_record("homo", doc, [(i, i) for i in range(6)], 5)
 write_record("homo-fixture-round0", doc, [(0, 0)], 0)
 write_record("homo-fixture-nogait", doc, [(7, 0)], None)
+bar_doc = json.load(open(os.path.join(BAR_SOURCE, "campaign.json")))
+write_record("velociraptor-fixture-bar", bar_doc, [(0, 0)], 0, BAR_SOURCE)

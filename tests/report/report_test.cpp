@@ -387,6 +387,42 @@ TEST(ReportInputs, OtherCampaignsOnTheModelAreListedBesideTheSpeciesOwn) {
   fs::remove_all(results);
 }
 
+// A campaign judged by another bar than the method's 15 m answers another
+// question: it is listed apart, never as a species' row or a variant's bar.
+TEST(ReportInputs, ACampaignAtAnotherBarIsListedApartAndNeverTheSpeciesRow) {
+  const std::string results = temp_dir("report-bar");
+  fs::remove_all(results);
+  fs::create_directories(results + "/experiments");
+  fs::copy(kRecords + "/velociraptor-fixture-bar", results + "/experiments/velociraptor-bar-10.52",
+           fs::copy_options::recursive);
+  const CmdRun r = run("report --results " + results + " -o " + results + "/out --no-figures");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto speed = top_metrics(record("velociraptor-fixture-bar"))["speed_m_s"].get<double>();
+  char speed_text[32];
+  std::snprintf(speed_text, sizeof speed_text, "%.2f", speed);
+  const Row* velociraptor = find_row(read_csv(results + "/out/table1.csv"), "species", "velociraptor");
+  ASSERT_NE(velociraptor, nullptr);
+  EXPECT_EQ(velociraptor->at("state"), "no record yet") << "not the species' row";
+  const std::string md = read(results + "/out/table1.md");
+  EXPECT_NE(md.find("*Velociraptor*: " + std::string(speed_text) + " m/s (a) at 10.52 m (Froude 2.56, "
+                    "experiments/velociraptor-bar-10.52)"),
+            std::string::npos)
+      << md;
+  const std::string index = read(results + "/out/index.md");
+  EXPECT_NE(index.find("## Campaigns at another bar"), std::string::npos) << index;
+  EXPECT_NE(index.find("| *Velociraptor* | experiments/velociraptor-bar-10.52 | 10.52 m in 3 s (Froude 2.56) |"),
+            std::string::npos)
+      << index;
+  // As the species' own record it would stand in Table 1 for the method's answer: refused.
+  fs::create_directories(results + "/velociraptor");
+  fs::copy(kRecords + "/velociraptor-fixture-bar", results + "/velociraptor", fs::copy_options::recursive);
+  const CmdRun own = run("report --results " + results + " -o " + results + "/out2 --no-figures");
+  EXPECT_NE(own.status, 0);
+  EXPECT_NE(own.out.find("its model counts good quality from 10.52 m, not the method's 15 m"), std::string::npos)
+      << own.out;
+  fs::remove_all(results);
+}
+
 TEST(ReportInputs, MissingResultsAndUnknownFoldersAreReported) {
   const CmdRun missing = run("report --results /nonexistent -o /tmp/x --no-figures");
   EXPECT_EQ(missing.status, 2);
