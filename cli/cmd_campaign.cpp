@@ -289,8 +289,8 @@ int campaign_status(const std::vector<std::string>& args) {
   // The bar lives in the campaign's model (`--good-quality-distance`).
   if (auto xml = reader.value()->model_xml(ci.model_hash); xml.ok() && xml.value()) {
     if (auto m = load_model_text(*xml.value(), "model " + ci.model_hash); m.ok())
-      std::printf("quality   good when: %s in %.3g s, still up at half the step\n", sim::describe_good_quality(m.value()).c_str(),
-                  m.value().world.time_limit_s);
+      std::printf("quality   good when: %s in %.3g s, still up at half the step\n",
+                  sim::describe_good_quality(m.value()).c_str(), m.value().world.time_limit_s);
   }
   std::printf("top speed %s m/s\n", service::fmt(campaign::top_speed(rounds.value())).c_str());
   if (ci.outcome) std::printf("outcome   %s\n", ci.outcome->c_str());

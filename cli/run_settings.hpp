@@ -1,7 +1,8 @@
 #pragma once
 // The evaluation settings a run is created with (--dt, --robust,
-// --step-robust, --fall-penalty, --good-quality-distance), shared by `strider run create` and
-// `strider local`. They become a variant of the species model (common/model/model_variant.hpp):
+// --step-robust, --fall-penalty, --good-quality-distance), shared by
+// `strider run create`, `strider campaign create` and `strider local`.
+// They become a variant of the species model (common/model/model_variant.hpp):
 // the run's model is that variant, so every client, the verifier included,
 // evaluates under exactly these settings.
 #include <cerrno>

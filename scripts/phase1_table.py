@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Prints the phase-1 table of results/README.md: every committed try
 (a phase-1 run, from the method's start) per model, against the bar a try
-must clear. A branch or a continued record repeats its tries, so a try is
+must clear (the method's 15 m, or the model's good_quality_distance_m). A branch or a continued record repeats its tries, so a try is
 counted once per (model, seed, best fitness): the same seed with other try
 settings is another try. Run: /usr/bin/python3 scripts/phase1_table.py"""
 import glob
@@ -10,19 +10,21 @@ import os
 import re
 import sys
 
-GOOD_QUALITY_DISTANCE_M = 15.0  # the method's bar (common/sim/gait_quality.hpp)
+METHOD_BAR_M = 15.0  # the method's bar, unless the model sets good_quality_distance_m
 G_M_S2 = 9.81
 
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "results")
 
 
 def model_facts(xml_path):
-    """Leg length, time limit and start Froude number of a try's model file."""
+    """Leg length, time limit, start Froude number and good-quality bar (m)
+    of a try's model file."""
     text = open(xml_path).read()
     leg = float(re.search(r"input leg_length_m = ([0-9.eE+-]+)", text).group(1))
     limit = float(re.search(r'<world [^>]*time_limit_s="([0-9.eE+-]+)"', text).group(1))
     froude = float(re.search(r'<start [^>]*froude="([0-9.eE+-]+)"', text).group(1))
-    return leg, limit, froude
+    bar = re.search(r'<evaluation [^>]*good_quality_distance_m="([0-9.eE+-]+)"', text)
+    return leg, limit, froude, float(bar.group(1)) if bar else METHOD_BAR_M
 
 
 models = {}  # try model hash -> {"records", "facts", "tries": {(seed, best fitness): round}}
@@ -39,13 +41,13 @@ for path in sorted(glob.glob(os.path.join(root, "**", "campaign.json"), recursiv
             m["facts"] = model_facts(os.path.join(os.path.dirname(path), "rounds", f"round-{r['round']:02d}.xml"))
         m["tries"].setdefault((r["seed"], r["best_fitness"]), r)
 
-print("| records (tries' model) | h m | time limit s | start Froude | bar: mean m/s | bar Froude | tries | good quality "
-      "| farthest try m | evaluations | evaluations per good-quality try |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
+print("| records (tries' model) | h m | time limit s | start Froude | bar m | bar: mean m/s | bar Froude | tries "
+      "| good quality | farthest try m | evaluations | evaluations per good-quality try |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|")
 rows = []
 for digest, m in models.items():
-    leg, limit, start_froude = m["facts"]
-    bar_speed = GOOD_QUALITY_DISTANCE_M / limit
+    leg, limit, start_froude, bar = m["facts"]
+    bar_speed = bar / limit
     bar_froude = bar_speed ** 2 / (G_M_S2 * leg)
     tries = list(m["tries"].values())
     good = sum(1 for r in tries if r["good_quality"])
@@ -53,7 +55,7 @@ for digest, m in models.items():
     per_good = f"{evals / good:,.0f}" if good else f"> {evals:,}"
     farthest = max(r["best_fitness"] for r in tries)
     rows.append((bar_froude, f"| {', '.join(m['records'])} ({digest[:12]}) | {leg:.3f} | {limit:g} | {start_froude:g} "
-                             f"| {bar_speed:.2f} | {bar_froude:.2f} | {len(tries)} | {good} | {farthest:.2f} "
+                             f"| {bar:g} | {bar_speed:.2f} | {bar_froude:.2f} | {len(tries)} | {good} | {farthest:.2f} "
                              f"| {evals:,} | {per_good} |"))
 for _, row in sorted(rows):
     print(row)

@@ -156,8 +156,9 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   std::optional<std::int64_t> parent;
   if (c.phase == 1 && !a.good_quality) {
     if (tries >= c.max_tries) {
-      a.outcome = "no good-quality gait (" + sim::describe_good_quality(last_model.value()) + ") in " + std::to_string(tries) +
-                  (tries == 1 ? " try" : " tries") + "; " + farthest_try(rounds, best.value(), bar_m);
+      a.outcome = "no good-quality gait (" + sim::describe_good_quality(last_model.value()) + ") in " +
+                  std::to_string(tries) + (tries == 1 ? " try" : " tries") + "; " +
+                  farthest_try(rounds, best.value(), bar_m);
       return plan;
     }
   } else {
