@@ -64,7 +64,7 @@
     <item what="world dt_s" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model dilophosaurus 2515dfddb699e580adab3d4ce36bb17415db21e4bd9d172926909f0e00976b25, whose step is 1e-04 s" />
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model dilophosaurus 2515dfddb699e580adab3d4ce36bb17415db21e4bd9d172926909f0e00976b25: a fall costs this fraction of a whole time limit at the start speed" />
     <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model dilophosaurus b40a79da3100e74335062b890039f20e690b1790789e631cdd0924ec0b6d39e5: fitness is the worst distance over these fractions of the time step" />
-    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model dilophosaurus ab59e596d7bf944288eac76d20199139b212c268afe5dbfe36bc85976b0b90d7: the state at the end of whole cycle 5 (t = 2.979 s, cycle time 0.595728 s) of genome the best gait of campaign round 15 on model ab59e596d7bf" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model dilophosaurus 6367d7e64d1afac5fd73fd35727d31063d15b404d31b76a2883d6ca1ece00b8e: the state at the end of whole cycle 5 (t = 2.978 s, cycle time 0.595728 s) of genome the best gait of campaign round 16 on model 6367d7e64d1a" />
   </provenance>
   <!-- Dilophosaurus wetherilli: body mass 430 kg, leg length 1.35 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
@@ -73,26 +73,26 @@
   <genome cycle_time_min_s="0.46615858131930366" cycle_time_max_s="0.9323171626386073" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
   <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
-  <start_state phase="0.0007015000323375986" note="the state at the end of whole cycle 5 (t = 2.979 s, cycle time 0.595728 s) of genome the best gait of campaign round 15 on model ab59e596d7bf">
-    <body segment="trunk" x_m="0" y_m="0.9697211771509572" angle_rad="0.03256595047225986" vx_m_s="9.833839711254116" vy_m_s="0.534601476129403" omega_rad_s="0.31240968764383126" />
-    <body segment="thigh_left" x_m="-0.17219335063700214" y_m="0.7302339930662011" angle_rad="-1.3973793893671622" vx_m_s="9.367192499337209" vy_m_s="0.38605457215872646" omega_rad_s="-2.015811155803449" />
-    <body segment="shank_left" x_m="-0.3467943843257437" y_m="0.33431575563008564" angle_rad="-2.78340300664636" vx_m_s="8.67023282575612" vy_m_s="0.46941191441945845" omega_rad_s="-0.8411139208269423" />
-    <body segment="foot_left" x_m="-0.7271856964907109" y_m="0.1604328317454649" angle_rad="-2.6078990316546196" vx_m_s="7.870193394900233" vy_m_s="1.8853064098857124" omega_rad_s="-8.397970059954492" />
-    <body segment="thigh_right" x_m="0.010028096067600245" y_m="0.885154970522357" angle_rad="-0.3350509225195733" vx_m_s="9.81312562218308" vy_m_s="0.4023029304940727" omega_rad_s="-0.294995773514403" />
-    <body segment="shank_right" x_m="0.16627726894585493" y_m="0.5820263414087316" angle_rad="-2.1864516686450637" vx_m_s="9.850286199498761" vy_m_s="0.26681466173879287" omega_rad_s="0.338859477940924" />
-    <body segment="foot_right" x_m="-0.10979069677859243" y_m="0.2708353210315724" angle_rad="-2.4603168329803324" vx_m_s="9.801494376222221" vy_m_s="0.3650974169598673" omega_rad_s="-1.1184084074406564" />
-    <muscle name="hip_extensor_left" ce_length_m="0.02722527798314963" path_velocity_m_s="-0.13684877688360797" />
-    <muscle name="hip_flexor_left" ce_length_m="0.18472960908333258" path_velocity_m_s="0.21497126208835926" />
-    <muscle name="knee_extensor_left" ce_length_m="0.05611999898106958" path_velocity_m_s="-0.08254664989001959" />
-    <muscle name="knee_flexor_left" ce_length_m="0.08273428937300514" path_velocity_m_s="0.08070864568673897" />
-    <muscle name="ankle_extensor_left" ce_length_m="0.030387119669279948" path_velocity_m_s="-0.350755377748202" />
-    <muscle name="ankle_flexor_left" ce_length_m="0.08659651401577828" path_velocity_m_s="0.34954280938259696" />
-    <muscle name="hip_extensor_right" ce_length_m="0.13332070271191393" path_velocity_m_s="-0.06920226578485678" />
-    <muscle name="hip_flexor_right" ce_length_m="0.06469710765271236" path_velocity_m_s="0.06837620732183525" />
-    <muscle name="knee_extensor_right" ce_length_m="0.08845457035228356" path_velocity_m_s="-0.0439821101701765" />
-    <muscle name="knee_flexor_right" ce_length_m="0.049546761812602626" path_velocity_m_s="0.043879844657424005" />
-    <muscle name="ankle_extensor_right" ce_length_m="0.006488826535820779" path_velocity_m_s="-0.08864044018058737" />
-    <muscle name="ankle_flexor_right" ce_length_m="0.10057632481427017" path_velocity_m_s="0.0670785622758352" />
+  <start_state phase="0.9996244863152564" note="the state at the end of whole cycle 5 (t = 2.978 s, cycle time 0.595728 s) of genome the best gait of campaign round 16 on model 6367d7e64d1a">
+    <body segment="trunk" x_m="0" y_m="0.9412399340706357" angle_rad="-0.02262271545492122" vx_m_s="10.063061400165894" vy_m_s="0.40585031622004397" omega_rad_s="0.3071019973883238" />
+    <body segment="thigh_left" x_m="-0.16463266186717362" y_m="0.7149635019442422" angle_rad="-1.3645245051233166" vx_m_s="9.052104370152886" vy_m_s="0.12756617387119923" omega_rad_s="-4.369601071534659" />
+    <body segment="shank_left" x_m="-0.34167515812096383" y_m="0.36904403627765214" angle_rad="-2.986992424924618" vx_m_s="7.589593310154263" vy_m_s="0.5847589662511079" omega_rad_s="-3.06847354712389" />
+    <body segment="foot_left" x_m="-0.7485042659871404" y_m="0.2732437097864579" angle_rad="-2.796277730028539" vx_m_s="7.622418762106255" vy_m_s="0.9280515337454114" omega_rad_s="2.6315420940454595" />
+    <body segment="thigh_right" x_m="0.006941093683138888" y_m="0.8602241387183869" angle_rad="-0.3721013244094445" vx_m_s="10.06633391655811" vy_m_s="0.3526235620574461" omega_rad_s="0.05537997133486309" />
+    <body segment="shank_right" x_m="0.14803752279875937" y_m="0.5544938224812946" angle_rad="-2.2433069836334325" vx_m_s="9.997897338901145" vy_m_s="0.42863812977526583" omega_rad_s="-0.39152497888971804" />
+    <body segment="foot_right" x_m="-0.14391657165134575" y_m="0.2576343043481498" angle_rad="-2.5035658861882983" vx_m_s="9.78592015957195" vy_m_s="0.6761422606551433" omega_rad_s="-1.3619911415203763" />
+    <muscle name="hip_extensor_left" ce_length_m="0.03362554626422001" path_velocity_m_s="-0.3443992828210951" />
+    <muscle name="hip_flexor_left" ce_length_m="0.17693346428089246" path_velocity_m_s="0.454021133370508" />
+    <muscle name="knee_extensor_left" ce_length_m="0.07100970892922782" path_velocity_m_s="-0.09130537217963419" />
+    <muscle name="knee_flexor_left" ce_length_m="0.06375339138571694" path_velocity_m_s="0.08935266663032126" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.03053032757522728" path_velocity_m_s="0.261298712846858" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.08694652572417158" path_velocity_m_s="-0.2661477202541285" />
+    <muscle name="hip_extensor_right" ce_length_m="0.13598678787013582" path_velocity_m_s="-0.028556804693297133" />
+    <muscle name="hip_flexor_right" ce_length_m="0.06261767768052298" path_velocity_m_s="0.028142092857785794" />
+    <muscle name="knee_extensor_right" ce_length_m="0.0895149672677755" path_velocity_m_s="0.03100394108207505" />
+    <muscle name="knee_flexor_right" ce_length_m="0.04813272613357838" path_velocity_m_s="-0.031183639322085455" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.007817767601812135" path_velocity_m_s="-0.059390151620097864" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.10054450726713796" path_velocity_m_s="0.04394778517380349" />
   </start_state>
   <!-- trunk: two cones base to base, rear cone 2.10338775 m, base radius 0.2613931911972677 m; limbs: frusta; density 1000 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="301" inertia_kg_m2="136.25456178644072" length_m="4.2067755" com_x_m="2.10338775" com_y_m="0" />
