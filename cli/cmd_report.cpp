@@ -140,17 +140,23 @@ std::string same_model_table_md(const std::vector<SpeciesRow>& rows) {
 
 // The campaigns whose model sets another bar than the method's 15 m
 // (docs/campaigns.md "The bar for small animals"): answers to another
-// question, so listed apart from Table 1. Empty when there is none.
+// question, so listed apart from Table 1, each top gait with its probes
+// (run here, as Table 1's are). Empty when there is none.
 std::string other_bar_md(const std::vector<ReportRecord>& records, const std::vector<ReportRecord>& others) {
   std::string rows;
   for (const auto* list : {&records, &others})
     for (const ReportRecord& r : *list) {
       if (r.good_quality_distance_m == kMethodGoodQualityDistanceM) continue;
+      std::string probes = "-";
+      if (r.top) {
+        const auto p = run_probes(*r.top_model, r.top_genes);
+        probes = std::to_string(probes_passed(p)) + "/" + std::to_string(p.size());
+      }
       rows += "| " + md_genus(r.species) + " | " + r.folder + " | " + md_number(r.good_quality_distance_m, "%.2f") +
               " m in " + md_number(r.time_limit_s, "%g") + " s (Froude " + md_number(r.bar_froude, "%.2f") + ") | " +
               state_text(r) + " | " + std::to_string(r.rounds) + " (" + std::to_string(r.good_rounds) + ") | " +
               md_count(r.evaluations) + " | " + (r.top ? md_number(r.top->speed_m_s, "%.2f") : no_gait_text(r)) +
-              " |\n";
+              " | " + (r.top ? md_number(r.top->froude, "%.2f") : std::string("-")) + " | " + probes + " |\n";
     }
   if (rows.empty()) return "";
   return "## Campaigns at another bar\n\n"
@@ -158,8 +164,8 @@ std::string other_bar_md(const std::vector<ReportRecord>& records, const std::ve
          "(`--good-quality-distance`, docs/campaigns.md \"The bar for small animals\"). They answer another question "
          "than Table 1 (how fast the model runs once a gait that reaches that bar is found), so they are not in Table 1 "
          "or the figures.\n\n"
-         "| species | record | bar | state | rounds (good quality) | evaluations | top speed m/s |\n"
-         "|---|---|---|---|---|---|---|\n" + rows + "\n";
+         "| species | record | bar | state | rounds (good quality) | evaluations | top speed m/s | Froude | "
+         "probes passed |\n|---|---|---|---|---|---|---|---|---|\n" + rows + "\n";
 }
 
 std::string index_md(const std::vector<SpeciesRow>& rows, const std::vector<ReportRecord>& records,

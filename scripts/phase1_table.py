@@ -42,8 +42,9 @@ for path in sorted(glob.glob(os.path.join(root, "**", "campaign.json"), recursiv
         m["tries"].setdefault((r["seed"], r["best_fitness"]), r)
 
 print("| records (tries' model) | h m | time limit s | start Froude | bar m | bar: mean m/s | bar Froude | tries "
-      "| good quality | farthest try m | evaluations | evaluations per good-quality try |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+      "| good quality | upright tries falling at half step | farthest try m | evaluations "
+      "| evaluations per good-quality try |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 rows = []
 for digest, m in models.items():
     leg, limit, start_froude, bar = m["facts"]
@@ -54,8 +55,11 @@ for digest, m in models.items():
     evals = sum(r["evaluations"] for r in tries)
     per_good = f"{evals / good:,.0f}" if good else f"> {evals:,}"
     farthest = max(r["best_fitness"] for r in tries)
+    upright = [r["resimulated"] for r in tries if "resimulated" in r and not r["resimulated"]["fell"]]
+    fragile = sum(1 for m in upright if m["half_step"]["fell"])
     rows.append((bar_froude, f"| {', '.join(m['records'])} ({digest[:12]}) | {leg:.3f} | {limit:g} | {start_froude:g} "
-                             f"| {bar:g} | {bar_speed:.2f} | {bar_froude:.2f} | {len(tries)} | {good} | {farthest:.2f} "
+                             f"| {bar:g} | {bar_speed:.2f} | {bar_froude:.2f} | {len(tries)} | {good} "
+                             f"| {fragile} of {len(upright)} | {farthest:.2f} "
                              f"| {evals:,} | {per_good} |"))
 for _, row in sorted(rows):
     print(row)
