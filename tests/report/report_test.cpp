@@ -404,7 +404,7 @@ TEST(ReportInputs, ACampaignAtAnotherBarIsListedApartAndNeverTheSpeciesRow) {
   ASSERT_NE(velociraptor, nullptr);
   EXPECT_EQ(velociraptor->at("state"), "no record yet") << "not the species' row";
   const std::string md = read(results + "/out/table1.md");
-  EXPECT_NE(md.find("*Velociraptor*: " + std::string(speed_text) + " m/s (a) at 10.52 m (Froude 2.56, "
+  EXPECT_NE(md.find("*Velociraptor*: " + std::string(speed_text) + " m/s at 10.52 m (Froude 2.56, "
                     "experiments/velociraptor-bar-10.52)"),
             std::string::npos)
       << md;
