@@ -162,8 +162,8 @@ std::string other_bar_md(const std::vector<ReportRecord>& records, const std::ve
   return "## Campaigns at another bar\n\n"
          "Campaigns whose model counts a run as good quality from another distance than the method's 15 m "
          "(`--good-quality-distance`, docs/campaigns.md \"The bar for small animals\"). They answer another question "
-         "than Table 1 (how fast the model runs once a gait that reaches that bar is found), so they are not in Table 1 "
-         "or the figures.\n\n"
+         "than Table 1 (how fast the model runs once a gait that reaches that bar is found), so they are not rows of "
+         "Table 1 (its notes name them) and not in the figures.\n\n"
          "| species | record | bar | state | rounds (good quality) | evaluations | top speed m/s | Froude | "
          "probes passed |\n|---|---|---|---|---|---|---|---|---|\n" + rows + "\n";
 }

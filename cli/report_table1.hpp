@@ -31,7 +31,7 @@ struct SpeciesRow {
   std::vector<const ReportRecord*> other_bar;
 };
 
-// The campaigns of `all` on `own`'s model, ordered as SpeciesRow::same_model.
+// Fastest top gait first, records without one last (stable).
 inline void sort_fastest_first(std::vector<const ReportRecord*>& records) {
   std::stable_sort(records.begin(), records.end(), [](const ReportRecord* x, const ReportRecord* y) {
     const double vx = x->top ? x->top->speed_m_s : -1, vy = y->top ? y->top->speed_m_s : -1;
@@ -39,6 +39,7 @@ inline void sort_fastest_first(std::vector<const ReportRecord*>& records) {
   });
 }
 
+// The campaigns of `all` on `own`'s model, ordered as SpeciesRow::same_model.
 inline std::vector<const ReportRecord*> campaigns_on_model(const ReportRecord& own,
                                                            const std::vector<const ReportRecord*>& all) {
   std::vector<const ReportRecord*> same;
@@ -197,7 +198,7 @@ inline std::string same_model_md(const SpeciesRow& s) {
   return out;
 }
 
-// "*Velociraptor*: 7.10 m/s (a) at 10.52 m (Froude 2.56, experiments/...)":
+// "*Velociraptor*: 9.32 m/s at 10.52 m (Froude 2.56, experiments/...)":
 // the notes' line for Table 1's campaigns at another bar; empty when none.
 inline std::string other_bar_note(const std::vector<SpeciesRow>& rows) {
   std::string list;
