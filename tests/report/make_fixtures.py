@@ -12,8 +12,9 @@ dropped or renumbered, never a value edited.
   speed is round 0's, 5.04 m/s);
 - homo-fixture-nogait/: its round 7 (not good quality) alone as round 0 (a
   variant without a good-quality gait);
-- velociraptor-fixture-bar/: the Velociraptor campaign's round 0 alone, its
-  try that was good quality at that campaign's bar, 10.52 m.
+- experiments/velociraptor-bar-10.52/: the Velociraptor campaign's round 0
+  alone, its try that was good quality at that campaign's bar, 10.52 m (in
+  a group folder: a campaign at another bar is never a species' record).
 
 Run from the repository root: /usr/bin/python3 tests/report/make_fixtures.py"""
 import copy
@@ -70,4 +71,4 @@ write_record("homo", doc, [(i, i) for i in range(6)], 5)
 write_record("homo-fixture-round0", doc, [(0, 0)], 0)
 write_record("homo-fixture-nogait", doc, [(7, 0)], None)
 bar_doc = json.load(open(os.path.join(BAR_SOURCE, "campaign.json")))
-write_record("velociraptor-fixture-bar", bar_doc, [(0, 0)], 0, BAR_SOURCE)
+write_record("experiments/velociraptor-bar-10.52", bar_doc, [(0, 0)], 0, BAR_SOURCE)

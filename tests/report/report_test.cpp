@@ -393,11 +393,11 @@ TEST(ReportInputs, ACampaignAtAnotherBarIsListedApartAndNeverTheSpeciesRow) {
   const std::string results = temp_dir("report-bar");
   fs::remove_all(results);
   fs::create_directories(results + "/experiments");
-  fs::copy(kRecords + "/velociraptor-fixture-bar", results + "/experiments/velociraptor-bar-10.52",
+  fs::copy(kRecords + "/experiments/velociraptor-bar-10.52", results + "/experiments/velociraptor-bar-10.52",
            fs::copy_options::recursive);
   const CmdRun r = run("report --results " + results + " -o " + results + "/out --no-figures");
   ASSERT_EQ(r.status, 0) << r.out;
-  const auto speed = top_metrics(record("velociraptor-fixture-bar"))["speed_m_s"].get<double>();
+  const auto speed = top_metrics(record("experiments/velociraptor-bar-10.52"))["speed_m_s"].get<double>();
   char speed_text[32];
   std::snprintf(speed_text, sizeof speed_text, "%.2f", speed);
   const Row* velociraptor = find_row(read_csv(results + "/out/table1.csv"), "species", "velociraptor");
@@ -415,7 +415,7 @@ TEST(ReportInputs, ACampaignAtAnotherBarIsListedApartAndNeverTheSpeciesRow) {
       << index;
   // As the species' own record it would stand in Table 1 for the method's answer: refused.
   fs::create_directories(results + "/velociraptor");
-  fs::copy(kRecords + "/velociraptor-fixture-bar", results + "/velociraptor", fs::copy_options::recursive);
+  fs::copy(kRecords + "/experiments/velociraptor-bar-10.52", results + "/velociraptor", fs::copy_options::recursive);
   const CmdRun own = run("report --results " + results + " -o " + results + "/out2 --no-figures");
   EXPECT_NE(own.status, 0);
   EXPECT_NE(own.out.find("its model counts good quality from 10.52 m, not the method's 15 m"), std::string::npos)
