@@ -258,9 +258,15 @@ int campaign_status(const std::vector<std::string>& args) {
   if (!c.ok()) return fail_diagnostics(c.errors());
   auto rounds = reader.value()->campaign_rounds(*id);
   if (!rounds.ok()) return fail_diagnostics(rounds.errors());
+  // The bar lives in the campaign's model (`--good-quality-distance`).
+  std::optional<CompiledModel> model;
+  if (auto xml = reader.value()->model_xml(c.value().model_hash); xml.ok() && xml.value()) {
+    if (auto m = load_model_text(*xml.value(), "model " + c.value().model_hash); m.ok()) model = std::move(m).value();
+  }
   if (a.has("--json")) {
     Json j = Json::object();
     campaign_json(j, c.value(), rounds.value());
+    if (model) j["good_quality_distance_m"] = json_number(model->evaluation.good_quality_distance_m);
     Json list = Json::array();
     for (const auto& r : rounds.value()) {
       Json rj = Json::object();
@@ -286,12 +292,9 @@ int campaign_status(const std::vector<std::string>& args) {
               static_cast<unsigned long long>(ci.seed), ci.max_tries,
               ci.try_optimiser_params ? " (own optimiser parameters)" : "", ci.min_rounds, ci.max_rounds, ci.plateau,
               morph.c_str());
-  // The bar lives in the campaign's model (`--good-quality-distance`).
-  if (auto xml = reader.value()->model_xml(ci.model_hash); xml.ok() && xml.value()) {
-    if (auto m = load_model_text(*xml.value(), "model " + ci.model_hash); m.ok())
-      std::printf("quality   good when: %s in %.3g s, still up at half the step\n",
-                  sim::describe_good_quality(m.value()).c_str(), m.value().world.time_limit_s);
-  }
+  if (model)
+    std::printf("quality   good when: %s in %.3g s, still up at half the step\n",
+                sim::describe_good_quality(*model).c_str(), model->world.time_limit_s);
   std::printf("top speed %s m/s\n", service::fmt(campaign::top_speed(rounds.value())).c_str());
   if (ci.outcome) std::printf("outcome   %s\n", ci.outcome->c_str());
   std::printf("round  phase    run  model         best m/s  distance m  good quality\n");

@@ -53,6 +53,7 @@ TEST_F(CampaignLoopback, EndsAfterMaxTriesWhenNoGaitIsGoodQuality) {
   EXPECT_NE(status.find("\"outcome\":\"no good-quality gait (no fall, at least 40 m) in 2 tries"), std::string::npos)
       << status;
   EXPECT_TRUE(parse_json(status)["top_speed_m_s"].is_null()) << status;
+  EXPECT_EQ(parse_json(status)["good_quality_distance_m"], 40.0) << status;
   // Two rounds, each a run of its own seed, each the reference run.
   auto reader = open_reader(db);
   ASSERT_TRUE(reader);
