@@ -139,24 +139,23 @@ std::string same_model_table_md(const std::vector<SpeciesRow>& rows) {
 }
 
 // The campaigns whose model sets another bar than the method's 15 m
-// (docs/campaigns.md "The bar for small animals"): answers to another
-// question, so listed apart from Table 1, each top gait with its probes
-// (run here, as Table 1's are). Empty when there is none.
-std::string other_bar_md(const std::vector<ReportRecord>& records, const std::vector<ReportRecord>& others) {
+// (SpeciesRow::other_bar; docs/campaigns.md "The bar for small animals"):
+// answers to another question, so listed apart from Table 1, each top gait
+// with its probes (run here, as Table 1's are). Empty when there is none.
+std::string other_bar_md(const std::vector<SpeciesRow>& species_rows) {
   std::string rows;
-  for (const auto* list : {&records, &others})
-    for (const ReportRecord& r : *list) {
-      if (r.good_quality_distance_m == kMethodGoodQualityDistanceM) continue;
+  for (const SpeciesRow& s : species_rows)
+    for (const ReportRecord* r : s.other_bar) {
       std::string probes = "-";
-      if (r.top) {
-        const auto p = run_probes(*r.top_model, r.top_genes);
+      if (r->top) {
+        const auto p = run_probes(*r->top_model, r->top_genes);
         probes = std::to_string(probes_passed(p)) + "/" + std::to_string(p.size());
       }
-      rows += "| " + md_genus(r.species) + " | " + r.folder + " | " + md_number(r.good_quality_distance_m, "%.2f") +
-              " m in " + md_number(r.time_limit_s, "%g") + " s (Froude " + md_number(r.bar_froude, "%.2f") + ") | " +
-              state_text(r) + " | " + std::to_string(r.rounds) + " (" + std::to_string(r.good_rounds) + ") | " +
-              md_count(r.evaluations) + " | " + (r.top ? md_number(r.top->speed_m_s, "%.2f") : no_gait_text(r)) +
-              " | " + (r.top ? md_number(r.top->froude, "%.2f") : std::string("-")) + " | " + probes + " |\n";
+      rows += "| " + md_genus(r->species) + " | " + r->folder + " | " + md_number(r->good_quality_distance_m, "%.2f") +
+              " m in " + md_number(r->time_limit_s, "%g") + " s (Froude " + md_number(r->bar_froude, "%.2f") + ") | " +
+              state_text(*r) + " | " + std::to_string(r->rounds) + " (" + std::to_string(r->good_rounds) + ") | " +
+              md_count(r->evaluations) + " | " + (r->top ? md_number(r->top->speed_m_s, "%.2f") : no_gait_text(*r)) +
+              " | " + (r->top ? md_number(r->top->froude, "%.2f") : std::string("-")) + " | " + probes + " |\n";
     }
   if (rows.empty()) return "";
   return "## Campaigns at another bar\n\n"
@@ -181,7 +180,7 @@ std::string index_md(const std::vector<SpeciesRow>& rows, const std::vector<Repo
       "The records Table 1's column \"campaigns on the model\" counts: every campaign whose tries ran on the same "
       "model file as the species' own record (in bold), fastest first. They differ in seed or in how their "
       "morphing rounds searched; each top speed is a good-quality gait of the same model.\n\n" +
-      same_model_table_md(rows) + "\n" + other_bar_md(records, others) +
+      same_model_table_md(rows) + "\n" + other_bar_md(rows) +
       "## Figure 1: one stride of each species' top gait\n\n"
       "![Figure 1](figure1.png)\n\n"
       "Stick figures of the last whole cycle of each top gait, " + std::to_string(kCycleFrames) +

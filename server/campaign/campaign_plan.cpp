@@ -115,10 +115,13 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   store::CampaignRound& last = rounds.back();
   const auto best = round_best(last, inputs.best_genome);
   if (!best.ok()) return best.errors();
+  const auto round_model = [&](const std::string& hash) -> Result<CompiledModel> {
+    const auto text = inputs.model_text(hash);
+    if (!text.ok()) return text.errors();
+    return load_model_text(text.value(), "model " + hash);
+  };
   // The round's model holds the bar its best must reach.
-  const auto last_text = inputs.model_text(last.model_hash);
-  if (!last_text.ok()) return last_text.errors();
-  const auto last_model = load_model_text(last_text.value(), "model " + last.model_hash);
+  const auto last_model = round_model(last.model_hash);
   if (!last_model.ok()) return last_model.errors();
   const double bar_m = last_model.value().evaluation.good_quality_distance_m;
   last.good_quality = good_quality(best.value(), bar_m);
@@ -181,9 +184,7 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
     const auto source_best = source->round == last.round ? best : round_best(*source, inputs.best_genome);
     if (!source_best.ok()) return source_best.errors();
     if (!source_best.value()) return Result<Plan>::failure(error(c, "round " + std::to_string(source->round) + " has no best"));
-    const auto text = inputs.model_text(source->model_hash);
-    if (!text.ok()) return text.errors();
-    const auto model = load_model_text(text.value(), "model " + source->model_hash);
+    const auto model = source->round == last.round ? last_model : round_model(source->model_hash);
     if (!model.ok()) return model.errors();
     // Database ids stay out of the model text: an imported campaign must
     // make the same models (same hashes) as the one it came from.
