@@ -36,7 +36,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: strider campaign create --db FILE (--species NAME | --model FILE) [--seed S] [--name NAME]\n"
     "                               [--optimiser ga|cmaes] [--population N] [--generations N]\n"
-    "                               [--max-tries 5] [--try-generations N] [--min-rounds 20] [--max-rounds 100]\n"
+    "                               [--max-tries 5] [--try-generations N] [--bridge-rounds 0]\n"
+    "                               [--min-rounds 20] [--max-rounds 100]\n"
     "                               [--morph-optimiser ga|cmaes] [--morph-population N] [--morph-generations N]\n"
     "                               [--morph-sigma0 F] (and --morph- before any optimiser flag)\n"
     "                               [--plateau 0.01] [--spot-check-fraction 0.03]\n"
@@ -46,14 +47,17 @@ constexpr const char* kUsage =
     "       strider campaign list --db FILE [--json]\n"
     "       strider campaign status --db FILE --campaign ID [--json]\n"
     "       strider campaign pause|resume|cancel --db FILE --campaign ID\n"
-    "       strider campaign extend --db FILE --campaign ID --max-tries N\n"
+    "       strider campaign extend --db FILE --campaign ID [--max-tries N] [--bridge-rounds K]\n"
     "       strider campaign export --db FILE --campaign ID -o DIR\n"
     "       strider campaign import DIR --db FILE [--rounds N] [--name NAME] [--morph-FLAG V ...]\n"
     "  create  stores the model and the campaign with its first run; prints the campaign id.\n"
     "          Phase 1: independent runs (seed S, S + 7919, ...) until one's best is good\n"
     "          quality (no fall, >= 15 m, or --good-quality-distance M), at most --max-tries, each\n"
     "          of at most --try-generations generations (default: --generations, as every\n"
-    "          round); phase 2: each round starts from the last good-quality best's\n"
+    "          round). --bridge-rounds K (not the method's; default 0): when no try is good\n"
+    "          quality, up to K morphing rounds from the farthest try that stays up at both\n"
+    "          steps, each from the latest round that does, until one is good quality.\n"
+    "          Phase 2: each round starts from the last good-quality best's\n"
     "          end-of-cycle state (gait morphing), until at least --min-rounds rounds and the\n"
     "          top speed gained < --plateau (fraction) over the last 3 rounds, or --max-rounds.\n"
     "          A running server runs the rounds, each with --spot-check-fraction (as strider\n"
@@ -66,7 +70,8 @@ constexpr const char* kUsage =
     "  pause, resume, cancel  the campaign together with the run of its open round\n"
     "  extend  more tries for a campaign that ended in phase 1 without a good-quality gait\n"
     "          (the method repeats runs until one is): up to N in all, the next with the next\n"
-    "          seed, as if created with --max-tries N; a running server starts it\n"
+    "          seed, as if created with --max-tries N; or bridging rounds (--bridge-rounds K,\n"
+    "          as if created with it); a running server starts the next round\n"
     "  export  the campaign record in DIR: campaign.json (settings, outcome, every round's seed,\n"
     "          evaluations, wall time, best genome and its re-simulated metrics and checks, the\n"
     "          clients' build fingerprints), rounds/round-NN.xml|.genome (each round's model and\n"
@@ -122,7 +127,8 @@ Result<std::optional<OptimiserSpec>> morph_optimiser(const ParsedArgs& a, const 
 }
 
 int campaign_create(const std::vector<std::string>& args) {
-  FlagSpec flags{{"--db", "--species", "--model", "--seed", "--name", "--max-tries", "--try-generations", "--min-rounds",
+  FlagSpec flags{{"--db", "--species", "--model", "--seed", "--name", "--max-tries", "--try-generations",
+                  "--bridge-rounds", "--min-rounds",
                   "--max-rounds", "--plateau", "--dt", "--robust", "--fall-penalty", "--good-quality-distance",
                   "--spot-check-fraction"},
                  {"--help", "--step-robust"}};
@@ -162,6 +168,7 @@ int campaign_create(const std::vector<std::string>& args) {
   if (!morph.ok()) return fail_diagnostics(morph.errors());
   c.morph_optimiser = morph.value();
   if (!int_flag(a, "--max-tries", 1, 1000, &c.max_tries, &error) ||
+      !int_flag(a, "--bridge-rounds", 0, 1000, &c.bridge_rounds, &error) ||
       !int_flag(a, "--min-rounds", 0, 100000, &c.min_rounds, &error) ||
       !int_flag(a, "--max-rounds", 0, 100000, &c.max_rounds, &error) || !double_flag(a, "--plateau", &c.plateau, &error))
     return fail(error);
@@ -268,10 +275,12 @@ int campaign_status(const std::vector<std::string>& args) {
     campaign_json(j, c.value(), rounds.value());
     if (model) j["good_quality_distance_m"] = json_number(model->evaluation.good_quality_distance_m);
     Json list = Json::array();
-    for (const auto& r : rounds.value()) {
+    for (std::size_t i = 0; i < rounds.value().size(); ++i) {
+      const store::CampaignRound& r = rounds.value()[i];
       Json rj = Json::object();
       rj["round"] = r.round;
       rj["phase"] = r.phase;
+      rj["bridging"] = campaign::bridging(rounds.value(), i);
       rj["run"] = r.run;
       rj["model_hash"] = r.model_hash;
       rj["best_speed_m_s"] = json_number(r.best_speed_m_s);
@@ -288,21 +297,25 @@ int campaign_status(const std::vector<std::string>& args) {
               std::string(store::to_string(ci.state)).c_str(), ci.phase,
               ci.phase == 1 ? "repeat until good quality" : "gait morphing");
   const std::string morph = ci.morph_optimiser ? "; morphing rounds: " + ci.morph_optimiser->kind + " (own parameters)" : "";
-  std::printf("settings  %s, seed %llu, max tries %d%s, rounds %d-%d, plateau %.3g%s\n", ci.optimiser_kind.c_str(),
+  const std::string bridge = ci.bridge_rounds > 0 ? ", bridging rounds " + std::to_string(ci.bridge_rounds) : "";
+  std::printf("settings  %s, seed %llu, max tries %d%s%s, rounds %d-%d, plateau %.3g%s\n", ci.optimiser_kind.c_str(),
               static_cast<unsigned long long>(ci.seed), ci.max_tries,
-              ci.try_optimiser_params ? " (own optimiser parameters)" : "", ci.min_rounds, ci.max_rounds, ci.plateau,
-              morph.c_str());
+              ci.try_optimiser_params ? " (own optimiser parameters)" : "", bridge.c_str(), ci.min_rounds,
+              ci.max_rounds, ci.plateau, morph.c_str());
   if (model)
     std::printf("quality   good when: %s in %.3g s, still up at half the step\n",
                 sim::describe_good_quality(*model).c_str(), model->world.time_limit_s);
   std::printf("top speed %s m/s\n", service::fmt(campaign::top_speed(rounds.value())).c_str());
   if (ci.outcome) std::printf("outcome   %s\n", ci.outcome->c_str());
   std::printf("round  phase    run  model         best m/s  distance m  good quality\n");
-  for (const auto& r : rounds.value())
-    std::printf("%5d  %5d  %5lld  %-12s  %8s  %10s  %s\n", r.round, r.phase, static_cast<long long>(r.run),
+  for (std::size_t i = 0; i < rounds.value().size(); ++i) {
+    const store::CampaignRound& r = rounds.value()[i];
+    const std::string quality = r.good_quality ? (*r.good_quality ? "yes" : "no") : "(running)";
+    std::printf("%5d  %5d  %5lld  %-12s  %8s  %10s  %s%s\n", r.round, r.phase, static_cast<long long>(r.run),
                 r.model_hash.substr(0, 12).c_str(), service::fmt(r.best_speed_m_s).c_str(),
-                service::fmt(r.best_distance_m).c_str(),
-                r.good_quality ? (*r.good_quality ? "yes" : "no") : "(running)");
+                service::fmt(r.best_distance_m).c_str(), quality.c_str(),
+                campaign::bridging(rounds.value(), i) ? " (bridging)" : "");
+  }
   return 0;
 }
 
@@ -344,39 +357,52 @@ int campaign_set_state(const std::vector<std::string>& args, const std::string& 
   return 0;
 }
 
-// Store::extend_campaign_tries, after checking what it needs, so that a
-// refusal says why.
+// Store::extend_campaign, after checking what it needs, so that a refusal
+// says why.
 int campaign_extend(const std::vector<std::string>& args) {
-  const ParsedArgs a = parse_args(args, {{"--db", "--campaign", "--max-tries"}, {"--help"}});
-  if (auto stop = check_usage(a, kUsage, {"--db", "--campaign", "--max-tries"}, kErrors)) return *stop;
+  const ParsedArgs a = parse_args(args, {{"--db", "--campaign", "--max-tries", "--bridge-rounds"}, {"--help"}});
+  if (auto stop = check_usage(a, kUsage, {"--db", "--campaign"}, kErrors)) return *stop;
+  if (!a.has("--max-tries") && !a.has("--bridge-rounds"))
+    return fail(std::string("give --max-tries, --bridge-rounds or both\n") + kUsage);
   const auto id = parse_id(*a.value("--campaign"));
   if (!id) return fail("--campaign '" + *a.value("--campaign") + "' is not a campaign id (a positive integer)");
-  int max_tries = 0;
-  std::string error;
-  if (!int_flag(a, "--max-tries", 1, 1000, &max_tries, &error)) return fail(error);
   const std::string name = "campaign " + std::to_string(*id);
-  int before = 0;
+  store::CampaignInfo before;
   {
     auto reader = service::open_reader(*a.value("--db"));
     if (!reader.ok()) return fail_diagnostics(reader.errors());
     auto c = reader.value()->campaign(*id);
     if (!c.ok()) return fail_diagnostics(c.errors());
-    if (c.value().state != store::CampaignState::done || c.value().phase != 1)
-      return fail(name + " is " + std::string(store::to_string(c.value().state)) + " in phase " +
-                  std::to_string(c.value().phase) +
-                  "; only a campaign that ended in phase 1 (no good-quality gait) can be given more tries");
-    before = c.value().max_tries;
-    if (max_tries <= before)
-      return fail("--max-tries " + std::to_string(max_tries) + ": " + name + " has had " + std::to_string(before) +
-                  " tries; give more than that");
+    before = c.value();
   }
+  if (before.state != store::CampaignState::done || before.phase != 1)
+    return fail(name + " is " + std::string(store::to_string(before.state)) + " in phase " +
+                std::to_string(before.phase) +
+                "; only a campaign that ended in phase 1 (no good-quality gait) can be given more tries or "
+                "bridging rounds");
+  int max_tries = before.max_tries, bridge_rounds = before.bridge_rounds;
+  std::string error;
+  if (!int_flag(a, "--max-tries", 1, 1000, &max_tries, &error) ||
+      !int_flag(a, "--bridge-rounds", 0, 1000, &bridge_rounds, &error))
+    return fail(error);
+  if (a.has("--max-tries") && max_tries <= before.max_tries)
+    return fail("--max-tries " + std::to_string(max_tries) + ": " + name + " has had " +
+                std::to_string(before.max_tries) + " tries; give more than that");
+  if (a.has("--bridge-rounds") && bridge_rounds <= before.bridge_rounds)
+    return fail("--bridge-rounds " + std::to_string(bridge_rounds) + ": " + name + " has " +
+                std::to_string(before.bridge_rounds) + "; give more than that");
   auto store = service::open_store(*a.value("--db"));
   if (!store.ok()) return fail_diagnostics(store.errors());
-  auto r = service::wait(store.value()->extend_campaign_tries(*id, max_tries));
+  auto r = service::wait(store.value()->extend_campaign(*id, max_tries, bridge_rounds));
   if (!r.ok()) return fail_diagnostics(r.errors());
   if (r.value() == 0) return fail(name + " changed while this ran; see strider campaign status", 1);
-  std::printf("%s: up to %d tries (had %d); a running server starts try %d\n", name.c_str(), max_tries, before,
-              before + 1);
+  std::string changes;
+  if (max_tries != before.max_tries)
+    changes = "up to " + std::to_string(max_tries) + " tries (had " + std::to_string(before.max_tries) + ")";
+  if (bridge_rounds != before.bridge_rounds)
+    changes += (changes.empty() ? "" : ", ") + std::string("up to ") + std::to_string(bridge_rounds) +
+               " bridging rounds (had " + std::to_string(before.bridge_rounds) + ")";
+  std::printf("%s: %s; a running server plans its next round\n", name.c_str(), changes.c_str());
   return 0;
 }
 
@@ -448,6 +474,7 @@ int campaign_export(const std::vector<std::string>& args) {
     Json rj = Json::object();
     rj["round"] = r.round;
     rj["phase"] = r.phase;
+    rj["bridging"] = campaign::bridging(rounds.value(), k);
     rj["run"] = r.run;
     rj["seed"] = static_cast<long long>(info.seed);
     rj["optimiser"] = info.optimiser_kind;

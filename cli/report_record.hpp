@@ -44,6 +44,9 @@ struct ReportRecord {
   long long evaluations = 0;
   double wall_s = 0;
   int rounds = 0, good_rounds = 0;  // rounds in the record (a running one included), good-quality ones
+  // Morphing rounds before the first good-quality one (docs/campaigns.md
+  // "Bridging"; not the method's): 0 when a try was good quality.
+  int bridging_rounds = 0;
   std::map<std::string, int> provenance;  // the top (else round 0) model's SOURCED/DERIVED/PLACEHOLDER counts
   std::vector<ProvenanceItem> placeholders;  // that model's PLACEHOLDER items
   double mass_kg = 0, leg_length_m = 0;
@@ -113,6 +116,7 @@ inline Result<ReportRecord> read_report_record(const std::string& dir, const std
   for (const auto& round : j["rounds"]) {
     if (r.rounds == 0) r.tries_model_hash = round.value("model_hash", std::string());
     ++r.rounds;
+    if (r.good_rounds == 0 && round.value("phase", 0) == 2) ++r.bridging_rounds;
     if (round.contains("good_quality") && round["good_quality"].is_boolean() && round["good_quality"].get<bool>())
       ++r.good_rounds;
   }

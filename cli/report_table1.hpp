@@ -110,7 +110,7 @@ inline std::string table1_csv(const std::vector<SpeciesRow>& rows) {
                              "cost_of_transport_j_kg_m", "top_round", "rounds",
                              "good_quality_rounds", "evaluations", "probes_passed", "probes_run", "sourced", "derived",
                              "placeholder", "campaigns_on_model", "fastest_on_model_m_s", "fastest_on_model_record",
-                             "state", "provisional"});
+                             "bridging_rounds", "state", "provisional"});
   for (const SpeciesRow& s : rows) {
     std::vector<std::string> f{s.species, s.record ? s.record->folder : "", csv_number(s.mass_kg),
                                csv_number(s.leg_length_m)};
@@ -139,10 +139,11 @@ inline std::string table1_csv(const std::vector<SpeciesRow>& rows) {
       const ReportRecord* fastest = s.same_model.empty() || !s.same_model[0]->top ? nullptr : s.same_model[0];
       f.push_back(fastest ? csv_number(fastest->top->speed_m_s) : "");
       f.push_back(fastest ? csv_text(fastest->folder) : "");
+      f.push_back(std::to_string(r.bridging_rounds));
       f.push_back(csv_text(g ? state_text(r) : state_text(r) + "; " + no_gait_text(r)));
       f.push_back(csv_text(provisional_reason(r)));
     } else {
-      f.insert(f.end(), 11, "");
+      f.insert(f.end(), 12, "");
       f.push_back("no record yet");
       f.push_back("");
     }
@@ -193,6 +194,7 @@ inline std::string same_model_md(const SpeciesRow& s) {
     std::string v = r.top ? md_number(r.top->speed_m_s, "%.2f") : "-";
     if (&r == s.record) v = "**" + v + "**";
     if (r.top && !provisional_reason(r).empty()) v += " (a)";
+    if (r.top && r.bridging_rounds > 0) v += " (b)";
     out += (i == 0 ? " " : ", ") + v;
   }
   return out;
@@ -221,13 +223,15 @@ inline std::string table1_md(const std::vector<SpeciesRow>& rows, const std::opt
       "| l/h | Froude | duty factor | metabolic J/m | net muscle work J/m | CoT J/(kg m) | rounds (good quality) "
       "| evaluations | probes passed | S/D/P | state |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  bool any_provisional = false;
+  bool any_provisional = false, any_bridged = false;
   for (const SpeciesRow& s : rows) {
     std::vector<std::string> f{md_genus(s.species), md_number(s.mass_kg, "%.4g"), md_number(s.leg_length_m, "%.3f")};
     const TopGait* g = s.record && s.record->top ? &*s.record->top : nullptr;
     const bool provisional = s.record && !provisional_reason(*s.record).empty();
     any_provisional = any_provisional || (provisional && g);
-    if (g) f.push_back(md_number(g->speed_m_s, "%.2f") + (provisional ? " (a)" : ""));
+    const bool bridged = g && s.record->bridging_rounds > 0;
+    for (const ReportRecord* r : s.same_model) any_bridged = any_bridged || (r->top && r->bridging_rounds > 0);
+    if (g) f.push_back(md_number(g->speed_m_s, "%.2f") + (provisional ? " (a)" : "") + (bridged ? " (b)" : ""));
     else f.push_back(s.record ? no_gait_text(*s.record) : "no record yet");
     f.push_back(s.record ? same_model_md(s) : "-");
     if (g) {
@@ -267,6 +271,11 @@ inline std::string table1_md(const std::vector<SpeciesRow>& rows, const std::opt
   if (any_provisional)
     out += "(a) Provisional: the campaign has not ended by its plateau rule (docs/campaigns.md), so its top "
            "speed may still rise.\n\n";
+  if (any_bridged)
+    out += "(b) Bridged (not the method's procedure): no try of the campaign was good quality, and its first "
+           "good-quality gait came from morphing rounds started from its farthest try that stays up at both steps "
+           "(docs/campaigns.md \"Bridging\"). Only good-quality rounds count for the top speed, as in every "
+           "campaign.\n\n";
   out +=
       "- Gait values are the top-speed round's best as its record states them (re-simulated by the exporting build; "
       "table1.csv holds them unrounded). Speed: mean forward speed of the trunk's centre of mass over whole cycles; "

@@ -37,6 +37,12 @@
 # extend`; the method repeats runs until one is good quality):
 #   MAX_TRIES=10 bash scripts/run-campaign.sh velociraptor 60 results/velociraptor
 #
+# BRIDGE_ROUNDS, when set, gives such a record bridging rounds instead (or
+# as well: both are `strider campaign extend` flags): up to BRIDGE_ROUNDS
+# morphing rounds from its farthest try that stays up at both steps, until
+# one is good quality (not the method's; docs/campaigns.md "Bridging"):
+#   BRIDGE_ROUNDS=10 bash scripts/run-campaign.sh velociraptor 60 results/velociraptor
+#
 # IMPORT_ARGS, when set, are flags of `strider campaign import` for the
 # record: a branch of it, e.g. its tries (rounds 0-3) with morphing rounds of
 # 50 generations, a comparison of round designs from the same tries:
@@ -65,6 +71,10 @@ if [ "$sweep" = 1 ] && [ -n "${RECORD_OUT:-}" ]; then
 fi
 if [ -n "${MAX_TRIES:-}" ] && { [ "$sweep" = 1 ] || [ -z "$record" ]; }; then
   echo "run-campaign.sh: MAX_TRIES is for continuing a single record (RECORD_DIR); a new campaign takes --max-tries in CAMPAIGN_ARGS" >&2
+  exit 2
+fi
+if [ -n "${BRIDGE_ROUNDS:-}" ] && { [ "$sweep" = 1 ] || [ -z "$record" ]; }; then
+  echo "run-campaign.sh: BRIDGE_ROUNDS is for continuing a single record (RECORD_DIR); a new campaign takes --bridge-rounds in CAMPAIGN_ARGS" >&2
   exit 2
 fi
 if [ -n "${IMPORT_ARGS:-}" ] && { [ "$sweep" = 1 ] || [ -z "$record" ]; }; then
@@ -106,7 +116,10 @@ else
     # shellcheck disable=SC2206  # the flags are words
     import_args=(${IMPORT_ARGS:-})
     ids+=("$($strider campaign import "$record" --db "$db" "${import_args[@]}")")
-    if [ -n "${MAX_TRIES:-}" ]; then $strider campaign extend --db "$db" --campaign "${ids[0]}" --max-tries "$MAX_TRIES"; fi
+    extend_args=()
+    if [ -n "${MAX_TRIES:-}" ]; then extend_args+=(--max-tries "$MAX_TRIES"); fi
+    if [ -n "${BRIDGE_ROUNDS:-}" ]; then extend_args+=(--bridge-rounds "$BRIDGE_ROUNDS"); fi
+    if [ ${#extend_args[@]} -gt 0 ]; then $strider campaign extend --db "$db" --campaign "${ids[0]}" "${extend_args[@]}"; fi
   else
     ids+=("$($strider campaign create --db "$db" --species "$species" "${create_args[@]}")")
   fi

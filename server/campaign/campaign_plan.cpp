@@ -25,6 +25,13 @@ Diagnostic error(const store::CampaignInfo& c, std::string message) {
 
 }  // namespace
 
+bool bridging(const std::vector<store::CampaignRound>& rounds, std::size_t i) {
+  if (i >= rounds.size() || rounds[i].phase != 2) return false;
+  for (std::size_t k = 0; k < i; ++k)
+    if (rounds[k].good_quality.value_or(false)) return false;
+  return true;
+}
+
 std::optional<std::size_t> top_round(const std::vector<store::CampaignRound>& rounds, std::size_t n) {
   std::optional<std::size_t> top;
   for (std::size_t i = 0; i < n && i < rounds.size(); ++i)
@@ -108,6 +115,51 @@ std::string farthest_try(const std::vector<store::CampaignRound>& rounds, const 
   return "every try's best fell, the last at t = " + fmt("%.3f s", last->metrics.fall_time_s.value_or(0));
 }
 
+using BestLookup = std::function<Result<std::optional<store::GenomeRecord>>(const store::CampaignRound&)>;
+using ModelLookup = std::function<Result<CompiledModel>(const store::CampaignRound&)>;
+
+// A round's best stays up, from its model's start, at the step and at half
+// the step: a gait a bridging round can morph from.
+Result<bool> upright(const store::CampaignRound& r, const BestLookup& best_of, const ModelLookup& model_of) {
+  if (!r.best_fell || *r.best_fell) return false;
+  const auto best = best_of(r);
+  if (!best.ok()) return best.errors();
+  if (!best.value()) return false;
+  const auto model = model_of(r);
+  if (!model.ok()) return model.errors();
+  return stays_up_at_half_step(model.value(), best.value()->genes);
+}
+
+// Where bridging starts: phase 1's farthest try whose best is upright
+// (ties: the earlier try); none if no try's is.
+Result<const store::CampaignRound*> bridge_start(const std::vector<store::CampaignRound>& rounds,
+                                                 const BestLookup& best_of, const ModelLookup& model_of) {
+  std::vector<const store::CampaignRound*> tries;
+  for (const auto& r : rounds)
+    if (r.phase == 1 && r.best_distance_m) tries.push_back(&r);
+  std::stable_sort(tries.begin(), tries.end(),
+                   [](const auto* x, const auto* y) { return *x->best_distance_m > *y->best_distance_m; });
+  for (const auto* r : tries) {
+    const auto up = upright(*r, best_of, model_of);
+    if (!up.ok()) return up.errors();
+    if (up.value()) return r;
+  }
+  return static_cast<const store::CampaignRound*>(nullptr);
+}
+
+// How the bridging rounds fell short, for the outcome of a bridge that
+// found no good-quality gait.
+std::string farthest_bridging_round(const std::vector<store::CampaignRound>& rounds) {
+  const store::CampaignRound* far = nullptr;
+  for (const auto& r : rounds)
+    if (r.phase == 2 && r.best_fell == false && r.best_distance_m &&
+        (!far || *r.best_distance_m > *far->best_distance_m))
+      far = &r;
+  if (!far) return "every bridging round's best fell";
+  return "the farthest, round " + std::to_string(far->round) + ", went " + fmt("%.2f m", *far->best_distance_m) +
+         " without falling";
+}
+
 Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::CampaignRound>& in_rounds,
                        const PlanInputs& inputs) {
   if (in_rounds.empty()) return Result<Plan>::failure(error(c, "has no rounds"));
@@ -150,41 +202,99 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
     a.best_fitness = best.value()->fitness;
     a.best_fell = best.value()->metrics.fell;
   }
+  last.best_fell = a.best_fell;
   a.phase = c.phase;
   const int tries = static_cast<int>(std::count_if(rounds.begin(), rounds.end(), [](const auto& r) { return r.phase == 1; }));
-  const int morph_rounds = static_cast<int>(rounds.size()) - tries;
+  const auto first_good =
+      std::find_if(rounds.begin(), rounds.end(), [](const auto& r) { return r.good_quality.value_or(false); });
+  // Morphing rounds count from the first good-quality gait on; phase-2
+  // rounds before it are bridging rounds.
+  const int morph_rounds = first_good == rounds.end() ? 0 : static_cast<int>(rounds.end() - first_good) - 1;
+  // Every phase-2 round so far is a bridging round while none is good quality.
+  const int phase_two_rounds = static_cast<int>(rounds.size()) - tries;
+  // The finished round's best and model are at hand; the others are looked up.
+  const BestLookup lookup = [&](const store::CampaignRound& r) {
+    return r.round == last.round ? best : round_best(r, inputs.best_genome);
+  };
+  const ModelLookup model_of = [&](const store::CampaignRound& r) {
+    return r.round == last.round ? last_model : round_model(r.model_hash);
+  };
 
   std::string model_hash = c.model_hash;
   std::vector<std::vector<double>> initial;
   std::optional<std::int64_t> parent;
+  // The round the next one is morphed from, if any, and whether the next
+  // one is a bridging round (no round is good quality yet).
+  const store::CampaignRound* source = nullptr;
+  const bool bridging_next = first_good == rounds.end();
   if (c.phase == 1 && !a.good_quality) {
     if (tries >= c.max_tries) {
-      a.outcome = "no good-quality gait (" + sim::describe_good_quality(last_model.value()) + ") in " +
-                  std::to_string(tries) + (tries == 1 ? " try" : " tries") + "; " +
-                  farthest_try(rounds, best.value(), bar_m);
-      return plan;
+      const std::string none = "no good-quality gait (" + sim::describe_good_quality(last_model.value()) + ") in " +
+                               std::to_string(tries) + (tries == 1 ? " try" : " tries") + "; " +
+                               farthest_try(rounds, best.value(), bar_m);
+      if (c.bridge_rounds == 0) {
+        a.outcome = none;
+        return plan;
+      }
+      const auto start = bridge_start(rounds, lookup, model_of);
+      if (!start.ok()) return start.errors();
+      if (!start.value()) {
+        a.outcome =
+            none + "; no try's best stays up at both the step and half the step, so there is nothing to bridge from";
+        return plan;
+      }
+      a.phase = 2;
+      source = start.value();
     }
   } else {
     a.phase = 2;
-    if (c.phase == 2 && morph_rounds >= c.min_rounds) {
-      const auto now = top_speed(rounds, rounds.size());
-      const auto before = top_speed(rounds, rounds.size() - std::min<std::size_t>(kPlateauRounds, rounds.size()));
-      if (now && before && *now - *before < c.plateau * *before) {
-        a.outcome = "plateau: top speed " + fmt("%.3f m/s", *now) + " gained " + fmt("%.2f %%", 100 * (*now - *before) / *before) +
-                    " over the last " + std::to_string(kPlateauRounds) + " rounds (threshold " + fmt("%.2f %%", 100 * c.plateau) + ")";
+    if (bridging_next) {
+      // Bridging: no round is good quality yet. Morph from the latest
+      // bridging round whose best stays up at both steps, else from the try
+      // the bridge started from.
+      const auto start = bridge_start(rounds, lookup, model_of);
+      if (!start.ok()) return start.errors();
+      if (!start.value())
+        return Result<Plan>::failure(error(c, "is bridging but no try's best stays up at both steps"));
+      if (phase_two_rounds >= c.bridge_rounds) {
+        a.outcome = "no good-quality gait (" + sim::describe_good_quality(last_model.value()) + ") in " +
+                    std::to_string(tries) + (tries == 1 ? " try" : " tries") + " and " +
+                    std::to_string(phase_two_rounds) + (phase_two_rounds == 1 ? " bridging round" : " bridging rounds") +
+                    " from try round " + std::to_string(start.value()->round) + "; " + farthest_bridging_round(rounds);
         return plan;
       }
+      source = start.value();
+      for (auto r = rounds.rbegin(); r != rounds.rend() && r->phase == 2; ++r) {
+        const auto up = upright(*r, lookup, model_of);
+        if (!up.ok()) return up.errors();
+        if (up.value()) {
+          source = &*r;
+          break;
+        }
+      }
+    } else {
+      if (morph_rounds >= c.min_rounds) {
+        const auto now = top_speed(rounds, rounds.size());
+        const auto before = top_speed(rounds, rounds.size() - std::min<std::size_t>(kPlateauRounds, rounds.size()));
+        if (now && before && *now - *before < c.plateau * *before) {
+          a.outcome = "plateau: top speed " + fmt("%.3f m/s", *now) + " gained " + fmt("%.2f %%", 100 * (*now - *before) / *before) +
+                      " over the last " + std::to_string(kPlateauRounds) + " rounds (threshold " + fmt("%.2f %%", 100 * c.plateau) + ")";
+          return plan;
+        }
+      }
+      if (morph_rounds >= c.max_rounds) {
+        a.outcome = "round limit: " + std::to_string(morph_rounds) + " morphing rounds (max_rounds)";
+        return plan;
+      }
+      // Morph from the latest good-quality round (this one, unless it fell).
+      source = &*std::find_if(rounds.rbegin(), rounds.rend(), [](const auto& r) { return r.good_quality.value_or(false); });
     }
-    if (morph_rounds >= c.max_rounds) {
-      a.outcome = "round limit: " + std::to_string(morph_rounds) + " morphing rounds (max_rounds)";
-      return plan;
-    }
-    // Morph from the latest good-quality round (this one, unless it fell).
-    auto source = std::find_if(rounds.rbegin(), rounds.rend(), [](const auto& r) { return r.good_quality.value_or(false); });
-    const auto source_best = source->round == last.round ? best : round_best(*source, inputs.best_genome);
+  }
+  if (source) {
+    const auto source_best = lookup(*source);
     if (!source_best.ok()) return source_best.errors();
     if (!source_best.value()) return Result<Plan>::failure(error(c, "round " + std::to_string(source->round) + " has no best"));
-    const auto model = source->round == last.round ? last_model : round_model(source->model_hash);
+    const auto model = model_of(*source);
     if (!model.ok()) return model.errors();
     // Database ids stay out of the model text: an imported campaign must
     // make the same models (same hashes) as the one it came from.
@@ -192,7 +302,8 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
                               source->model_hash.substr(0, 12);
     // Each round since the source that was not good quality steps one whole
     // cycle back along the source gait: an earlier, usually slower state.
-    const auto cycles_back = static_cast<std::size_t>(last.round - source->round);
+    const auto cycles_back = static_cast<std::size_t>(
+        std::count_if(rounds.begin(), rounds.end(), [&](const auto& r) { return r.phase == 2 && r.round > source->round; }));
     auto morphed = sim::morph_model(model.value(), source_best.value()->genes, label, cycles_back);
     if (!morphed.ok()) {
       if (cycles_back == 0) return morphed.errors();
@@ -251,7 +362,8 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   if (!optimizer.ok()) return optimizer.errors();
   plan.optimizer = std::move(optimizer).value();
   store::RunInfo& run = a.next->run;
-  run.name = c.name + " round " + std::to_string(round) + (a.phase == 1 ? " (try " + std::to_string(tries + 1) + ")" : " (morph)");
+  run.name = c.name + " round " + std::to_string(round) + (a.phase == 1 ? " (try " + std::to_string(tries + 1) + ")"
+                                                                 : bridging_next ? " (bridge)" : " (morph)");
   run.model_hash = model_hash;
   run.state = store::RunState::pending;
   run.seed = seed;

@@ -7,7 +7,12 @@
 // integrator's gait, not the body's).
 // - phase 1: the round's best is good quality -> phase 2 starts; otherwise
 //   another independent run on the same model with the next seed, up to
-//   max_tries runs; after that the campaign ends, saying so;
+//   max_tries runs; after that the campaign ends, saying so, unless it has
+//   bridge_rounds (not the method's): then up to that many phase-2
+//   "bridging" rounds morph from the farthest try whose best stays up at
+//   the step and at half the step, each from the latest bridging round
+//   that does (one cycle further back for each since that did not), until
+//   one is good quality; the morphing rounds count from that one;
 // - phase 2 (gait morphing): the next round's model is the last
 //   good-quality round's model with its start state taken from that round's
 //   best at the end of its last whole cycle (sim::morph_model), and its first
@@ -50,6 +55,11 @@ struct PlanInputs {
   std::function<Result<std::optional<store::GenomeRecord>>(std::int64_t run)> best_genome;
   std::function<Result<std::string>(const std::string& hash)> model_text;
 };
+
+// Whether round i is a bridging round: a morphing round (phase 2) with no
+// good-quality round before it (it morphed from a try, or a bridging round,
+// that was not good quality).
+bool bridging(const std::vector<store::CampaignRound>& rounds, std::size_t i);
 
 // A best's distance: the recorded one, or its fitness if it did not fall
 // (clients report fitness; unpenalised, it is the distance). Nothing for a

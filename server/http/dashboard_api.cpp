@@ -167,9 +167,11 @@ Result<json> DashboardApi::campaigns_json(std::optional<std::int64_t> only) {
     auto rounds = reader_->campaign_rounds(c.id);
     if (!rounds.ok()) return rounds.errors();
     json rs = json::array();
-    for (const auto& r : rounds.value())
+    for (std::size_t i = 0; i < rounds.value().size(); ++i) {
+      const store::CampaignRound& r = rounds.value()[i];
       rs.push_back({{"round", r.round},
                     {"phase", r.phase},
+                    {"bridging", campaign::bridging(rounds.value(), i)},
                     {"run", r.run == 0 ? json() : json(r.run)},
                     {"best_fitness", optional_json(r.best_fitness)},
                     {"best_speed_m_s", optional_json(r.best_speed_m_s)},
@@ -178,6 +180,7 @@ Result<json> DashboardApi::campaigns_json(std::optional<std::int64_t> only) {
                     {"good_quality", r.good_quality ? json(*r.good_quality) : json()},
                     {"evaluations", r.evaluations ? json(*r.evaluations) : json()},
                     {"wall_s", optional_json(r.wall_s)}});
+    }
     out.push_back({{"id", c.id},
                    {"name", c.name},
                    {"state", std::string(store::to_string(c.state))},
@@ -185,6 +188,7 @@ Result<json> DashboardApi::campaigns_json(std::optional<std::int64_t> only) {
                    {"optimiser", c.optimiser_kind},
                    {"min_rounds", c.min_rounds},
                    {"max_rounds", c.max_rounds},
+                   {"bridge_rounds", c.bridge_rounds},
                    {"top_speed_m_s", optional_json(campaign::top_speed(rounds.value()))},
                    {"outcome", c.outcome ? json(*c.outcome) : json()},
                    {"rounds", std::move(rs)}});

@@ -16,8 +16,8 @@ namespace strider::store {
 
 using CampaignField = RecordField<CampaignInfo>;
 
-inline const std::array<CampaignField, 13>& campaign_fields() {
-  static const std::array<CampaignField, 13> fields = {{
+inline const std::array<CampaignField, 14>& campaign_fields() {
+  static const std::array<CampaignField, 14> fields = {{
       {"name", "name", &CampaignInfo::name},
       {"phase", "phase", &CampaignInfo::phase, 1, 2},
       {"outcome", "outcome", &CampaignInfo::outcome},
@@ -31,6 +31,7 @@ inline const std::array<CampaignField, 13>& campaign_fields() {
       {"optimiser_params", "optimiser_params", &CampaignInfo::optimiser_params},
       {"try_optimiser_params", "try_optimiser_params", &CampaignInfo::try_optimiser_params},
       {"spot_check_fraction", "spot_check_fraction", &CampaignInfo::spot_check_fraction, 0, 1, false},
+      {"bridge_rounds", "bridge_rounds", &CampaignInfo::bridge_rounds, 0, 1000, false},
   }};
   return fields;
 }

@@ -469,19 +469,24 @@ std::future<WriteResult> Store::set_campaign_state(std::int64_t campaign, Campai
       std::move(done));
 }
 
-std::future<WriteResult> Store::extend_campaign_tries(std::int64_t campaign, int max_tries, Completion done) {
+std::future<WriteResult> Store::extend_campaign(std::int64_t campaign, int max_tries, int bridge_rounds,
+                                                Completion done) {
   const std::int64_t now = options_.clock_ms();
   return writer_->submit(
-      [campaign, max_tries, now](SqliteDb& db) -> WriteResult {
+      [campaign, max_tries, bridge_rounds, now](SqliteDb& db) -> WriteResult {
         // Only a campaign that ended in phase 1, which it does only after
-        // max_tries tries none of which was good quality (a good one starts
-        // phase 2).
+        // max_tries tries none of which was good quality (a good one, or
+        // bridging, starts phase 2), and only to more of either.
         auto changed = changes_or(
             db, exec_bound(db,
-                           "UPDATE campaigns SET max_tries = ?1, state = 'running', outcome = NULL, updated_ms = ?2 "
-                           "WHERE id = ?3 AND state = 'done' AND phase = 1 AND max_tries < ?1",
+                           "UPDATE campaigns SET max_tries = ?1, bridge_rounds = ?2, state = 'running', outcome = NULL, "
+                           "updated_ms = ?3 WHERE id = ?4 AND state = 'done' AND phase = 1 AND max_tries <= ?1 AND "
+                           "bridge_rounds <= ?2 AND (max_tries < ?1 OR bridge_rounds < ?2)",
                            [&](SqliteStatement& st) {
-                             st.bind(1, static_cast<std::int64_t>(max_tries)).bind(2, now).bind(3, campaign);
+                             st.bind(1, static_cast<std::int64_t>(max_tries))
+                                 .bind(2, static_cast<std::int64_t>(bridge_rounds))
+                                 .bind(3, now)
+                                 .bind(4, campaign);
                            }));
         if (!changed.ok() || changed.value() == 0) return changed;
         Status s = exec_bound(db,

@@ -189,6 +189,11 @@ struct CampaignInfo {
   int min_rounds = 20;
   int max_rounds = 100;
   double plateau = 0.01;
+  // Not the method's: when max_tries tries found no good-quality gait, up
+  // to this many morphing rounds from the farthest try that stays up at
+  // both steps, each from the latest that does, until one is good quality
+  // (docs/campaigns.md "Bridging"). 0: the campaign ends, as the method's.
+  int bridge_rounds = 0;
   std::optional<std::string> outcome;
 
   bool operator==(const CampaignInfo&) const = default;

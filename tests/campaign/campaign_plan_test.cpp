@@ -282,6 +282,18 @@ TEST(CampaignPlan, AGoodQualityBestStartsMorphingFromItsEndOfCycleState) {
   EXPECT_EQ(plan.value().optimizer->ask().front().genes, fixture().gait);
 }
 
+// The planned round's model starts from the end of whole cycle `cycle` of
+// the gait it morphed from (its start state's provenance says which).
+::testing::AssertionResult starts_at_end_of_cycle(const Plan& plan, int cycle) {
+  if (!plan.advance.next) return ::testing::AssertionFailure() << "no next round";
+  const auto morphed = load_model_text(plan.advance.next->model_xml, "morphed");
+  if (!morphed.ok()) return ::testing::AssertionFailure() << to_string(morphed.errors());
+  const std::string at = "end of whole cycle " + std::to_string(cycle) + " ";
+  for (const auto& p : morphed.value().provenance)
+    if (p.what == "start_state" && p.note.find(at) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "no start_state provenance item names the " << at;
+}
+
 TEST(CampaignPlan, AFallenMorphRoundMorphsAgainFromTheLastGoodQualityBest) {
   Fakes f;
   f.best[100] = record(false, 15.26, 5.04, fixture().gait);
@@ -293,12 +305,7 @@ TEST(CampaignPlan, AFallenMorphRoundMorphsAgainFromTheLastGoodQualityBest) {
   ASSERT_TRUE(plan.value().advance.next.has_value());
   EXPECT_EQ(plan.value().advance.next->run.parent_run, 100);
   // One failed round: the state one whole cycle before the last (of 7).
-  const auto morphed = load_model_text(plan.value().advance.next->model_xml, "morphed");
-  ASSERT_TRUE(morphed.ok());
-  bool sixth = false;
-  for (const auto& p : morphed.value().provenance)
-    sixth = sixth || (p.what == "start_state" && p.note.find("end of whole cycle 6 ") != std::string::npos);
-  EXPECT_TRUE(sixth);
+  EXPECT_TRUE(starts_at_end_of_cycle(plan.value(), 6));
 }
 
 TEST(CampaignPlan, MorphingEndsWhenNoCycleOfTheSourceGaitIsLeft) {
@@ -316,6 +323,134 @@ TEST(CampaignPlan, MorphingEndsWhenNoCycleOfTheSourceGaitIsLeft) {
   const auto plan = plan_next(c, rounds, f.inputs());
   EXPECT_TRUE(ends_saying(plan, "gait morphing found no good-quality gait from the ends of the last 7 whole cycles "
                                 "of round 0's best"));
+}
+
+// A round whose best (run `run`) is recorded as upright at `distance_m`.
+store::CampaignRound upright_round(int r, int phase, std::int64_t run, const std::string& hash, double distance_m) {
+  store::CampaignRound x = round(r, phase, run, hash, false, distance_m / 3);
+  x.best_fell = false;
+  x.best_distance_m = distance_m;
+  return x;
+}
+
+store::CampaignInfo bridging_campaign(int phase, int bridge_rounds) {
+  store::CampaignInfo c = campaign(phase);
+  c.bridge_rounds = bridge_rounds;
+  return c;
+}
+
+TEST(CampaignPlan, WithoutBridgingRoundsNoGoodTryEndsTheCampaign) {
+  Fakes f;
+  const std::string h = fixture().model.content_hash;
+  f.best[100] = record(false, 14.0, 4.7, fixture().gait);
+  f.best[102] = record(true, 9.5, 3.2);
+  const std::vector<store::CampaignRound> rounds{upright_round(0, 1, 100, h, 14.0), round(1, 1, 101, h, false),
+                                                 round(2, 1, 102, h)};
+  EXPECT_TRUE(ends_saying(plan_next(bridging_campaign(1, 0), rounds, f.inputs()), "in 3 tries; the farthest, try 1"));
+}
+
+TEST(CampaignPlan, BridgingStartsFromTheFarthestTryThatStaysUpAtBothSteps) {
+  Fakes f;
+  const std::string h = fixture().model.content_hash;
+  f.best[100] = record(false, 14.0, 4.7, fixture().gait);  // stays up at both steps
+  f.best[101] = record(true, 16.0, 5.3, fixture().gait);   // farther, but its best fell
+  f.best[102] = record(true, 9.5, 3.2);
+  auto fallen = round(1, 1, 101, h, false);
+  fallen.best_fell = true;
+  fallen.best_distance_m = 16.0;
+  const auto plan = plan_next(bridging_campaign(1, 4), {upright_round(0, 1, 100, h, 14.0), fallen, round(2, 1, 102, h)},
+                              f.inputs());
+  ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
+  const auto& a = plan.value().advance;
+  EXPECT_FALSE(a.good_quality);
+  EXPECT_EQ(a.phase, 2);
+  EXPECT_TRUE(a.outcome.empty());
+  ASSERT_TRUE(a.next.has_value());
+  EXPECT_EQ(a.next->run.parent_run, 100);
+  EXPECT_EQ(a.next->run.name, "homo campaign round 3 (bridge)");
+  // From the end of the try's last whole cycle, as any morphing round.
+  const auto morphed = load_model_text(a.next->model_xml, "morphed");
+  ASSERT_TRUE(morphed.ok()) << to_string(morphed.errors());
+  EXPECT_TRUE(morphed.value().start_state.has_value());
+  EXPECT_EQ(morphed.value().evaluation.step_factors, (std::vector<double>{1.0, 0.5}));
+  EXPECT_EQ(plan.value().optimizer->ask().front().genes, fixture().gait);
+}
+
+TEST(CampaignPlan, BridgingNeedsATryThatStaysUp) {
+  Fakes f;
+  const std::string h = fixture().model.content_hash;
+  f.best[102] = record(true, 9.5, 3.2);
+  f.best[102].metrics.distance_m.reset();  // as clients report a fall
+  EXPECT_TRUE(ends_saying(
+      plan_next(bridging_campaign(1, 4), {round(0, 1, 100, h, false), round(1, 1, 101, h, false), round(2, 1, 102, h)},
+                f.inputs()),
+      "in 3 tries; every try's best fell, the last at t = 0.000 s; no try's best stays up at both the step and half "
+      "the step, so there is nothing to bridge from"));
+}
+
+TEST(CampaignPlan, BridgingMorphsFromTheLatestBridgingRoundThatStaysUp) {
+  Fakes f;
+  const std::string h = fixture().model.content_hash;
+  f.best[100] = record(false, 14.0, 4.7, fixture().gait);
+  f.best[103] = record(false, 14.5, 4.8, fixture().gait);
+  f.best[104] = record(true, 6.0, 4.0);
+  const std::vector<store::CampaignRound> rounds{upright_round(0, 1, 100, h, 14.0), round(1, 1, 101, h, false),
+                                                 round(2, 1, 102, h, false), upright_round(3, 2, 103, "other", 14.5),
+                                                 round(4, 2, 104, "other")};
+  const auto plan = plan_next(bridging_campaign(2, 4), rounds, f.inputs());
+  ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
+  ASSERT_TRUE(plan.value().advance.next.has_value());
+  EXPECT_EQ(plan.value().advance.next->run.parent_run, 103);
+  EXPECT_EQ(plan.value().advance.next->run.name, "homo campaign round 5 (bridge)");
+  // Round 4 fell: one whole cycle before the last (of 7) of round 3's best.
+  EXPECT_TRUE(starts_at_end_of_cycle(plan.value(), 6));
+}
+
+TEST(CampaignPlan, BridgingEndsAfterItsRoundsSayingSo) {
+  Fakes f;
+  const std::string h = fixture().model.content_hash;
+  f.best[100] = record(false, 14.0, 4.7, fixture().gait);
+  f.best[102] = record(true, 6.0, 4.0);
+  const std::vector<store::CampaignRound> rounds{upright_round(0, 1, 100, h, 14.0), upright_round(1, 2, 101, "other", 14.5),
+                                                 round(2, 2, 102, "other")};
+  auto c = bridging_campaign(2, 2);
+  c.max_tries = 1;
+  EXPECT_TRUE(ends_saying(plan_next(c, rounds, f.inputs()),
+                          "no good-quality gait (no fall, at least 15 m) in 1 try and 2 bridging rounds from try round "
+                          "0; the farthest, round 1, went 14.50 m without falling"));
+}
+
+// A bridging round that is good quality is the campaign's first
+// good-quality gait: morphing goes on from it, and the morphing rounds
+// (min_rounds, max_rounds) count from it.
+TEST(CampaignPlan, MorphingRoundsCountFromTheFirstGoodQualityBridgingRound) {
+  Fakes f;
+  const std::string h = fixture().model.content_hash;
+  f.best[100] = record(false, 14.0, 4.7, fixture().gait);
+  f.best[102] = record(false, 15.26, 5.04, fixture().gait);
+  std::vector<store::CampaignRound> rounds{upright_round(0, 1, 100, h, 14.0), upright_round(1, 2, 101, h, 14.5),
+                                           round(2, 2, 102, h)};
+  auto c = bridging_campaign(2, 4);
+  c.max_tries = 1;
+  c.max_rounds = 2;
+  const auto first = plan_next(c, rounds, f.inputs());
+  ASSERT_TRUE(first.ok()) << to_string(first.errors());
+  EXPECT_TRUE(first.value().advance.good_quality);
+  ASSERT_TRUE(first.value().advance.next.has_value());
+  EXPECT_EQ(first.value().advance.next->run.parent_run, 102);
+  EXPECT_EQ(first.value().advance.next->run.name, "homo campaign round 3 (morph)");
+  // Two morphing rounds after it reach max_rounds 2; the bridging rounds do not count.
+  rounds.back() = round(2, 2, 102, h, true, 5.04);
+  rounds.push_back(round(3, 2, 103, h, true, 6.0));
+  rounds.push_back(round(4, 2, 104, h));
+  f.best[104] = record(false, 21.0, 7.0, fixture().gait);
+  EXPECT_TRUE(ends_saying(plan_next(c, rounds, f.inputs()), "round limit: 2 morphing rounds"));
+  rounds.pop_back();
+  rounds.back() = round(3, 2, 103, h);
+  f.best[103] = record(false, 18.0, 6.0, fixture().gait);
+  const auto before_limit = plan_next(c, rounds, f.inputs());
+  ASSERT_TRUE(before_limit.ok()) << to_string(before_limit.errors());
+  EXPECT_TRUE(before_limit.value().advance.next.has_value());
 }
 
 TEST(CampaignPlan, StopsAtThePlateauOnceItHasMinRounds) {

@@ -303,7 +303,7 @@ TEST_F(CampaignLoopback, AnEndedPhaseOneGivenMoreTriesGoesOnAsIfCreatedWithThem)
       << same.err;
   const auto more = strider({"campaign", "extend", "--db", db, "--campaign", "1", "--max-tries", "2"});
   ASSERT_EQ(more.status, 0) << more.err;
-  EXPECT_EQ(more.out, "campaign 1: up to 2 tries (had 1); a running server starts try 2\n");
+  EXPECT_EQ(more.out, "campaign 1: up to 2 tries (had 1); a running server plans its next round\n");
   const auto twice = strider({"campaign", "extend", "--db", db, "--campaign", "1", "--max-tries", "3"});
   EXPECT_EQ(twice.status, 2);  // running again, not ended
   EXPECT_NE(twice.err.find("campaign 1 is running in phase 1; only a campaign that ended in phase 1"),
@@ -312,6 +312,22 @@ TEST_F(CampaignLoopback, AnEndedPhaseOneGivenMoreTriesGoesOnAsIfCreatedWithThem)
   ASSERT_TRUE(wait_for_campaign_done(db, server.process, st)) << st;
   EXPECT_NE(st.find("in 2 tries"), std::string::npos) << st;
   auto reader = open_reader(db);
+  {
+    // Bridging rounds (not the method's) for the same ended campaign: the
+    // server plans again from its last try, and a bridge needs a try whose
+    // best stays up, which none of these has.
+    const auto bridge = strider({"campaign", "extend", "--db", db, "--campaign", "1", "--bridge-rounds", "2"});
+    ASSERT_EQ(bridge.status, 0) << bridge.err;
+    EXPECT_EQ(bridge.out, "campaign 1: up to 2 bridging rounds (had 0); a running server plans its next round\n");
+    ASSERT_TRUE(wait_for_campaign_done(db, server.process, st)) << st;
+    EXPECT_NE(st.find("in 2 tries; every try's best fell"), std::string::npos) << st;
+    EXPECT_NE(st.find("so there is nothing to bridge from"), std::string::npos) << st;
+    EXPECT_EQ(parse_json(st).value("bridge_rounds", -1), 2) << st;
+    const auto again = strider({"campaign", "extend", "--db", db, "--campaign", "1", "--bridge-rounds", "2"});
+    EXPECT_EQ(again.status, 2);
+    EXPECT_NE(again.err.find("--bridge-rounds 2: campaign 1 has 2; give more than that"), std::string::npos)
+        << again.err;
+  }
   ASSERT_TRUE(reader);
   const auto rounds = reader->campaign_rounds(1);
   ASSERT_TRUE(rounds.ok());

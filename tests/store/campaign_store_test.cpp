@@ -209,11 +209,11 @@ CampaignAdvance no_more_tries(std::int64_t campaign, int round) {
 TEST(CampaignStore, MoreTriesReopenAPhaseOneThatEndedWithoutAGoodGait) {
   testing::TempDir dir;
   Campaign c = make(dir.file("c.db"));
-  EXPECT_EQ(c.store->extend_campaign_tries(c.id, 7).get().value(), 0);  // still running
+  EXPECT_EQ(c.store->extend_campaign(c.id, 7, 0).get().value(), 0);  // still running
   ASSERT_EQ(c.store->advance_campaign(no_more_tries(c.id, 0), nullptr).get().value(), 1);
   ASSERT_EQ(c.reader->campaign(c.id).value().state, CampaignState::done);
-  EXPECT_EQ(c.store->extend_campaign_tries(c.id, 5).get().value(), 0);  // no more than it had (5)
-  ASSERT_EQ(c.store->extend_campaign_tries(c.id, 7).get().value(), 1);
+  EXPECT_EQ(c.store->extend_campaign(c.id, 5, 0).get().value(), 0);  // no more than it had (5)
+  ASSERT_EQ(c.store->extend_campaign(c.id, 7, 0).get().value(), 1);
   const auto info = c.reader->campaign(c.id).value();
   EXPECT_EQ(info.state, CampaignState::running);
   EXPECT_EQ(info.max_tries, 7);
@@ -230,7 +230,20 @@ TEST(CampaignStore, MoreTriesReopenAPhaseOneThatEndedWithoutAGoodGait) {
   const auto optimizer = ga(5 + 7919);
   ASSERT_EQ(c.store->advance_campaign(next, optimizer.get()).get().value(), 1);
   EXPECT_EQ(c.reader->campaign_rounds(c.id).value().size(), 2u);
-  EXPECT_EQ(c.store->extend_campaign_tries(c.id, 9).get().value(), 0);  // running again
+  EXPECT_EQ(c.store->extend_campaign(c.id, 9, 0).get().value(), 0);  // running again
+}
+
+TEST(CampaignStore, BridgingRoundsReopenAPhaseOneThatEndedWithoutAGoodGait) {
+  testing::TempDir dir;
+  Campaign c = make(dir.file("c.db"));
+  ASSERT_EQ(c.store->advance_campaign(no_more_tries(c.id, 0), nullptr).get().value(), 1);
+  EXPECT_EQ(c.store->extend_campaign(c.id, 4, 3).get().value(), 0);  // fewer tries than it had
+  ASSERT_EQ(c.store->extend_campaign(c.id, 5, 3).get().value(), 1);
+  const auto info = c.reader->campaign(c.id).value();
+  EXPECT_EQ(info.state, CampaignState::running);
+  EXPECT_EQ(info.max_tries, 5);
+  EXPECT_EQ(info.bridge_rounds, 3);
+  EXPECT_EQ(c.reader->campaign_rounds(c.id).value().size(), 1u);
 }
 
 TEST(CampaignStore, MoreTriesAreRefusedOnceACampaignReachedPhaseTwo) {
@@ -244,7 +257,7 @@ TEST(CampaignStore, MoreTriesAreRefusedOnceACampaignReachedPhaseTwo) {
   end.phase = 2;
   end.outcome = "plateau";
   ASSERT_EQ(c.store->advance_campaign(end, nullptr).get().value(), 1);
-  EXPECT_EQ(c.store->extend_campaign_tries(c.id, 9).get().value(), 0);
+  EXPECT_EQ(c.store->extend_campaign(c.id, 9, 0).get().value(), 0);
   EXPECT_EQ(c.reader->campaign(c.id).value().state, CampaignState::done);
   EXPECT_EQ(c.reader->campaign(c.id).value().max_tries, 5);
 }
@@ -253,7 +266,7 @@ TEST(CampaignStore, ACancelledCampaignGetsNoMoreTries) {
   testing::TempDir dir;
   Campaign c = make(dir.file("c.db"));
   ASSERT_EQ(c.store->set_campaign_state(c.id, CampaignState::cancelled).get().value(), 1);
-  EXPECT_EQ(c.store->extend_campaign_tries(c.id, 9).get().value(), 0);
+  EXPECT_EQ(c.store->extend_campaign(c.id, 9, 0).get().value(), 0);
   EXPECT_EQ(c.reader->campaign(c.id).value().state, CampaignState::cancelled);
 }
 

@@ -22,6 +22,7 @@ inline CampaignInfo every_setting_changed() {
   c.min_rounds = 3;
   c.max_rounds = 9;
   c.plateau = 0.125;
+  c.bridge_rounds = 6;
   c.outcome = "plateau";
   return c;
 }

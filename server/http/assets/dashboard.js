@@ -159,7 +159,7 @@ function renderCampaigns(campaigns) {
       { text: String(r.round), cls: "num" }, { text: String(r.phase), cls: "num" },
       { text: r.run === null ? "imported" : String(r.run), cls: "num" }, { text: fmt(r.best_fitness, 4), cls: "num" },
       { text: r.best_speed_m_s === null ? "–" : fmt(r.best_speed_m_s, 3) + " m/s", cls: "num" },
-      { text: r.good_quality === null ? "–" : (r.good_quality ? "good" : "not good") },
+      { text: (r.good_quality === null ? "–" : (r.good_quality ? "good" : "not good")) + (r.bridging ? " (bridging)" : "") },
       { node: button },
     ], selected ? "selected" : ""));
   }
