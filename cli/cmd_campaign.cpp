@@ -71,7 +71,8 @@ constexpr const char* kUsage =
     "  extend  more tries for a campaign that ended in phase 1 without a good-quality gait\n"
     "          (the method repeats runs until one is): up to N in all, the next with the next\n"
     "          seed, as if created with --max-tries N; or bridging rounds (--bridge-rounds K,\n"
-    "          as if created with it); a running server starts the next round\n"
+    "          as if created with it; also for a campaign that ended while bridging); a running\n"
+    "          server plans the next round\n"
     "  export  the campaign record in DIR: campaign.json (settings, outcome, every round's seed,\n"
     "          evaluations, wall time, best genome and its re-simulated metrics and checks, the\n"
     "          clients' build fingerprints), rounds/round-NN.xml|.genome (each round's model and\n"
@@ -368,18 +369,28 @@ int campaign_extend(const std::vector<std::string>& args) {
   if (!id) return fail("--campaign '" + *a.value("--campaign") + "' is not a campaign id (a positive integer)");
   const std::string name = "campaign " + std::to_string(*id);
   store::CampaignInfo before;
+  std::vector<store::CampaignRound> rounds;
   {
     auto reader = service::open_reader(*a.value("--db"));
     if (!reader.ok()) return fail_diagnostics(reader.errors());
     auto c = reader.value()->campaign(*id);
     if (!c.ok()) return fail_diagnostics(c.errors());
     before = c.value();
+    auto r = reader.value()->campaign_rounds(*id);
+    if (!r.ok()) return fail_diagnostics(r.errors());
+    rounds = std::move(r).value();
   }
-  if (before.state != store::CampaignState::done || before.phase != 1)
+  const bool ended_bridging = before.state == store::CampaignState::done && before.phase == 2 &&
+                              !rounds.empty() && campaign::bridging(rounds, rounds.size() - 1) &&
+                              !rounds.back().good_quality.value_or(false);
+  if (ended_bridging && a.has("--max-tries"))
+    return fail(name + " ended while bridging (phase 2, no good-quality gait); it can be given more bridging "
+                "rounds, not more tries");
+  if ((before.state != store::CampaignState::done || before.phase != 1) && !ended_bridging)
     return fail(name + " is " + std::string(store::to_string(before.state)) + " in phase " +
                 std::to_string(before.phase) +
-                "; only a campaign that ended in phase 1 (no good-quality gait) can be given more tries or "
-                "bridging rounds");
+                "; only a campaign that ended without a good-quality gait (in phase 1, or while bridging) can be "
+                "given more tries or bridging rounds");
   int max_tries = before.max_tries, bridge_rounds = before.bridge_rounds;
   std::string error;
   if (!int_flag(a, "--max-tries", 1, 1000, &max_tries, &error) ||

@@ -474,14 +474,17 @@ std::future<WriteResult> Store::extend_campaign(std::int64_t campaign, int max_t
   const std::int64_t now = options_.clock_ms();
   return writer_->submit(
       [campaign, max_tries, bridge_rounds, now](SqliteDb& db) -> WriteResult {
-        // Only a campaign that ended in phase 1, which it does only after
-        // max_tries tries none of which was good quality (a good one, or
-        // bridging, starts phase 2), and only to more of either.
+        // Only a campaign that ended without a good-quality gait: in phase
+        // 1, which it does only after max_tries tries none of which was good
+        // quality, to more of either; or while bridging (phase 2, no
+        // good-quality round), to more bridging rounds only.
         auto changed = changes_or(
             db, exec_bound(db,
                            "UPDATE campaigns SET max_tries = ?1, bridge_rounds = ?2, state = 'running', outcome = NULL, "
-                           "updated_ms = ?3 WHERE id = ?4 AND state = 'done' AND phase = 1 AND max_tries <= ?1 AND "
-                           "bridge_rounds <= ?2 AND (max_tries < ?1 OR bridge_rounds < ?2)",
+                           "updated_ms = ?3 WHERE id = ?4 AND state = 'done' AND max_tries <= ?1 AND "
+                           "bridge_rounds <= ?2 AND (max_tries < ?1 OR bridge_rounds < ?2) AND (phase = 1 OR "
+                           "(max_tries = ?1 AND NOT EXISTS (SELECT 1 FROM campaign_rounds WHERE campaign = ?4 AND "
+                           "good_quality = 1)))",
                            [&](SqliteStatement& st) {
                              st.bind(1, static_cast<std::int64_t>(max_tries))
                                  .bind(2, static_cast<std::int64_t>(bridge_rounds))

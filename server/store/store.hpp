@@ -111,13 +111,14 @@ class Store {
   std::future<WriteResult> set_campaign_state(std::int64_t campaign, CampaignState state,
                                               const std::optional<std::string>& outcome = std::nullopt,
                                               Completion done = {});
-  // More tries or bridging rounds for a campaign that ended in phase 1
-  // without a good-quality gait (the method repeats runs until one is good
-  // quality; --max-tries is only a budget): max_tries and bridge_rounds take
-  // the new values, the campaign runs again and its last try is reopened, so
-  // a server plans what follows it as it would have with those limits from
-  // the start. Returns 1, or 0 if the campaign is not such a campaign, a
-  // value is below the campaign's or neither is above it.
+  // More tries or bridging rounds for a campaign that ended without a
+  // good-quality gait (the method repeats runs until one is good quality;
+  // --max-tries is only a budget): in phase 1 either, while bridging
+  // (phase 2, no good-quality round) bridging rounds only. max_tries and
+  // bridge_rounds take the new values, the campaign runs again and its last
+  // round is reopened, so a server plans what follows it as it would have
+  // with those limits from the start. Returns 1, or 0 if the campaign is not
+  // such a campaign, a value is below the campaign's or neither is above it.
   std::future<WriteResult> extend_campaign(std::int64_t campaign, int max_tries, int bridge_rounds,
                                            Completion done = {});
   // Returns the client's id (existing one for the same name and fingerprint).

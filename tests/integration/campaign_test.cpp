@@ -306,7 +306,7 @@ TEST_F(CampaignLoopback, AnEndedPhaseOneGivenMoreTriesGoesOnAsIfCreatedWithThem)
   EXPECT_EQ(more.out, "campaign 1: up to 2 tries (had 1); a running server plans its next round\n");
   const auto twice = strider({"campaign", "extend", "--db", db, "--campaign", "1", "--max-tries", "3"});
   EXPECT_EQ(twice.status, 2);  // running again, not ended
-  EXPECT_NE(twice.err.find("campaign 1 is running in phase 1; only a campaign that ended in phase 1"),
+  EXPECT_NE(twice.err.find("campaign 1 is running in phase 1; only a campaign that ended without a good-quality gait"),
             std::string::npos)
       << twice.err;
   ASSERT_TRUE(wait_for_campaign_done(db, server.process, st)) << st;

@@ -246,6 +246,27 @@ TEST(CampaignStore, BridgingRoundsReopenAPhaseOneThatEndedWithoutAGoodGait) {
   EXPECT_EQ(c.reader->campaign_rounds(c.id).value().size(), 1u);
 }
 
+TEST(CampaignStore, ACampaignThatEndedWhileBridgingGetsMoreBridgingRoundsOnly) {
+  testing::TempDir dir;
+  Campaign c = make(dir.file("c.db"));
+  CampaignAdvance bridge = next_round(c.id, 0);  // a try that is not good quality, then a bridging round
+  bridge.good_quality = false;
+  const auto optimizer = ga(5 + 7919);
+  ASSERT_EQ(c.store->advance_campaign(bridge, optimizer.get()).get().value(), 1);
+  CampaignAdvance end;
+  end.campaign = c.id;
+  end.round = 1;
+  end.phase = 2;
+  end.outcome = "no good-quality gait in 1 try and 1 bridging round";
+  ASSERT_EQ(c.store->advance_campaign(end, nullptr).get().value(), 1);
+  EXPECT_EQ(c.store->extend_campaign(c.id, 6, 2).get().value(), 0);  // not more tries
+  ASSERT_EQ(c.store->extend_campaign(c.id, 5, 2).get().value(), 1);
+  const auto info = c.reader->campaign(c.id).value();
+  EXPECT_EQ(info.state, CampaignState::running);
+  EXPECT_EQ(info.phase, 2);
+  EXPECT_EQ(info.bridge_rounds, 2);
+}
+
 TEST(CampaignStore, MoreTriesAreRefusedOnceACampaignReachedPhaseTwo) {
   testing::TempDir dir;
   Campaign c = make(dir.file("c.db"));
