@@ -102,7 +102,8 @@ std::string farthest_try(const std::vector<store::CampaignRound>& rounds, const 
   for (const store::CampaignRound& r : rounds) {
     if (r.phase != 1) continue;
     ++index;
-    if (r.best_distance_m && (!far || *r.best_distance_m > *far->best_distance_m)) {
+    // A fallen best's distance (an imported round keeps it) is not "without falling".
+    if (r.best_distance_m && r.best_fell != true && (!far || *r.best_distance_m > *far->best_distance_m)) {
       far = &r;
       far_index = index;
     }

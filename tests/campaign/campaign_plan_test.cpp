@@ -170,6 +170,12 @@ TEST(CampaignPlan, PhaseOneEndsAfterMaxTriesSayingSo) {
   far.best_distance_m = 14.0;
   EXPECT_EQ(plan_next(campaign(1), {far, near, round(2, 1, 102, h)}, f.inputs()).value().advance.outcome,
             "no good-quality gait (no fall, at least 15 m) in 3 tries; the farthest, try 1, went 14.00 m without falling");
+  // A fallen try's recorded distance is not one "without falling".
+  auto fallen = round(0, 1, 100, h, false);
+  fallen.best_distance_m = 20.0;
+  fallen.best_fell = true;
+  EXPECT_EQ(plan_next(campaign(1), {fallen, near, round(2, 1, 102, h)}, f.inputs()).value().advance.outcome,
+            "no good-quality gait (no fall, at least 15 m) in 3 tries; the farthest, try 2, went 12.50 m without falling");
 }
 
 // A model with its own bar: the campaign judges and states its tries by it.
