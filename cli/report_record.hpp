@@ -113,10 +113,12 @@ inline Result<ReportRecord> read_report_record(const std::string& dir, const std
   if (j.contains("wall_s") && j["wall_s"].is_number()) r.wall_s = j["wall_s"].get<double>();
   // Every round in the record, the one still running included (its
   // evaluations are in the total), as results/README.md counts them.
+  bool tried = false;  // bridging rounds follow tries (a record cut to a morphing round has none)
   for (const auto& round : j["rounds"]) {
     if (r.rounds == 0) r.tries_model_hash = round.value("model_hash", std::string());
     ++r.rounds;
-    if (r.good_rounds == 0 && round.value("phase", 0) == 2) ++r.bridging_rounds;
+    if (round.value("phase", 0) == 1) tried = true;
+    if (tried && r.good_rounds == 0 && round.value("phase", 0) == 2) ++r.bridging_rounds;
     if (round.contains("good_quality") && round["good_quality"].is_boolean() && round["good_quality"].get<bool>())
       ++r.good_rounds;
   }

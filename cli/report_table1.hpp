@@ -94,10 +94,15 @@ inline std::string provisional_reason(const ReportRecord& r) {
   return "campaign " + r.state + ", not at its plateau: the top speed may still rise";
 }
 
-// "no good-quality gait in 3 tries" (a record without a top round).
+// "no good-quality gait in 3 tries" (a record without a top round; "and 2
+// bridging rounds" when it bridged).
 inline std::string no_gait_text(const ReportRecord& r) {
+  const int tries = r.rounds - r.bridging_rounds;
   return std::string("no good-quality gait ") + (r.state == "done" || r.state == "cancelled" ? "" : "yet ") + "in " +
-         std::to_string(r.rounds) + (r.rounds == 1 ? " try" : " tries");
+         std::to_string(tries) + (tries == 1 ? " try" : " tries") +
+         (r.bridging_rounds == 0 ? ""
+                                 : " and " + std::to_string(r.bridging_rounds) +
+                                       (r.bridging_rounds == 1 ? " bridging round" : " bridging rounds"));
 }
 
 inline std::string state_text(const ReportRecord& r) { return r.state + (r.outcome ? ": " + *r.outcome : ""); }
@@ -228,9 +233,12 @@ inline std::string table1_md(const std::vector<SpeciesRow>& rows, const std::opt
     std::vector<std::string> f{md_genus(s.species), md_number(s.mass_kg, "%.4g"), md_number(s.leg_length_m, "%.3f")};
     const TopGait* g = s.record && s.record->top ? &*s.record->top : nullptr;
     const bool provisional = s.record && !provisional_reason(*s.record).empty();
-    any_provisional = any_provisional || (provisional && g);
     const bool bridged = g && s.record->bridging_rounds > 0;
-    for (const ReportRecord* r : s.same_model) any_bridged = any_bridged || (r->top && r->bridging_rounds > 0);
+    // The marks of the campaigns-on-the-model list need their notes too.
+    for (const ReportRecord* r : s.same_model) {
+      any_provisional = any_provisional || (r->top && !provisional_reason(*r).empty());
+      any_bridged = any_bridged || (r->top && r->bridging_rounds > 0);
+    }
     if (g) f.push_back(md_number(g->speed_m_s, "%.2f") + (provisional ? " (a)" : "") + (bridged ? " (b)" : ""));
     else f.push_back(s.record ? no_gait_text(*s.record) : "no record yet");
     f.push_back(s.record ? same_model_md(s) : "-");

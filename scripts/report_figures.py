@@ -10,6 +10,7 @@ import importlib.util
 import math
 import os
 import sys
+import textwrap
 
 try:
     import matplotlib
@@ -234,11 +235,11 @@ def figure2(out, points, table):
 
 def figure3(out, points, fit):
     """l/h against u^2/(g h), log-log, the fitted power law and Alexander's stride law."""
-    fig, ax = plt.subplots(figsize=(4.8, 3.6))
+    fig, ax = plt.subplots(figsize=(5.6, 4.0))
     fr = [float(p["froude"]) for p in points]
     lh = [float(p["relative_stride"]) for p in points]
     x_lo = min(fr + [0.5]) / 2
-    x_hi = max(fr + [20.0]) * 2
+    x_hi = max(fr + [20.0]) * 4  # room for the labels of the fastest gaits, right of their markers
     xs = np.logspace(math.log10(x_lo), math.log10(x_hi), 50)
     ax.plot(xs, 2.3 * xs ** 0.3, color="#888888", lw=1.2, label="Alexander (1976): $l/h = 2.3\\,(u^2/gh)^{0.3}$")
     coefficient, exponent = num(fit, "coefficient"), num(fit, "exponent")
@@ -318,7 +319,9 @@ def figure4(out, variants):
                        edgecolor="#333333" if provisional else colours[v["parameter"]], lw=0.5)
                 ax.text(x, rel + 0.015 * top, f"{rel:.2f}", ha="center", va="bottom", fontsize=7)
             else:
-                ax.text(x, 0.03 * top, v["status"], rotation=90, ha="center", va="bottom", fontsize=7, color="#444444",
+                # Two lines at most, so a long status stays below the legend.
+                ax.text(x, 0.03 * top, textwrap.fill(v["status"], 32), rotation=90, ha="center", va="bottom",
+                        fontsize=7, color="#444444", linespacing=1.1,
                         bbox=dict(facecolor="white", edgecolor="none", pad=1))
             ticks.append(x)
             labels.append(override_label(v))

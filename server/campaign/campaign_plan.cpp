@@ -27,9 +27,12 @@ Diagnostic error(const store::CampaignInfo& c, std::string message) {
 
 bool bridging(const std::vector<store::CampaignRound>& rounds, std::size_t i) {
   if (i >= rounds.size() || rounds[i].phase != 2) return false;
-  for (std::size_t k = 0; k < i; ++k)
+  bool tried = false;
+  for (std::size_t k = 0; k < i; ++k) {
     if (rounds[k].good_quality.value_or(false)) return false;
-  return true;
+    tried = tried || rounds[k].phase == 1;
+  }
+  return tried;
 }
 
 std::optional<std::size_t> top_round(const std::vector<store::CampaignRound>& rounds, std::size_t n) {

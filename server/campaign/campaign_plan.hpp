@@ -56,9 +56,9 @@ struct PlanInputs {
   std::function<Result<std::string>(const std::string& hash)> model_text;
 };
 
-// Whether round i is a bridging round: a morphing round (phase 2) with no
-// good-quality round before it (it morphed from a try, or a bridging round,
-// that was not good quality).
+// Whether round i is a bridging round: a morphing round (phase 2) after
+// tries and with no good-quality round before it (it morphed from a try, or
+// a bridging round, that was not good quality).
 bool bridging(const std::vector<store::CampaignRound>& rounds, std::size_t i);
 
 // A best's distance: the recorded one, or its fitness if it did not fall

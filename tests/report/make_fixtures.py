@@ -2,7 +2,9 @@
 """Makes tests/report/records/ (the report test's fixture) from real
 campaign records, results/experiments/homo-before-knee-stop/ (the first Homo
 campaign, 12 rounds) and results/experiments/velociraptor-bar-at-homo-froude/
-(a campaign judged by another bar than the method's 15 m). Every record made
+(a campaign judged by another bar than the method's 15 m) and
+results/velociraptor/ (a campaign that bridged to its first good-quality
+gait). Every record made
 is one that passes `strider campaign import`'s checks: only rounds are
 dropped or renumbered, never a value edited.
 
@@ -14,7 +16,10 @@ dropped or renumbered, never a value edited.
   variant without a good-quality gait);
 - experiments/velociraptor-bar-10.52/: the Velociraptor campaign's round 0
   alone, its try that was good quality at that campaign's bar, 10.52 m (in
-  a group folder: a campaign at another bar is never a species' record).
+  a group folder: a campaign at another bar is never a species' record);
+- experiments/velociraptor-bridged/: results/velociraptor/'s first bridging
+  round, good quality, as round 1 after the try it morphed from as round 0
+  (a record whose first good-quality gait was bridged).
 
 Run from the repository root: /usr/bin/python3 tests/report/make_fixtures.py"""
 import copy
@@ -72,3 +77,11 @@ write_record("homo-fixture-round0", doc, [(0, 0)], 0)
 write_record("homo-fixture-nogait", doc, [(7, 0)], None)
 bar_doc = json.load(open(os.path.join(BAR_SOURCE, "campaign.json")))
 write_record("experiments/velociraptor-bar-10.52", bar_doc, [(0, 0)], 0, BAR_SOURCE)
+BRIDGED_SOURCE = "results/velociraptor"
+bridged_doc = json.load(open(os.path.join(BRIDGED_SOURCE, "campaign.json")))
+first_bridge = next(r for r in bridged_doc["rounds"] if r["phase"] == 2)
+assert first_bridge["good_quality"], "the fixture needs a good-quality first bridging round"
+start_try = int(open(os.path.join(BRIDGED_SOURCE, "rounds", f"round-{first_bridge['round']:02d}.xml")).read()
+                .split("the best gait of campaign round ")[1].split(" ")[0])
+write_record("experiments/velociraptor-bridged", bridged_doc, [(start_try, 0), (first_bridge["round"], 1)],
+             first_bridge["round"], BRIDGED_SOURCE)

@@ -423,6 +423,39 @@ TEST(ReportInputs, ACampaignAtAnotherBarIsListedApartAndNeverTheSpeciesRow) {
   fs::remove_all(results);
 }
 
+// A campaign whose first good-quality gait came from bridging rounds (not
+// the method's procedure) is the species' row, its top speed marked (b).
+TEST(ReportInputs, ABridgedCampaignIsMarkedInTableOne) {
+  const std::string results = temp_dir("report-bridged");
+  fs::remove_all(results);
+  fs::create_directories(results);
+  fs::copy(kRecords + "/experiments/velociraptor-bridged", results + "/velociraptor", fs::copy_options::recursive);
+  fs::copy(kRecords + "/homo", results + "/homo", fs::copy_options::recursive);
+  const CmdRun r = run("report --results " + results + " -o " + results + "/out --no-figures");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto rows = read_csv(results + "/out/table1.csv");
+  const Row* velociraptor = find_row(rows, "species", "velociraptor");
+  const Row* homo = find_row(rows, "species", "homo");
+  ASSERT_NE(velociraptor, nullptr);
+  ASSERT_NE(homo, nullptr);
+  EXPECT_EQ(velociraptor->at("bridging_rounds"), "1");
+  EXPECT_EQ(homo->at("bridging_rounds"), "0");
+  const auto speed = top_metrics(record("experiments/velociraptor-bridged"))["speed_m_s"].get<double>();
+  char speed_text[32];
+  std::snprintf(speed_text, sizeof speed_text, "%.2f", speed);
+  const std::string md = read(results + "/out/table1.md");
+  const auto row = md.find("| *Velociraptor* | 20 | 0.489 | " + std::string(speed_text));
+  ASSERT_NE(row, std::string::npos) << md;
+  const std::string top_cell = md.substr(row, md.find(" | 1: ", row) - row);  // up to "campaigns on the model"
+  EXPECT_NE(top_cell.find(" (b)"), std::string::npos) << top_cell;
+  EXPECT_NE(md.find("(b) Bridged (not the method's procedure)"), std::string::npos) << md;
+  fs::remove_all(results + "/velociraptor");
+  const CmdRun plain = run("report --results " + results + " -o " + results + "/out2 --no-figures");
+  ASSERT_EQ(plain.status, 0) << plain.out;
+  EXPECT_EQ(read(results + "/out2/table1.md").find("(b)"), std::string::npos) << "no note without a bridged record";
+  fs::remove_all(results);
+}
+
 TEST(ReportInputs, MissingResultsAndUnknownFoldersAreReported) {
   const CmdRun missing = run("report --results /nonexistent -o /tmp/x --no-figures");
   EXPECT_EQ(missing.status, 2);
