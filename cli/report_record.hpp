@@ -15,6 +15,7 @@
 #include "common/genome/genome_file.hpp"
 #include "common/model/model_loader.hpp"
 #include "common/sim/evaluation.hpp"
+#include "server/campaign/campaign_plan.hpp"
 
 namespace strider::cli {
 
@@ -113,15 +114,18 @@ inline Result<ReportRecord> read_report_record(const std::string& dir, const std
   if (j.contains("wall_s") && j["wall_s"].is_number()) r.wall_s = j["wall_s"].get<double>();
   // Every round in the record, the one still running included (its
   // evaluations are in the total), as results/README.md counts them.
-  bool tried = false;  // bridging rounds follow tries (a record cut to a morphing round has none)
+  std::vector<store::CampaignRound> phases;  // each round's phase and quality, for campaign::bridging
   for (const auto& round : j["rounds"]) {
     if (r.rounds == 0) r.tries_model_hash = round.value("model_hash", std::string());
     ++r.rounds;
-    if (round.value("phase", 0) == 1) tried = true;
-    if (tried && r.good_rounds == 0 && round.value("phase", 0) == 2) ++r.bridging_rounds;
-    if (round.contains("good_quality") && round["good_quality"].is_boolean() && round["good_quality"].get<bool>())
-      ++r.good_rounds;
+    store::CampaignRound& p = phases.emplace_back();
+    p.phase = round.value("phase", 0);
+    if (round.contains("good_quality") && round["good_quality"].is_boolean())
+      p.good_quality = round["good_quality"].get<bool>();
+    if (p.good_quality.value_or(false)) ++r.good_rounds;
   }
+  for (std::size_t i = 0; i < phases.size(); ++i)
+    if (campaign::bridging(phases, i)) ++r.bridging_rounds;
 
   // The top model (or round 0's, while there is none) gives mass and h.
   const bool has_top = j.contains("top_round") && j["top_round"].is_number_integer();

@@ -32,7 +32,7 @@ for path in sorted(glob.glob(os.path.join(root, "**", "campaign.json"), recursiv
     rounds = c["rounds"]
     record_dir = os.path.dirname(path)
     first_good = next((i for i, r in enumerate(rounds) if r.get("good_quality")), None)
-    bridging = [r for i, r in enumerate(rounds) if r["phase"] == 2 and (first_good is None or i <= first_good)]
+    bridging = [r for r in rounds if r.get("bridging")]  # as the exporter marks them
     if not bridging:
         continue
     tries = [r for r in rounds if r["phase"] == 1]

@@ -94,27 +94,31 @@ bool good_quality(const std::optional<store::GenomeRecord>& best, double bar_m) 
   return d && *d >= bar_m;
 }
 
+// The round of `phase` whose best went farthest without falling (the first
+// of equals), if any. A fallen best's distance (an imported round keeps it)
+// is not "without falling".
+const store::CampaignRound* farthest_upright(const std::vector<store::CampaignRound>& rounds, int phase) {
+  const store::CampaignRound* far = nullptr;
+  for (const store::CampaignRound& r : rounds)
+    if (r.phase == phase && r.best_distance_m && r.best_fell != true &&
+        (!far || *r.best_distance_m > *far->best_distance_m))
+      far = &r;
+  return far;
+}
+
 // How phase 1's tries fell short, for the outcome of a campaign that found
 // no good-quality gait: the try whose best went farthest without falling,
 // and why it does not count (under the bar, or a fall at half the step), or,
 // when every try's best fell, how the last one did.
 std::string farthest_try(const std::vector<store::CampaignRound>& rounds, const std::optional<store::GenomeRecord>& last,
                          double bar_m) {
-  const store::CampaignRound* far = nullptr;
-  int index = 0, far_index = 0;
-  for (const store::CampaignRound& r : rounds) {
-    if (r.phase != 1) continue;
-    ++index;
-    // A fallen best's distance (an imported round keeps it) is not "without falling".
-    if (r.best_distance_m && r.best_fell != true && (!far || *r.best_distance_m > *far->best_distance_m)) {
-      far = &r;
-      far_index = index;
-    }
+  if (const store::CampaignRound* far = farthest_upright(rounds, 1)) {
+    const auto try_number = std::count_if(rounds.begin(), rounds.end(), [&](const auto& r) {
+      return r.phase == 1 && r.round <= far->round;
+    });
+    return "the farthest, try " + std::to_string(try_number) + ", went " + fmt("%.2f m", *far->best_distance_m) +
+           " without falling" + (*far->best_distance_m >= bar_m ? " but fell at half the step" : "");
   }
-  if (far)
-    return "the farthest, try " + std::to_string(far_index) + ", went " + fmt("%.2f m", *far->best_distance_m) +
-           " without falling" +
-           (*far->best_distance_m >= bar_m ? " but fell at half the step" : "");
   if (!last) return "the last try's best is missing";
   return "every try's best fell, the last at t = " + fmt("%.3f s", last->metrics.fall_time_s.value_or(0));
 }
@@ -154,11 +158,7 @@ Result<const store::CampaignRound*> bridge_start(const std::vector<store::Campai
 // How the bridging rounds fell short, for the outcome of a bridge that
 // found no good-quality gait.
 std::string farthest_bridging_round(const std::vector<store::CampaignRound>& rounds) {
-  const store::CampaignRound* far = nullptr;
-  for (const auto& r : rounds)
-    if (r.phase == 2 && r.best_fell == false && r.best_distance_m &&
-        (!far || *r.best_distance_m > *far->best_distance_m))
-      far = &r;
+  const store::CampaignRound* far = farthest_upright(rounds, 2);
   if (!far) return "every bridging round's best fell";
   return "the farthest, round " + std::to_string(far->round) + ", went " + fmt("%.2f m", *far->best_distance_m) +
          " without falling";
@@ -231,11 +231,11 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
   // one is a bridging round (no round is good quality yet).
   const store::CampaignRound* source = nullptr;
   const bool bridging_next = first_good == rounds.end();
+  const std::string no_gait = "no good-quality gait (" + sim::describe_good_quality(last_model.value()) + ") in " +
+                              std::to_string(tries) + (tries == 1 ? " try" : " tries");
   if (c.phase == 1 && !a.good_quality) {
     if (tries >= c.max_tries) {
-      const std::string none = "no good-quality gait (" + sim::describe_good_quality(last_model.value()) + ") in " +
-                               std::to_string(tries) + (tries == 1 ? " try" : " tries") + "; " +
-                               farthest_try(rounds, best.value(), bar_m);
+      const std::string none = no_gait + "; " + farthest_try(rounds, best.value(), bar_m);
       if (c.bridge_rounds == 0) {
         a.outcome = none;
         return plan;
@@ -256,25 +256,27 @@ Result<Plan> plan_next(const store::CampaignInfo& c, const std::vector<store::Ca
       // Bridging: no round is good quality yet. Morph from the latest
       // bridging round whose best stays up at both steps, else from the try
       // the bridge started from.
-      const auto start = bridge_start(rounds, lookup, model_of);
-      if (!start.ok()) return start.errors();
-      if (!start.value())
-        return Result<Plan>::failure(error(c, "is bridging but no try's best stays up at both steps"));
-      if (phase_two_rounds >= c.bridge_rounds) {
-        a.outcome = "no good-quality gait (" + sim::describe_good_quality(last_model.value()) + ") in " +
-                    std::to_string(tries) + (tries == 1 ? " try" : " tries") + " and " +
-                    std::to_string(phase_two_rounds) + (phase_two_rounds == 1 ? " bridging round" : " bridging rounds") +
-                    " from try round " + std::to_string(start.value()->round) + "; " + farthest_bridging_round(rounds);
-        return plan;
-      }
-      source = start.value();
-      for (auto r = rounds.rbegin(); r != rounds.rend() && r->phase == 2; ++r) {
+      const bool done = phase_two_rounds >= c.bridge_rounds;
+      for (auto r = rounds.rbegin(); !done && r != rounds.rend() && r->phase == 2; ++r) {
         const auto up = upright(*r, lookup, model_of);
         if (!up.ok()) return up.errors();
         if (up.value()) {
           source = &*r;
           break;
         }
+      }
+      if (!source) {
+        const auto start = bridge_start(rounds, lookup, model_of);
+        if (!start.ok()) return start.errors();
+        if (!start.value())
+          return Result<Plan>::failure(error(c, "is bridging but no try's best stays up at both steps"));
+        if (done) {
+          a.outcome = no_gait + " and " + std::to_string(phase_two_rounds) +
+                      (phase_two_rounds == 1 ? " bridging round" : " bridging rounds") + " from try round " +
+                      std::to_string(start.value()->round) + "; " + farthest_bridging_round(rounds);
+          return plan;
+        }
+        source = start.value();
       }
     } else {
       if (morph_rounds >= c.min_rounds) {
