@@ -21,12 +21,14 @@ struct MorphedModel {
 };
 
 // Fails, naming why, if the genome is invalid for the model or the gait
-// falls or diverges before the end of its last whole cycle, or has fewer
-// than cycles_back + 1 whole cycles. cycles_back > 0 takes the state that
-// many whole cycles before the last one (an earlier, usually slower, point
-// of the same gait). The state's x positions are shifted so the trunk
-// starts at x = 0 (the ground is flat). genome_label names the genome in
-// the provenance note.
+// falls or diverges within the time limit, or has fewer than cycles_back + 1
+// whole cycles whose end is a valid start. cycles_back > 0 takes the state
+// that many such cycle ends before the last one (an earlier, usually
+// slower, point of the same gait). A cycle end whose state is not a valid
+// start (a joint drifted apart beyond the loader's tolerance, a foot too
+// deep in the ground) is skipped and named in the provenance note. The
+// state's x positions are shifted so the trunk starts at x = 0 (the ground
+// is flat). genome_label names the genome in the provenance note.
 Result<MorphedModel> morph_model(const CompiledModel& model, const genome::Genome& genes,
                                  const std::string& genome_label, std::size_t cycles_back = 0);
 

@@ -20,7 +20,8 @@
 //   step (a round counts only if its best stays up at half the step, so it
 //   searches for that). Each round since that was not good quality steps
 //   one whole cycle back along the same gait (an earlier, usually slower
-//   state); when no cycle is left the campaign ends, saying so. When that
+//   state; a cycle end whose state is not a valid start is passed over);
+//   when no cycle is left the campaign ends, saying so. When that
 //   best's cycle time sits on a bound, the
 //   bound moves out by the widening rule (sim::kWidenFactor); the campaign ends once it has min_rounds phase-2
 //   rounds and its top speed gained less than `plateau` (a fraction) over

@@ -106,6 +106,57 @@ TEST(GaitMorph, MorphedModelStartsAtTheEndOfTheLastWholeCycle) {
   EXPECT_EQ(again.value().content_hash, mm.model.content_hash);
 }
 
+// Compsognathus's committed campaign round 37 (results/compsognathus/):
+// the state at the end of the fourth-last of its 21 whole cycles has a
+// joint drifted apart beyond the loader's tolerance.
+TEST(GaitMorph, ACycleEndThatIsNotAValidStartIsPassedOver) {
+  const CompiledModel m =
+      value_or_failure(load_model_file(STRIDER_TESTS_DIR "/sim/data/compsognathus-round-37.xml"));
+  const genome::Genome g =
+      value_or_failure(genome::load_genome_file(STRIDER_TESTS_DIR "/sim/data/compsognathus-round-37.genome"));
+  const auto last = morph_model(m, g, "round-37");
+  ASSERT_TRUE(last.ok()) << to_string(last.errors());
+  const std::size_t k = last.value().cycle;
+  ASSERT_GT(k, 5u);
+  // The provenance note of a morph, and the whole cycle it starts from.
+  const auto morph = [&](std::size_t back) {
+    const auto r = morph_model(m, g, "round-37", back);
+    EXPECT_TRUE(r.ok()) << back << ": " << to_string(r.errors());
+    if (!r.ok()) return std::pair<std::size_t, std::string>{0, ""};
+    for (const auto& p : r.value().model.provenance)
+      if (p.what == "start_state") return std::pair{r.value().cycle, p.note};
+    return std::pair<std::size_t, std::string>{r.value().cycle, ""};
+  };
+  for (std::size_t back = 0; back < 3; ++back) {
+    const auto [cycle, note] = morph(back);
+    EXPECT_EQ(cycle, k - back);
+    EXPECT_EQ(note.find("skipped"), std::string::npos) << note;
+  }
+  // Cycle k - 3 is passed over, not counted: three steps back is k - 4.
+  ModelVariant at;
+  at.reason = "test";
+  at.start_state = *value_or_failure(evaluate(m, g, [&] {
+                      EvaluationOptions o;  // as morph_model runs it
+                      o.start_speed_factors = {1.0};
+                      o.step_factors = {1.0};
+                      o.capture_at_cycle = k - 3;
+                      return o;
+                    }())).captured;
+  const auto misfit = make_model_variant(m, at);
+  ASSERT_FALSE(misfit.ok());
+  EXPECT_NE(to_string(misfit.errors()).find("is pulled apart by"), std::string::npos) << to_string(misfit.errors());
+  const auto [cycle, note] = morph(3);
+  EXPECT_EQ(cycle, k - 4);
+  EXPECT_NE(note.find("the end of whole cycle " + std::to_string(k - 3) + " was skipped (joint '"), std::string::npos)
+      << note;
+  // Every cycle end used up: the error counts the valid ones.
+  const auto none = morph_model(m, g, "round-37", k - 1);
+  ASSERT_FALSE(none.ok());
+  const std::string e = to_string(none.errors());
+  EXPECT_NE(e.find("the run has " + std::to_string(k) + " whole cycles, "), std::string::npos) << e;
+  EXPECT_NE(e.find(" of whose ends are a valid start, not " + std::to_string(k)), std::string::npos) << e;
+}
+
 TEST(GaitMorph, AFallingGaitCannotBeMorphed) {
   genome::Genome g = gait();
   for (std::size_t i = 1; i < g.size(); ++i) g[i] = 0;  // all muscles off: it collapses
