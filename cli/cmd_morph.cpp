@@ -72,6 +72,7 @@ int run(const std::vector<std::string>& args) {
     j["cycle"] = static_cast<long long>(m.cycle);
     j["time_s"] = json_number(m.time_s);
     j["phase"] = json_number(m.model.start_state->phase);
+    j["skipped"] = m.skipped;
     j["gait_distance_m"] = json_number(m.distance_m);
     j["from_new_start_distance_m"] = json_number(r.distance_m);
     j["from_new_start_fell"] = r.fell;
@@ -81,6 +82,7 @@ int run(const std::vector<std::string>& args) {
   std::printf("morphed model   %s (%s)\n", out_path.c_str(), m.model.content_hash.substr(0, 12).c_str());
   std::printf("start state     end of whole cycle %zu, t = %.4f s, phase %.4g\n", m.cycle, m.time_s,
               m.model.start_state->phase);
+  if (!m.skipped.empty()) std::printf("                (%s)\n", m.skipped.c_str());
   std::printf("gait            %.6g m from the model's start\n", m.distance_m);
   std::printf("from new start  %.6g m, %s\n", r.distance_m,
               r.fell ? ("falls at t = " + std::to_string(r.fall_time_s) + " s").c_str() : "stays up");

@@ -69,6 +69,7 @@ Result<MorphedModel> morph_model(const CompiledModel& model, const genome::Genom
     out.cycle = cycle;
     out.time_s = run.captured_time_s;
     out.distance_m = run.distance_m;
+    out.skipped = skipped.empty() ? "" : skipped.substr(2);
     return out;
   }
   return fail("the run has " + std::to_string(k) + " whole cycles, " + std::to_string(fitting) +

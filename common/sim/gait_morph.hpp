@@ -18,6 +18,7 @@ struct MorphedModel {
   std::size_t cycle = 0;     // the whole cycle whose end is the new start
   double time_s = 0;         // when, in the gait's run
   double distance_m = 0;     // the gait's distance over its whole run
+  std::string skipped;       // the later cycle ends passed over and why, or empty
 };
 
 // Fails, naming why, if the genome is invalid for the model or the gait

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "common/genome/genome_file.hpp"
 #include "common/model/model_loader.hpp"
@@ -122,15 +123,17 @@ TEST(GaitMorph, ACycleEndThatIsNotAValidStartIsPassedOver) {
   const auto morph = [&](std::size_t back) {
     const auto r = morph_model(m, g, "round-37", back);
     EXPECT_TRUE(r.ok()) << back << ": " << to_string(r.errors());
-    if (!r.ok()) return std::pair<std::size_t, std::string>{0, ""};
+    if (!r.ok()) return std::tuple<std::size_t, std::string, std::string>{0, "", ""};
+    std::string note;
     for (const auto& p : r.value().model.provenance)
-      if (p.what == "start_state") return std::pair{r.value().cycle, p.note};
-    return std::pair<std::size_t, std::string>{r.value().cycle, ""};
+      if (p.what == "start_state") note = p.note;
+    return std::tuple{r.value().cycle, note, r.value().skipped};
   };
   for (std::size_t back = 0; back < 3; ++back) {
-    const auto [cycle, note] = morph(back);
+    const auto [cycle, note, skipped] = morph(back);
     EXPECT_EQ(cycle, k - back);
     EXPECT_EQ(note.find("skipped"), std::string::npos) << note;
+    EXPECT_EQ(skipped, "");
   }
   // Cycle k - 3 is passed over, not counted: three steps back is k - 4.
   ModelVariant at;
@@ -145,10 +148,11 @@ TEST(GaitMorph, ACycleEndThatIsNotAValidStartIsPassedOver) {
   const auto misfit = make_model_variant(m, at);
   ASSERT_FALSE(misfit.ok());
   EXPECT_NE(to_string(misfit.errors()).find("is pulled apart by"), std::string::npos) << to_string(misfit.errors());
-  const auto [cycle, note] = morph(3);
+  const auto [cycle, note, skipped] = morph(3);
   EXPECT_EQ(cycle, k - 4);
-  EXPECT_NE(note.find("the end of whole cycle " + std::to_string(k - 3) + " was skipped (joint '"), std::string::npos)
-      << note;
+  const std::string why = "the end of whole cycle " + std::to_string(k - 3) + " was skipped (joint '";
+  EXPECT_NE(note.find(why), std::string::npos) << note;
+  EXPECT_EQ(skipped.rfind(why, 0), 0u) << skipped;
   // Every cycle end used up: the error counts the valid ones.
   const auto none = morph_model(m, g, "round-37", k - 1);
   ASSERT_FALSE(none.ok());
