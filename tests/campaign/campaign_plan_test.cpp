@@ -331,6 +331,32 @@ TEST(CampaignPlan, MorphingEndsWhenNoCycleOfTheSourceGaitIsLeft) {
                                 "of round 0's best"));
 }
 
+// Compsognathus's committed round 37 and the three failed rounds after it
+// (results/compsognathus/): the end of the fourth-last of its 21 whole
+// cycles has a joint drifted apart, so the next round starts one earlier.
+TEST(CampaignPlan, ACycleEndThatIsNotAValidStartIsNotAStepBack) {
+  const CompiledModel comp = load_model_file(STRIDER_TESTS_DIR "/sim/data/compsognathus-round-37.xml").value();
+  Fakes f;
+  f.models[comp.content_hash] = comp.text;
+  f.best[100] = record(false, 17.9, 5.96,
+                       genome::load_genome_file(STRIDER_TESTS_DIR "/sim/data/compsognathus-round-37.genome").value());
+  std::vector<store::CampaignRound> rounds{round(37, 2, 100, comp.content_hash, true, 5.96)};
+  for (int r = 38; r <= 40; ++r) {
+    f.best[100 + r - 37] = record(true, 5, 4.0);
+    rounds.push_back(round(r, 2, 100 + r - 37, "other", r < 40 ? std::optional<bool>(false) : std::nullopt));
+  }
+  auto c = campaign(2);
+  c.min_rounds = 20;
+  c.max_rounds = 50;
+  const auto plan = plan_next(c, rounds, f.inputs());
+  ASSERT_TRUE(plan.ok()) << to_string(plan.errors());
+  ASSERT_TRUE(plan.value().advance.next.has_value()) << plan.value().advance.outcome;
+  // Cycles 21, 20 and 19 were rounds 38-40; 18 does not fit.
+  EXPECT_TRUE(starts_at_end_of_cycle(plan.value(), 17));
+  EXPECT_NE(plan.value().advance.next->model_xml.find("the end of whole cycle 18 was skipped (joint 'ankle_left'"),
+            std::string::npos);
+}
+
 // A round whose best (run `run`) is recorded as upright at `distance_m`.
 store::CampaignRound upright_round(int r, int phase, std::int64_t run, const std::string& hash, double distance_m) {
   store::CampaignRound x = round(r, phase, run, hash, false, distance_m / 3);
