@@ -80,13 +80,21 @@ LABEL_SPOTS = [(6, 4, "left", "bottom"), (6, -4, "left", "top"), (-6, 4, "right"
                (-6, -4, "right", "top"), (0, 7, "center", "bottom"), (0, -7, "center", "top"),
                (9, 0, "left", "center"), (-9, 0, "right", "center"), (6, 12, "left", "bottom"),
                (-6, 12, "right", "bottom"), (6, -12, "left", "top"), (-6, -12, "right", "top")]
+# Farther spots, for a crowded cluster: drawn with a leader line to the marker,
+# so the label cannot be read as a nearer point's.
+LEADER_SPOTS = [(0, 24, "center", "bottom"), (0, -24, "center", "top"), (14, 22, "left", "bottom"),
+                (14, -22, "left", "top"), (-14, 22, "right", "bottom"), (-14, -22, "right", "top"),
+                (0, 40, "center", "bottom"), (0, -40, "center", "top"), (20, 36, "left", "bottom"),
+                (20, -36, "left", "top"), (-20, 36, "right", "bottom"), (-20, -36, "right", "top")]
+LEADER = dict(arrowstyle="-", lw=0.5, color="#888888", shrinkA=1, shrinkB=4)
 
 
 def label_points(ax, points, xs, ys):
-    """Labels each point with its species (italic, * if provisional) at the first spot where the label
+    """Labels each point with its species (italic, * if provisional) at a spot where the label
     overlaps no other label, keeps clear of every other marker, is nearer its own marker than any
-    other (so it cannot be read as another point's) and stays inside the axes, else at the spot
-    costing least. Call after the layout is fixed."""
+    other (or joined to it by a leader line, so it cannot be read as another point's) and stays
+    inside the axes; where no arrangement does, the one costing least that a few rounds of moving
+    one label at a time find. Nearer spots first. Call after the layout is fixed."""
     fig = ax.figure
     fig.canvas.draw()
     renderer = fig.canvas.get_renderer()
@@ -94,6 +102,8 @@ def label_points(ax, points, xs, ys):
     centres = ax.transData.transform(list(zip(xs, ys)))
     r = 10 * fig.dpi / 72  # another marker's half size in pixels, with room to tell the labels apart
     markers = [matplotlib.transforms.Bbox([[cx - r, cy - r], [cx + r, cy + r]]) for cx, cy in centres]
+    r = 5 * fig.dpi / 72  # the marker itself, with a little room: what a leader line must not cross
+    cores = [matplotlib.transforms.Bbox([[cx - r, cy - r], [cx + r, cy + r]]) for cx, cy in centres]
 
     def overlap(a, b):
         w = min(a.x1, b.x1) - max(a.x0, b.x0)
@@ -104,29 +114,69 @@ def label_points(ax, points, xs, ys):
         """Distance in pixels from point c to the nearest part of box."""
         return math.hypot(max(box.x0 - c[0], 0, c[0] - box.x1), max(box.y0 - c[1], 0, c[1] - box.y1))
 
-    placed = []
-    for i in sorted(range(len(points)), key=lambda k: (xs[k], ys[k])):
-        p = points[i]
-        name = genus(p["species"]) + ("*" if p["provisional"] == "1" else "")
-        best = None
-        for dx, dy, ha, va in LABEL_SPOTS:
+    def crossed(line, box):
+        """How many of a leader line's points lie in box (a label or marker it would be read against)."""
+        return sum(box.x0 <= x <= box.x1 and box.y0 <= y <= box.y1 for x, y in line)
+
+    spots = [(spot, False) for spot in LABEL_SPOTS] + [(spot, True) for spot in LEADER_SPOTS]
+    names = [genus(p["species"]) + ("*" if p["provisional"] == "1" else "") for p in points]
+    # Per point, each spot's box and what it costs on its own: other markers covered by the label or
+    # its leader line, the part outside the axes, a label read as a nearer point's; plus one per spot
+    # further down the list, so that of equals the nearer spot wins.
+    options = []
+    for i, name in enumerate(names):
+        mine = []
+        for n, ((dx, dy, ha, va), leader) in enumerate(spots):
             t = ax.annotate(f"$\\it{{{name}}}$", (xs[i], ys[i]), xytext=(dx, dy), textcoords="offset points",
                             ha=ha, va=va, fontsize=8)
             box = t.get_window_extent(renderer)
-            cost = sum(overlap(box, b) for b in placed) + sum(overlap(box, m) for k, m in enumerate(markers) if k != i)
-            cost += box.width * box.height - overlap(box, inside)  # the part outside the axes
-            # A label nearer another marker than its own reads as that point's.
-            if any(gap(box, c) < gap(box, centres[i]) for k, c in enumerate(centres) if k != i):
+            t.remove()
+            cost = sum(overlap(box, m) for k, m in enumerate(markers) if k != i) + n
+            cost += box.width * box.height - overlap(box, inside)
+            if not leader and any(gap(box, c) < gap(box, centres[i]) for k, c in enumerate(centres) if k != i):
                 cost += box.width * box.height
-            if best is None or cost < best[2]:
-                if best is not None:
-                    best[0].remove()
-                best = (t, box, cost)
-            else:
-                t.remove()
-            if cost == 0:
-                break
-        placed.append(best[1])
+            # A leader line, as points along it from the marker to the label.
+            near = (min(max(centres[i][0], box.x0), box.x1), min(max(centres[i][1], box.y0), box.y1))
+            line = [(centres[i][0] + f * (near[0] - centres[i][0]), centres[i][1] + f * (near[1] - centres[i][1]))
+                    for f in (0.3, 0.45, 0.6, 0.75, 0.9)] if leader else []
+            cost += 100 * sum(crossed(line, m) for k, m in enumerate(cores) if k != i)
+            mine.append((box, cost, line))
+        options.append(mine)
+
+    def lines_cross(a, b):
+        """Whether two leader lines (their first and last points) cross."""
+        if not a or not b:
+            return False
+
+        def side(p, q, r):
+            return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+        (p1, p2), (q1, q2) = (a[0], a[-1]), (b[0], b[-1])
+        return side(p1, p2, q1) * side(p1, p2, q2) < 0 and side(q1, q2, p1) * side(q1, q2, p2) < 0
+
+    def cost_of(i, n, chosen):
+        box, cost, line = options[i][n]
+        for k in chosen:
+            if k != i:
+                other_box, _, other_line = options[k][chosen[k]]
+                cost += overlap(box, other_box)
+                cost += 100 * (crossed(line, other_box) + crossed(other_line, box) + 5 * lines_cross(line, other_line))
+        return cost
+
+    chosen = {}
+    for i in sorted(range(len(points)), key=lambda k: (xs[k], ys[k])):  # left to right, as read
+        chosen[i] = min(range(len(spots)), key=lambda n: cost_of(i, n, chosen))
+    for _ in range(10):  # move one label at a time while that lowers the total
+        moved = False
+        for i in chosen:
+            n = min(range(len(spots)), key=lambda n: cost_of(i, n, chosen))
+            if cost_of(i, n, chosen) < cost_of(i, chosen[i], chosen):
+                chosen[i], moved = n, True
+        if not moved:
+            break
+    for i, n in chosen.items():
+        (dx, dy, ha, va), leader = spots[n]
+        ax.annotate(f"$\\it{{{names[i]}}}$", (xs[i], ys[i]), xytext=(dx, dy), textcoords="offset points",
+                    ha=ha, va=va, fontsize=8, arrowprops=LEADER if leader else None)
 
 
 def species_legend(ax, extra, ncol=2):

@@ -65,7 +65,7 @@
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model compsognathus 6d49e692453820e0a524d8888fa61f23f4cf7510a8a0dd2f528e1ae3c5997e99: a fall costs this fraction of a whole time limit at the start speed" />
     <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model compsognathus 33a1d8266d04954c05ff6fe7f6ef5cec505a1a02cfc0dc5bb7357fc810bd52e5: fitness is the worst distance over these fractions of the time step" />
     <item what="genome cycle_time_min_s" status="DERIVED" note="run setting (campaign round 22: lower cycle-time bound 0.1358 s was binding) on model compsognathus d3b586424069ba050793b8a3d14cf8d562f9b25cf60423a0114143fdfaf11608, whose bound is 0.13579485059711266 s" />
-    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model compsognathus b4a3ba62891b3414394f02ce3764ca2bdbe0981920a8bb456e77b13223e38670: the state at the end of whole cycle 22 (t = 2.942 s, cycle time 0.140089 s) of genome the best gait of campaign round 34 on model b4a3ba62891b" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model compsognathus 530e65cbbf760392716db2ab5d6ce65945d3063a6feba876dcf8b273a1558f9b: the state at the end of whole cycle 23 (t = 2.872 s, cycle time 0.130543 s) of genome the best gait of campaign round 55 on model 530e65cbbf76" />
   </provenance>
   <!-- Compsognathus longipes: body mass 3 kg, leg length 0.179 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
@@ -74,26 +74,26 @@
   <genome cycle_time_min_s="0.10863588047769013" cycle_time_max_s="0.3394871264927817" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
   <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
-  <start_state phase="0.998800061551659" note="the state at the end of whole cycle 22 (t = 2.942 s, cycle time 0.140089 s) of genome the best gait of campaign round 34 on model b4a3ba62891b">
-    <body segment="trunk" x_m="0" y_m="0.1414150496842041" angle_rad="0.11259097110285365" vx_m_s="6.239188239735525" vy_m_s="0.0023003284750079053" omega_rad_s="0.1974419501303189" />
-    <body segment="thigh_left" x_m="-0.010961186041779314" y_m="0.11842619080076804" angle_rad="-0.8585869788372757" vx_m_s="6.1303593905241485" vy_m_s="-0.09778592914111939" omega_rad_s="-5.525236600515132" />
-    <body segment="shank_left" x_m="-0.013942877576674562" y_m="0.0702253319889511" angle_rad="-2.4408193697065523" vx_m_s="6.05845820288863" vy_m_s="-0.3080851787053184" omega_rad_s="3.3232739679224217" />
-    <body segment="foot_left" x_m="-0.04751949942684419" y_m="0.02119685213394657" angle_rad="-1.8305882722225897" vx_m_s="5.33054968036152" vy_m_s="-0.19179011938625623" omega_rad_s="-30.107816647768686" />
-    <body segment="thigh_right" x_m="-0.00255978081305841" y_m="0.1323698706193415" angle_rad="-0.22622663450565136" vx_m_s="6.231643916484855" vy_m_s="-0.037648565927194226" omega_rad_s="-1.3511246055974508" />
-    <body segment="shank_right" x_m="0.0354219441108512" y_m="0.0910177148346349" angle_rad="-1.4534099938118665" vx_m_s="6.353656945755375" vy_m_s="-0.06735553277160493" omega_rad_s="3.967190463152252" />
-    <body segment="foot_right" x_m="0.06275526000144183" y_m="0.0418653081060329" angle_rad="-0.564756541011123" vx_m_s="6.43560018756863" vy_m_s="-0.13156682349593846" omega_rad_s="-3.5360628207440925" />
-    <muscle name="hip_extensor_left" ce_length_m="0.008245651055944552" path_velocity_m_s="-0.0814418285288894" />
-    <muscle name="hip_flexor_left" ce_length_m="0.01943454550668917" path_velocity_m_s="0.08425744685756908" />
-    <muscle name="knee_extensor_left" ce_length_m="0.009465703666056589" path_velocity_m_s="-0.0824829518779463" />
-    <muscle name="knee_flexor_left" ce_length_m="0.009213110819724502" path_velocity_m_s="0.07883799527597102" />
-    <muscle name="ankle_extensor_left" ce_length_m="0.006808588359471008" path_velocity_m_s="-0.20921995601932974" />
-    <muscle name="ankle_flexor_left" ce_length_m="0.009454291238690245" path_velocity_m_s="0.20198757142600443" />
-    <muscle name="hip_extensor_right" ce_length_m="0.017710011675152706" path_velocity_m_s="-0.023778353815895326" />
-    <muscle name="hip_flexor_right" ce_length_m="0.00977875782919603" path_velocity_m_s="0.023571629265400212" />
-    <muscle name="knee_extensor_right" ce_length_m="0.005944464614756676" path_velocity_m_s="-0.04971378043138949" />
-    <muscle name="knee_flexor_right" ce_length_m="0.011772162859820438" path_velocity_m_s="0.04806031643317388" />
-    <muscle name="ankle_extensor_right" ce_length_m="0.00857476990246532" path_velocity_m_s="-0.04846677226431895" />
-    <muscle name="ankle_flexor_right" ce_length_m="0.007769123202518023" path_velocity_m_s="0.04270256999418243" />
+  <start_state phase="0.99689680045255" note="the state at the end of whole cycle 23 (t = 2.872 s, cycle time 0.130543 s) of genome the best gait of campaign round 55 on model 530e65cbbf76">
+    <body segment="trunk" x_m="0" y_m="0.13828158988750747" angle_rad="0.04527417584937491" vx_m_s="7.744822308711935" vy_m_s="-0.008776163483506141" omega_rad_s="-0.07903685701771943" />
+    <body segment="thigh_left" x_m="-0.012823127110873855" y_m="0.11583215561770623" angle_rad="-0.9420357838483859" vx_m_s="7.59727315125679" vy_m_s="-0.11493137969535783" omega_rad_s="-6.991083580049789" />
+    <body segment="shank_left" x_m="-0.020962024877679397" y_m="0.06979019145457498" angle_rad="-2.58607347275475" vx_m_s="7.322676039821355" vy_m_s="-0.13326806040816064" omega_rad_s="-4.39494573229169" />
+    <body segment="foot_left" x_m="-0.054536619772981965" y_m="0.024254798178601367" angle_rad="-1.7215209536814087" vx_m_s="7.875352008894231" vy_m_s="-0.10781105603772095" omega_rad_s="23.286644953912162" />
+    <body segment="thigh_right" x_m="-0.0030247610644096312" y_m="0.12989483112281824" angle_rad="-0.27498929400613026" vx_m_s="7.729842490519167" vy_m_s="-0.05723619024215453" omega_rad_s="-2.018541909894867" />
+    <body segment="shank_right" x_m="0.032597415683571995" y_m="0.08671877684749642" angle_rad="-1.5111004778250632" vx_m_s="8.067084314742916" vy_m_s="-0.10622060101951039" omega_rad_s="10.59499826086681" />
+    <body segment="foot_right" x_m="0.05876177514740277" y_m="0.038683748656396406" angle_rad="-0.5091575028010902" vx_m_s="7.985603221392843" vy_m_s="-0.938646267955905" omega_rad_s="-34.94065845736366" />
+    <muscle name="hip_extensor_left" ce_length_m="0.00791108070384931" path_velocity_m_s="-0.0970474824842811" />
+    <muscle name="hip_flexor_left" ce_length_m="0.01964097959725317" path_velocity_m_s="0.10083856770180116" />
+    <muscle name="knee_extensor_left" ce_length_m="0.009860811584415955" path_velocity_m_s="-0.02363670900396367" />
+    <muscle name="knee_flexor_left" ce_length_m="0.008362942079096337" path_velocity_m_s="0.023307475127611055" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.008434562479700715" path_velocity_m_s="0.16960608146354694" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.008482229669028566" path_velocity_m_s="-0.169983880337371" />
+    <muscle name="hip_extensor_right" ce_length_m="0.01797905239987428" path_velocity_m_s="-0.02991717473979638" />
+    <muscle name="hip_flexor_right" ce_length_m="0.009649440642260565" path_velocity_m_s="0.029598156754056387" />
+    <muscle name="knee_extensor_right" ce_length_m="0.006011613411956232" path_velocity_m_s="-0.1163749112703151" />
+    <muscle name="knee_flexor_right" ce_length_m="0.011535930638787295" path_velocity_m_s="0.11663681259489744" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.009444627373518623" path_velocity_m_s="-0.2751662104671371" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.007392088718170406" path_velocity_m_s="0.2872540565281301" />
   </start_state>
   <!-- trunk: two cones base to base, rear cone 0.278893635 m, base radius 0.05995991923125204 m; limbs: frusta; density 1000 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="2.1" inertia_kg_m2="0.017466633978116486" length_m="0.55778727" com_x_m="0.278893635" com_y_m="0" />
