@@ -20,7 +20,9 @@ Result<MorphedModel> morph_model(const CompiledModel& model, const genome::Genom
   // The last cycle boundary within the time limit, at a step of the run.
   const double dt = model.world.dt_s;
   const auto total_steps = std::llround(model.world.time_limit_s / dt);
-  const auto end_step = [&](std::size_t cycle) { return std::llround((static_cast<double>(cycle) - phase0) * cycle_s / dt); };
+  const auto end_step = [&](std::size_t cycle) {
+    return std::llround((static_cast<double>(cycle) - phase0) * cycle_s / dt);
+  };
   auto k = static_cast<std::size_t>(std::floor(model.world.time_limit_s / cycle_s + phase0));
   while (k > 0 && end_step(k) > total_steps) --k;
   if (k <= cycles_back) return fail("the run has " + std::to_string(k) + " whole cycles, not " + std::to_string(cycles_back + 1));
@@ -43,7 +45,8 @@ Result<MorphedModel> morph_model(const CompiledModel& model, const genome::Genom
     if (!captured.ok()) return Result<MorphedModel>(captured.errors());
     const EvaluationResult& run = captured.value();
     if (run.diverged) return fail("the gait diverges (" + run.diverged_reason + ")");
-    if (run.fell) return fail("the gait falls at t = " + std::to_string(run.fall_time_s) + " s (" + run.fall_reason + ")");
+    if (run.fell)
+      return fail("the gait falls at t = " + std::to_string(run.fall_time_s) + " s (" + run.fall_reason + ")");
     if (!run.captured) return fail("no state at the end of cycle " + std::to_string(cycle));
     StartState state = *run.captured;
     const double x0 = state.bodies[model.trunk.value].com_m.x();
