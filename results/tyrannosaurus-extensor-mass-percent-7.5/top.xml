@@ -65,7 +65,7 @@
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model tyrannosaurus ed8bb5cb12db1ff8dada53db0ceca5e77b0d307e7f1d61d58c77dc7dea73466c: a fall costs this fraction of a whole time limit at the start speed" />
     <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model tyrannosaurus 1d28605a7e21714f3954bef1ac2947ff631d1135eef8fcc887a2665ca5dc4c60: fitness is the worst distance over these fractions of the time step" />
     <item what="genome cycle_time_max_s" status="DERIVED" note="run setting (campaign round 4: upper cycle-time bound 1.41 s was binding) on model tyrannosaurus d73dc56984ef644e98fead798295993307bde8287ec2cce9f6cf6768ce040215, whose bound is 1.4102813053291765 s" />
-    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model tyrannosaurus 83c7fcddc545e0c9ed2f6d03370b6fbd95e3f03050faabfa30080a73eace914c: the state at the end of whole cycle 5 (t = 4.584 s, cycle time 0.916894 s) of genome the best gait of campaign round 10 on model 83c7fcddc545" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model tyrannosaurus 966b763beb6d0570ec460a674b04ad2c0457d665ecbcb441a26349a8cbabf49a: the state at the end of whole cycle 5 (t = 4.31 s, cycle time 0.861915 s) of genome the best gait of campaign round 30 on model 966b763beb6d" />
   </provenance>
   <!-- Tyrannosaurus rex: body mass 6000 kg, leg length 3.089 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
@@ -74,26 +74,26 @@
   <genome cycle_time_min_s="0.7051406526645883" cycle_time_max_s="1.7628516316614706" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
   <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
-  <start_state phase="0.9995239713669521" note="the state at the end of whole cycle 5 (t = 4.584 s, cycle time 0.916894 s) of genome the best gait of campaign round 10 on model 83c7fcddc545">
-    <body segment="trunk" x_m="0" y_m="2.190528314163276" angle_rad="-0.42529302864745244" vx_m_s="12.032065990903716" vy_m_s="-0.6756737826814236" omega_rad_s="0.01841840890779303" />
-    <body segment="thigh_left" x_m="-0.2651038192608368" y_m="1.8732479417772807" angle_rad="-1.2384171627357616" vx_m_s="11.56898775014263" vy_m_s="-0.8425194673633511" omega_rad_s="-0.8861916466927909" />
-    <body segment="shank_left" x_m="-0.5302354014708328" y_m="0.9318005406514419" angle_rad="-2.68114741393836" vx_m_s="10.44060905605569" vy_m_s="-0.017723398394985403" omega_rad_s="-2.058276546552319" />
-    <body segment="foot_left" x_m="-0.9621329296063195" y_m="0.3129174182136172" angle_rad="-1.33974623260848" vx_m_s="10.793160109114485" vy_m_s="1.2536479358763666" omega_rad_s="2.433242200202571" />
-    <body segment="thigh_right" x_m="-0.0491033258232747" y_m="2.0111501769361166" angle_rad="-0.7667758766741162" vx_m_s="12.444108802344212" vy_m_s="-0.25305324468419" omega_rad_s="1.0916672597935915" />
-    <body segment="shank_right" x_m="0.29065477452751765" y_m="0.9731764266975822" angle_rad="-1.9099098345461587" vx_m_s="14.357064822008912" vy_m_s="-0.15866582556361494" omega_rad_s="2.5616848637788636" />
-    <body segment="foot_right" x_m="0.4401440610255918" y_m="0.280372144352017" angle_rad="-0.409909335586655" vx_m_s="17.064671130476217" vy_m_s="2.3600901544697015" omega_rad_s="8.821638748955193" />
-    <muscle name="hip_extensor_left" ce_length_m="0.18881665879859563" path_velocity_m_s="-0.24004590133031023" />
-    <muscle name="hip_flexor_left" ce_length_m="0.26945873743334964" path_velocity_m_s="0.24071218304944075" />
-    <muscle name="knee_extensor_left" ce_length_m="0.13362987188026984" path_velocity_m_s="0.18600341149965782" />
-    <muscle name="knee_flexor_left" ce_length_m="0.1662704129877091" path_velocity_m_s="-0.18601473976864735" />
-    <muscle name="ankle_extensor_left" ce_length_m="0.18858507758678908" path_velocity_m_s="0.47603081617708654" />
-    <muscle name="ankle_flexor_left" ce_length_m="0.08954586441657643" path_velocity_m_s="-0.47721167813064014" />
-    <muscle name="hip_extensor_right" ce_length_m="0.3166916820018348" path_velocity_m_s="0.2782548029979237" />
-    <muscle name="hip_flexor_right" ce_length_m="0.14449102006005216" path_velocity_m_s="-0.2738373688704332" />
-    <muscle name="knee_extensor_right" ce_length_m="0.09338929639550625" path_velocity_m_s="-0.23365452994117408" />
-    <muscle name="knee_flexor_right" ce_length_m="0.22220365195075456" path_velocity_m_s="0.23272234194804398" />
-    <muscle name="ankle_extensor_right" ce_length_m="0.1985178946275597" path_velocity_m_s="0.6614105578792717" />
-    <muscle name="ankle_flexor_right" ce_length_m="0.06749739319234856" path_velocity_m_s="-0.6735528172574501" />
+  <start_state phase="0.0005139683177137755" note="the state at the end of whole cycle 5 (t = 4.31 s, cycle time 0.861915 s) of genome the best gait of campaign round 30 on model 966b763beb6d">
+    <body segment="trunk" x_m="0" y_m="2.247302043088518" angle_rad="-0.46276668285512773" vx_m_s="19.912142312485532" vy_m_s="-0.7016101509754279" omega_rad_s="-0.3706232352450766" />
+    <body segment="thigh_left" x_m="-0.5174387306969095" y_m="1.9225523596759635" angle_rad="-1.7194690566020352" vx_m_s="20.01694834588903" vy_m_s="-0.5435451799767578" omega_rad_s="0.04457092422248354" />
+    <body segment="shank_left" x_m="-1.1285308078555545" y_m="0.946913265579259" angle_rad="-2.6767246356848773" vx_m_s="20.07469093603261" vy_m_s="-0.5990438119488614" omega_rad_s="0.10086662520902727" />
+    <body segment="foot_left" x_m="-1.9658502803850126" y_m="0.5001476019228367" angle_rad="-2.6122603654241607" vx_m_s="20.590826921169906" vy_m_s="-1.4920168770036986" omega_rad_s="2.614518457300701" />
+    <body segment="thigh_right" x_m="0.07165880333072039" y_m="2.2579407981507016" angle_rad="-0.38700403669068756" vx_m_s="19.87291781262245" vy_m_s="-0.8342693864350376" omega_rad_s="-0.5794901783547021" />
+    <body segment="shank_right" x_m="0.8353826556462849" y_m="1.4259991169595136" angle_rad="-1.4168477192022133" vx_m_s="23.360483843541044" vy_m_s="-0.6694145208502048" omega_rad_s="6.559532940640405" />
+    <body segment="foot_right" x_m="1.2701384870638321" y_m="0.7186320248248618" angle_rad="-0.376424800587575" vx_m_s="27.91974143973563" vy_m_s="1.951434161694089" omega_rad_s="5.922445945392958" />
+    <muscle name="hip_extensor_left" ce_length_m="0.08468153728045005" path_velocity_m_s="0.08103752672883324" />
+    <muscle name="hip_flexor_left" ce_length_m="0.38521283170657944" path_velocity_m_s="-0.09612637644018651" />
+    <muscle name="knee_extensor_left" ce_length_m="0.05772778166820181" path_velocity_m_s="-0.009003967130938317" />
+    <muscle name="knee_flexor_left" ce_length_m="0.2470929782254688" path_velocity_m_s="0.008868814511564516" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.03885937089057262" path_velocity_m_s="0.2668479393550527" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.1902301845143344" path_velocity_m_s="-0.2662192791591522" />
+    <muscle name="hip_extensor_right" ce_length_m="0.4094575194437538" path_velocity_m_s="-0.04585331261042214" />
+    <muscle name="hip_flexor_right" ce_length_m="0.06499238232822965" path_velocity_m_s="0.03365166859808921" />
+    <muscle name="knee_extensor_right" ce_length_m="0.07957253390842314" path_velocity_m_s="-1.135754478486295" />
+    <muscle name="knee_flexor_right" ce_length_m="0.23266093414876526" path_velocity_m_s="1.1298660675442829" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.1491942390343897" path_velocity_m_s="-0.07193732958343801" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.10619555882709732" path_velocity_m_s="0.06430960001790886" />
   </start_state>
   <!-- trunk: two cones base to base, rear cone 4.812862785 m, base radius 0.6861545743668217 m; limbs: frusta; density 885 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="4200" inertia_kg_m2="10025.34134159237" length_m="9.62572557" com_x_m="4.812862785" com_y_m="0" />

@@ -64,7 +64,7 @@
     <item what="world dt_s" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model tyrannosaurus 92e818539305c1700dce082e5beda1fb1d6ff898a3d55de79d1548e9b322dc14, whose step is 1e-04 s" />
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model tyrannosaurus 92e818539305c1700dce082e5beda1fb1d6ff898a3d55de79d1548e9b322dc14: a fall costs this fraction of a whole time limit at the start speed" />
     <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model tyrannosaurus aef597216ab455937e5d4bf8b59283acaab4c3e41c0f7e2240e3ee4e5cea1a32: fitness is the worst distance over these fractions of the time step" />
-    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model tyrannosaurus 3ed8aeaf43a5bdeda12ff4d5905d5f236c5df38fb2c90ce9c852a499078392b8: the state at the end of whole cycle 5 (t = 4.991 s, cycle time 0.998243 s) of genome the best gait of campaign round 4 on model 3ed8aeaf43a5" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model tyrannosaurus 3764cd232579f493cde44de3467b5c1d7e1cca301801cab894ac891b48b51404: the state at the end of whole cycle 5 (t = 3.72 s, cycle time 0.930037 s) of genome the best gait of campaign round 9 on model 3764cd232579" />
   </provenance>
   <!-- Tyrannosaurus rex: body mass 6000 kg, leg length 3.089 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
@@ -73,26 +73,26 @@
   <genome cycle_time_min_s="0.7051406526645883" cycle_time_max_s="1.4102813053291765" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
   <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
-  <start_state phase="2.008042331524962e-06" note="the state at the end of whole cycle 5 (t = 4.991 s, cycle time 0.998243 s) of genome the best gait of campaign round 4 on model 3ed8aeaf43a5">
-    <body segment="trunk" x_m="0" y_m="2.460388132824017" angle_rad="-0.4430477193957287" vx_m_s="11.713027428984724" vy_m_s="-0.6179290268244748" omega_rad_s="-0.47485430662567907" />
-    <body segment="thigh_left" x_m="-0.2656340702951425" y_m="2.1495404785845706" angle_rad="-1.2464502876878605" vx_m_s="11.671338233791174" vy_m_s="-0.45616376523946334" omega_rad_s="-0.27102498390525687" />
-    <body segment="shank_left" x_m="-0.435022948879336" y_m="1.0633334742301213" angle_rad="-2.3684682337879424" vx_m_s="11.284618955289497" vy_m_s="-0.3153400040347633" omega_rad_s="-0.5064999670972636" />
-    <body segment="foot_left" x_m="-0.5948652651307995" y_m="0.3873863661468623" angle_rad="-0.8224042852311549" vx_m_s="9.467255768356024" vy_m_s="-1.6165159858214113" omega_rad_s="-5.937071874173757" />
-    <body segment="thigh_right" x_m="-0.06836947780466573" y_m="2.2663906135812857" angle_rad="-0.8252915396115355" vx_m_s="13.757353595259213" vy_m_s="1.3793213607313233" omega_rad_s="4.817368579701316" />
-    <body segment="shank_right" x_m="0.29005895897382317" y_m="1.1835037488622089" angle_rad="-1.8184116840757376" vx_m_s="20.328829326704597" vy_m_s="2.7440222098433575" omega_rad_s="7.29905940129311" />
-    <body segment="foot_right" x_m="0.4726911781755021" y_m="0.440616749751739" angle_rad="-0.5143319528186976" vx_m_s="25.78058971176491" vy_m_s="4.09783264427786" omega_rad_s="7.425981397275398" />
-    <muscle name="hip_extensor_left" ce_length_m="0.18811992894477716" path_velocity_m_s="0.05417110396654934" />
-    <muscle name="hip_flexor_left" ce_length_m="0.28221353090304646" path_velocity_m_s="-0.054297887694287894" />
-    <muscle name="knee_extensor_left" ce_length_m="0.07984536431803917" path_velocity_m_s="0.03720037932064546" />
-    <muscle name="knee_flexor_left" ce_length_m="0.2169817509768613" path_velocity_m_s="-0.03767216799477335" />
-    <muscle name="ankle_extensor_left" ce_length_m="0.20257365004226316" path_velocity_m_s="-0.576100980137717" />
-    <muscle name="ankle_flexor_left" ce_length_m="0.07477540221664147" path_velocity_m_s="0.5776772397625418" />
-    <muscle name="hip_extensor_right" ce_length_m="0.3069240814008241" path_velocity_m_s="1.384510325443844" />
-    <muscle name="hip_flexor_right" ce_length_m="0.17509800722338242" path_velocity_m_s="-1.3708324114707349" />
-    <muscle name="knee_extensor_right" ce_length_m="0.06858983783805092" path_velocity_m_s="-0.39500459395219734" />
-    <muscle name="knee_flexor_right" ce_length_m="0.2416773780029473" path_velocity_m_s="0.3935369060837912" />
-    <muscle name="ankle_extensor_right" ce_length_m="0.1868899387686181" path_velocity_m_s="0.013481079917720962" />
-    <muscle name="ankle_flexor_right" ce_length_m="0.07919360634894919" path_velocity_m_s="-0.012475477724871453" />
+  <start_state phase="0.9997117879047943" note="the state at the end of whole cycle 5 (t = 3.72 s, cycle time 0.930037 s) of genome the best gait of campaign round 9 on model 3764cd232579">
+    <body segment="trunk" x_m="0" y_m="2.502547123909245" angle_rad="-0.383284447678794" vx_m_s="14.597347577523367" vy_m_s="-0.2969118955405794" omega_rad_s="-0.6885495693824075" />
+    <body segment="thigh_left" x_m="-0.4089616589421041" y_m="2.138126011266967" angle_rad="-1.4920456919082719" vx_m_s="14.989598500042177" vy_m_s="0.035458847587748164" omega_rad_s="0.4880596651541467" />
+    <body segment="shank_left" x_m="-0.825162961738215" y_m="1.105711600629786" angle_rad="-2.572429752083157" vx_m_s="14.696467293210485" vy_m_s="1.077049189462309" omega_rad_s="-2.139955077426192" />
+    <body segment="foot_left" x_m="-1.2217118846435469" y_m="0.43329920765143254" angle_rad="-1.3274046195117473" vx_m_s="14.940871347499245" vy_m_s="2.3456437769990086" omega_rad_s="2.5212649202076873" />
+    <body segment="thigh_right" x_m="-0.020836038262146417" y_m="2.3460075241465077" angle_rad="-0.6659471174163336" vx_m_s="16.444665898113453" vy_m_s="2.1953792503268486" omega_rad_s="5.066478733173248" />
+    <body segment="shank_right" x_m="0.520988380033252" y_m="1.332503942748851" angle_rad="-1.6303418888758465" vx_m_s="23.152547016007038" vy_m_s="4.8246632671069385" omega_rad_s="7.857481337815744" />
+    <body segment="foot_right" x_m="0.8420440926589023" y_m="0.6451566500492002" angle_rad="-0.3027480132491035" vx_m_s="28.772896312934773" vy_m_s="7.983224736683875" omega_rad_s="9.708769603968205" />
+    <muscle name="hip_extensor_left" ce_length_m="0.11519335963750572" path_velocity_m_s="0.27119993897728456" />
+    <muscle name="hip_flexor_left" ce_length_m="0.35027185263731336" path_velocity_m_s="-0.2896660497356818" />
+    <muscle name="knee_extensor_left" ce_length_m="0.06605750981717995" path_velocity_m_s="0.41671501532647426" />
+    <muscle name="knee_flexor_left" ce_length_m="0.219323937989087" path_velocity_m_s="-0.41804818741619787" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.1823535756929728" path_velocity_m_s="0.4922617334988111" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.11686656884879246" path_velocity_m_s="-0.49781623957900756" />
+    <muscle name="hip_extensor_right" ce_length_m="0.33026069890683746" path_velocity_m_s="1.4682754011078325" />
+    <muscle name="hip_flexor_right" ce_length_m="0.150075067982079" path_velocity_m_s="-1.428293323054386" />
+    <muscle name="knee_extensor_right" ce_length_m="0.06499450623407331" path_velocity_m_s="-0.4438592001136388" />
+    <muscle name="knee_flexor_right" ce_length_m="0.24433850384276518" path_velocity_m_s="0.44261428194070085" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.18773360870736588" path_velocity_m_s="0.19532278531064762" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.084178801530492" path_velocity_m_s="-0.19816504221648046" />
   </start_state>
   <!-- trunk: two cones base to base, rear cone 4.812862785 m, base radius 0.6861545743668217 m; limbs: frusta; density 885 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="4200" inertia_kg_m2="10025.34134159237" length_m="9.62572557" com_x_m="4.812862785" com_y_m="0" />

@@ -63,14 +63,38 @@
     <item what="input swing_passive_torque_fraction = 0.5" status="PLACEHOLDER" note="builder rule: the swing hip and knee start flexed until the stretched extensor's passive torque is half what its flexor holds at full activation, leaving the flexor the other half to drive the swing (issue 7: the start state may not put more passive torque on a joint than its antagonist can hold)" />
     <item what="world dt_s" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model tyrannosaurus 0c9e8c1aeae2fcfbe00c4fb05b0176c05d8800cad8ca470688ec1b024d3ea09a, whose step is 1e-04 s" />
     <item what="evaluation fall_penalty_fraction" status="DERIVED" note="run setting (strider campaign create --dt 0.001 --fall-penalty 1) on model tyrannosaurus 0c9e8c1aeae2fcfbe00c4fb05b0176c05d8800cad8ca470688ec1b024d3ea09a: a fall costs this fraction of a whole time limit at the start speed" />
+    <item what="evaluation step_factors" status="DERIVED" note="run setting (campaign morphing round: fitness is the worst of the step and half the step) on model tyrannosaurus af48354522db44bf309da632fc5fcb760546c49229844c2074ebc4f5cd79282c: fitness is the worst distance over these fractions of the time step" />
+    <item what="genome cycle_time_max_s" status="DERIVED" note="run setting (campaign round 9: upper cycle-time bound 1.41 s was binding) on model tyrannosaurus 49399066d0374f4ddc9b12ff9caa7f9fdcd7f546668c52f9c1be6f803d53a8c4, whose bound is 1.4102813053291765 s" />
+    <item what="start_state" status="DERIVED" note="run setting (gait morphing) on model tyrannosaurus ab05bea2038cf5febe730e47699d1c11879d4322a8124a8e9cd66dc2145c5d4c: the state at the end of whole cycle 4 (t = 4.26 s, cycle time 1.41998 s) of genome the best gait of campaign round 9 on model ab05bea2038c" />
   </provenance>
   <!-- Tyrannosaurus rex: body mass 6000 kg, leg length 3.089 m; contact k = m g / (deflection h), c = 2 zeta sqrt(k m);
        cycle time bounds = reference x sqrt(h / 0.994 m). -->
   <world dt_s="0.001" erp="0.2" cfm="1e-10" gravity_m_s2="9.81" time_limit_s="5" contact_stiffness_n_m="3810942.0524441567" contact_damping_n_s_m="151213.92897039923" friction="1" />
   <fall min_trunk_com_height_m="1.5445" max_trunk_pitch_rad="1.0471975511965976" />
-  <genome cycle_time_min_s="0.7051406526645883" cycle_time_max_s="1.4102813053291765" activation_min="0" activation_max="1" />
+  <genome cycle_time_min_s="0.7051406526645883" cycle_time_max_s="1.7628516316614706" activation_min="0" activation_max="1" />
   <start froude="1.5" support_side="left" trunk_angle_rad="0" />
-  <evaluation fall_penalty_fraction="1" />
+  <evaluation fall_penalty_fraction="1" step_factors="1 0.5" />
+  <start_state phase="0.9998769290709162" note="the state at the end of whole cycle 4 (t = 4.26 s, cycle time 1.41998 s) of genome the best gait of campaign round 9 on model ab05bea2038c">
+    <body segment="trunk" x_m="0" y_m="2.197180106464149" angle_rad="-0.2711240385707989" vx_m_s="5.938773140988828" vy_m_s="1.1444367401598643" omega_rad_s="0.20670824493643963" />
+    <body segment="thigh_left" x_m="-0.2356341020862338" y_m="1.8317546283089927" angle_rad="-1.1299100005706333" vx_m_s="5.528207869736585" vy_m_s="0.8662247753133054" omega_rad_s="-0.7734651219686495" />
+    <body segment="shank_left" x_m="-0.42158568031103627" y_m="0.9090707416323416" angle_rad="-2.6588779571815913" vx_m_s="5.070330847021685" vy_m_s="0.5219234344770491" omega_rad_s="0.20610671924317228" />
+    <body segment="foot_left" x_m="-1.1129718057422053" y_m="0.31529299841997727" angle_rad="-2.0757164993184976" vx_m_s="3.5272490951193065" vy_m_s="1.2936300795002886" omega_rad_s="-4.897374185994034" />
+    <body segment="thigh_right" x_m="-0.4013996707158256" y_m="1.7835777742125853" angle_rad="-1.4459902228454027" vx_m_s="5.955660395512339" vy_m_s="1.0528585066777085" omega_rad_s="0.08064472388667858" />
+    <body segment="shank_right" x_m="-0.8718748797234888" y_m="1.0888696756341265" angle_rad="3.086123512601673" vx_m_s="6.01440139025548" vy_m_s="1.0637768813992596" omega_rad_s="-0.006370200559483272" />
+    <body segment="foot_right" x_m="-1.8154446115961846" y_m="1.059692385803328" angle_rad="-2.9764924706817624" vx_m_s="6.038600967160417" vy_m_s="0.923232426509072" omega_rad_s="0.3927322986039728" />
+    <muscle name="hip_extensor_left" ce_length_m="0.18487467866396604" path_velocity_m_s="-0.25728130743196687" />
+    <muscle name="hip_flexor_left" ce_length_m="0.2969384493748681" path_velocity_m_s="0.25875754924875594" />
+    <muscle name="knee_extensor_left" ce_length_m="0.15511996438660175" path_velocity_m_s="-0.1555981869590939" />
+    <muscle name="knee_flexor_left" ce_length_m="0.16488515997569944" path_velocity_m_s="0.15553819907743183" />
+    <muscle name="ankle_extensor_left" ce_length_m="0.1189918016216336" path_velocity_m_s="-0.5401424709097213" />
+    <muscle name="ankle_flexor_left" ce_length_m="0.1798306075721306" path_velocity_m_s="0.541954658343835" />
+    <muscle name="hip_extensor_right" ce_length_m="0.10051462344228798" path_velocity_m_s="-0.027301800741563742" />
+    <muscle name="hip_flexor_right" ce_length_m="0.3663341335992479" path_velocity_m_s="0.03025807507273104" />
+    <muscle name="knee_extensor_right" ce_length_m="0.18814306390247632" path_velocity_m_s="0.013817524524117886" />
+    <muscle name="knee_flexor_right" ce_length_m="0.12988963697745937" path_velocity_m_s="-0.01381987375786986" />
+    <muscle name="ankle_extensor_right" ce_length_m="0.05593428412084378" path_velocity_m_s="0.042311481611712054" />
+    <muscle name="ankle_flexor_right" ce_length_m="0.1728227978957092" path_velocity_m_s="-0.04230452324560652" />
+  </start_state>
   <!-- trunk: two cones base to base, rear cone 4.812862785 m, base radius 0.6861545743668217 m; limbs: frusta; density 885 kg/m^3 -->
   <segment name="trunk" role="trunk" mass_kg="4200" inertia_kg_m2="10025.34134159237" length_m="9.62572557" com_x_m="4.812862785" com_y_m="0" />
   <segment name="thigh_left" role="thigh" side="left" mass_kg="495.52199999999993" inertia_kg_m2="82.65565603244302" length_m="1.28" com_x_m="0.54842112" com_y_m="0" />
