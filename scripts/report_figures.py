@@ -100,10 +100,13 @@ def label_points(ax, points, xs, ys):
     renderer = fig.canvas.get_renderer()
     inside = ax.get_window_extent(renderer)
     centres = ax.transData.transform(list(zip(xs, ys)))
-    r = 10 * fig.dpi / 72  # another marker's half size in pixels, with room to tell the labels apart
-    markers = [matplotlib.transforms.Bbox([[cx - r, cy - r], [cx + r, cy + r]]) for cx, cy in centres]
-    r = 5 * fig.dpi / 72  # the marker itself, with a little room: what a leader line must not cross
-    cores = [matplotlib.transforms.Bbox([[cx - r, cy - r], [cx + r, cy + r]]) for cx, cy in centres]
+
+    def squares(half_pt):
+        """A square of half side half_pt points around every marker, in pixels."""
+        r = half_pt * fig.dpi / 72
+        return [matplotlib.transforms.Bbox([[cx - r, cy - r], [cx + r, cy + r]]) for cx, cy in centres]
+    markers = squares(10)  # a marker with room to tell the labels apart: what a label must not cover
+    cores = squares(5)  # the marker itself, with a little room: what a leader line must not cross
 
     def overlap(a, b):
         w = min(a.x1, b.x1) - max(a.x0, b.x0)
